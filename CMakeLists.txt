@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(sylva VERSION 0.1.0 LANGUAGES CXX)
+
+# Build outputs live in a build folder, never beside the sources.
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "Configure Sylva into a build folder: cmake -S . -B build/release")
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SYLVA_WERROR "Treat warnings as errors (CI)" OFF)
+option(SYLVA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SYLVA_BUILD_TESTS "Build the unit tests" ON)
+
+add_compile_options(-Wall -Wextra -Wshadow)
+if(SYLVA_WERROR)
+  add_compile_options(-Werror)
+endif()
+# GLM settings must agree across every translation unit, so they are set once here.
+add_compile_definitions(GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+if(SYLVA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(TBB 2021 CONFIG REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+
+add_subdirectory(growth)
+add_subdirectory(tools)
+
+if(SYLVA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

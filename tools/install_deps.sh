@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages Sylva builds and tests with. Idempotent and non-interactive:
+# packages already installed are skipped, and apt is only touched when something is missing.
+# Run as root (CI and a fresh machine are root); otherwise it prints what is missing and fails.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libglm-dev libtbb-dev nlohmann-json3-dev libstb-dev libmeshoptimizer-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libglfw3-dev glslang-tools glslang-dev libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
+  libtinygltf-dev libimgui-dev
+  xvfb xauth xdotool x11-apps x11-utils imagemagick jq
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install_deps: installing ${missing[*]}" >&2
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install_deps: missing packages and not root; run as root or install: ${missing[*]}" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
