@@ -1,0 +1,19 @@
+# growth: the tree growth library. Plain C++ and GLM (and oneTBB for the forest grower): never Vulkan, GLFW or ImGui.
+add_library(sylva_growth STATIC
+  volume.cpp
+  two_line.cpp
+  tree_spec.cpp
+  grower.cpp
+  leaves.cpp
+  bark_mesher.cpp
+  tree_builder.cpp
+  tree_hash.cpp
+  forest_grower.cpp
+)
+target_include_directories(sylva_growth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(sylva_growth PUBLIC glm::glm TBB::tbb)
+# Bit-identical geometry between the release and sanitizer builds and across machines: no fused
+# multiply-adds the compiler may or may not form.
+target_compile_options(sylva_growth PRIVATE -ffp-contract=off)
+
+add_subdirectory(scene)

@@ -1,0 +1,107 @@
+#include "leaves.h"
+
+#include "rng.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace growth {
+
+namespace {
+
+constexpr uint64_t kLeafStream = 0x1eaf;
+constexpr float kPi = 3.14159265358979f;
+constexpr float kOuterFraction = 0.7f; // leaves sit on the outer 70% of a terminal branch
+constexpr float kCosTilt = 0.6967067f; // a leaf's stalk-to-tip axis is 0.8 rad from its branch:
+constexpr float kSinTilt = 0.7173561f; // cos(0.8), sin(0.8)
+
+uint32_t packColor(glm::vec3 c)
+{
+    auto byte = [](float x) { return uint32_t(std::clamp(x, 0.0f, 1.0f) * 255.0f + 0.5f); };
+    return byte(c.x) | (byte(c.y) << 8) | (byte(c.z) << 16) | (255u << 24);
+}
+
+glm::vec3 anyPerpendicular(glm::vec3 d)
+{
+    glm::vec3 ref = std::fabs(d.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    return glm::normalize(glm::cross(d, ref));
+}
+
+// The unit quaternion (x, y, z, w) of the rotation whose matrix has columns x, y, z (orthonormal,
+// right-handed). Shepperd's method: take the largest of the four squared components for stability.
+glm::vec4 quatFromBasis(glm::vec3 x, glm::vec3 y, glm::vec3 z)
+{
+    float trace = x.x + y.y + z.z;
+    glm::vec4 q;
+    if (trace > 0) {
+        float s = 0.5f / std::sqrt(trace + 1.0f);
+        q = {(y.z - z.y) * s, (z.x - x.z) * s, (x.y - y.x) * s, 0.25f / s};
+    } else if (x.x > y.y && x.x > z.z) {
+        float s = 2.0f * std::sqrt(1.0f + x.x - y.y - z.z);
+        q = {0.25f * s, (y.x + x.y) / s, (z.x + x.z) / s, (y.z - z.y) / s};
+    } else if (y.y > z.z) {
+        float s = 2.0f * std::sqrt(1.0f + y.y - x.x - z.z);
+        q = {(y.x + x.y) / s, 0.25f * s, (z.y + y.z) / s, (z.x - x.z) / s};
+    } else {
+        float s = 2.0f * std::sqrt(1.0f + z.z - x.x - y.y);
+        q = {(z.x + x.z) / s, (z.y + y.z) / s, 0.25f * s, (x.y - y.x) / s};
+    }
+    return q / glm::length(q);
+}
+
+} // namespace
+
+void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<LeafInstance>& out)
+{
+    out.clear();
+    for (const Branch& br : skeleton.branches) {
+        if (br.childCount != 0 || br.level == 0 || br.nodeCount < 2)
+            continue;
+        const LeafParams& lp = spec.volumes[size_t(br.volume)].params.leaves;
+        if (lp.perBranch <= 0)
+            continue;
+        const Node* n = skeleton.begin(br);
+        const float total = n[br.nodeCount - 1].arc;
+        Pcg32 rng(hash64(br.seed, kLeafStream));
+        uint32_t j = 0, frameOf = UINT32_MAX;
+        glm::vec3 tangent(0), e1(0), e2(0);
+        for (int i = 0; i < lp.perBranch; ++i) {
+            float u = rng.uniform();
+            float azimuth = rng.uniform(0.0f, 2.0f * kPi);
+            float scale = rng.uniform(0.8f, 1.2f);
+            float shade = 1.0f + lp.colorJitter * rng.uniform(-1.0f, 1.0f);
+            float arc = total * (1.0f - kOuterFraction + kOuterFraction * (float(i) + u) / float(lp.perBranch));
+            while (j + 2 < br.nodeCount && n[j + 1].arc < arc)
+                ++j;
+            if (frameOf != j) {
+                tangent = glm::normalize(n[j + 1].position - n[j].position);
+                e1 = anyPerpendicular(tangent);
+                e2 = glm::cross(tangent, e1);
+                frameOf = j;
+            }
+            float span = n[j + 1].arc - n[j].arc;
+            float t = span > 0 ? std::clamp((arc - n[j].arc) / span, 0.0f, 1.0f) : 0.0f;
+            glm::vec3 p = n[j].position + t * (n[j + 1].position - n[j].position);
+
+            // The stalk leaves the branch at 0.8 rad toward a random side; the blade faces outward
+            // and up, like a leaf turned to the light.
+            glm::vec3 side = std::cos(azimuth) * e1 + std::sin(azimuth) * e2;
+            glm::vec3 y = kCosTilt * tangent + kSinTilt * side; // unit: tangent and side are orthonormal
+            glm::vec3 zGuess = glm::vec3(0, 1, 0) - y.y * y;
+            float zl = glm::length(zGuess);
+            glm::vec3 z = zl > 1e-4f ? zGuess / zl : anyPerpendicular(y);
+            glm::vec4 q = quatFromBasis(glm::cross(y, z), y, z);
+
+            LeafInstance leaf;
+            leaf.position = p;
+            leaf.size = lp.size * scale;
+            leaf.orientation = q;
+            leaf.color = packColor(lp.color * shade);
+            out.push_back(leaf);
+        }
+    }
+}
+
+} // namespace growth

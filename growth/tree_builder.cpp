@@ -1,0 +1,44 @@
+#include "tree_builder.h"
+
+#include <glm/common.hpp>
+
+namespace growth {
+
+TreeStats statsOf(const TreeResult& r)
+{
+    TreeStats s;
+    for (const Branch& b : r.skeleton.branches) {
+        if (b.nodeCount >= 2)
+            s.branches++;
+        s.internodes += b.nodeCount > 0 ? b.nodeCount - 1u : 0u;
+    }
+    s.leaves = r.leaves.size();
+    s.vertices = r.bark.vertices.size() + 4 * r.leaves.size();
+    s.triangles = r.bark.triangleCount() + 2 * r.leaves.size();
+    s.budgetReached = r.skeleton.budgetReached;
+    return s;
+}
+
+void TreeBuilder::build(const TreeSpec& spec, TreeResult& out, const BuildOptions& options)
+{
+    grower_.reset(spec);
+    out.skeleton = grower_.grow(options.maxSteps);
+    mesher_.mesh(out.skeleton, options.mesh, out.bark);
+    placeLeaves(out.skeleton, grower_.spec(), out.leaves);
+
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const BarkVertex& v : out.bark.vertices) {
+        lo = glm::min(lo, v.position);
+        hi = glm::max(hi, v.position);
+    }
+    for (const LeafInstance& l : out.leaves) {
+        lo = glm::min(lo, l.position - glm::vec3(l.size));
+        hi = glm::max(hi, l.position + glm::vec3(l.size));
+    }
+    if (lo.x > hi.x)
+        lo = hi = out.skeleton.nodes.empty() ? glm::vec3(0) : out.skeleton.nodes[0].position;
+    out.boundsMin = lo;
+    out.boundsMax = hi;
+}
+
+} // namespace growth

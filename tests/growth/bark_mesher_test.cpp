@@ -1,0 +1,122 @@
+#include "growth/bark_mesher.h"
+#include "growth/tree_builder.h"
+
+#include "test_trees.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace growth;
+using growth::testing::oneVolumeTree;
+using growth::testing::twoVolumeTree;
+
+namespace {
+
+glm::vec3 normalOf(const BarkVertex& v) { return glm::vec3(v.normal[0], v.normal[1], v.normal[2]) / 127.0f; }
+
+void expectValidMesh(const TreeResult& r)
+{
+    const BarkMesh& m = r.bark;
+    ASSERT_GT(m.vertices.size(), 0u);
+    ASSERT_EQ(m.indices.size() % 3, 0u);
+    for (uint32_t i : m.indices)
+        ASSERT_LT(i, m.vertices.size());
+    for (const BarkVertex& v : m.vertices) {
+        ASSERT_TRUE(std::isfinite(v.position.x) && std::isfinite(v.position.y) && std::isfinite(v.position.z));
+        ASSERT_TRUE(std::isfinite(v.uv.x) && std::isfinite(v.uv.y));
+        ASSERT_NEAR(glm::length(normalOf(v)), 1.0f, 0.03f);
+    }
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+        glm::dvec3 a = m.vertices[m.indices[t]].position, b = m.vertices[m.indices[t + 1]].position,
+                   c = m.vertices[m.indices[t + 2]].position;
+        ASSERT_GT(glm::length(glm::cross(b - a, c - a)), 0.0) << "degenerate triangle " << t / 3;
+    }
+}
+
+} // namespace
+
+TEST(BarkMesher, MeshesAreValidForEveryTestTree)
+{
+    TreeBuilder builder;
+    TreeResult r;
+    for (uint64_t seed : {1u, 2u}) {
+        builder.build(oneVolumeTree(seed), r);
+        expectValidMesh(r);
+        builder.build(twoVolumeTree(seed), r);
+        expectValidMesh(r);
+    }
+}
+
+TEST(BarkMesher, TrunkOnlyTreeHasExactCounts)
+{
+    TreeSpec spec = oneVolumeTree(3);
+    spec.volumes[0].params.firstBuds = {0, 0};
+    TreeBuilder builder;
+    TreeResult r;
+    builder.build(spec, r);
+    ASSERT_EQ(r.skeleton.branches.size(), 1u);
+    const Branch& trunk = r.skeleton.branches[0];
+    const uint32_t S = trunk.nodeCount - 1u;
+    EXPECT_EQ(S, 12u);
+    // Pipe model with one tip: the radius is r1 = H / 80 all along; sides = ceil(2 pi r / 0.03).
+    const uint32_t unclamped = uint32_t(std::ceil(2.0 * 3.14159265358979 * (10.0 / 80.0) / 0.03));
+    ASSERT_EQ(unclamped, 27u);
+    const uint32_t R = 16; // clamped to maxSides
+    EXPECT_EQ(r.bark.vertices.size(), (S + 1) * (R + 1) + 1);
+    EXPECT_EQ(r.bark.triangleCount(), S * R * 2 + R);
+    EXPECT_TRUE(r.leaves.empty());
+    expectValidMesh(r);
+}
+
+TEST(BarkMesher, RingsAreClosedAndCircular)
+{
+    TreeSpec spec = oneVolumeTree(3);
+    spec.volumes[0].params.firstBuds = {0, 0};
+    TreeBuilder builder;
+    TreeResult r;
+    builder.build(spec, r);
+    const Skeleton& sk = r.skeleton;
+    const uint32_t R = 16;
+    for (uint32_t ring = 0; ring < sk.branches[0].nodeCount; ++ring) {
+        const BarkVertex* v = r.bark.vertices.data() + ring * (R + 1);
+        EXPECT_NEAR(glm::length(v[0].position - v[R].position), 0.0f, 1e-5f) << "seam of ring " << ring;
+        EXPECT_FLOAT_EQ(v[0].uv.x, 0.0f);
+        EXPECT_FLOAT_EQ(v[R].uv.x, 1.0f);
+        glm::vec3 centre = sk.nodes[ring].position;
+        for (uint32_t k = 0; k < R; ++k)
+            EXPECT_NEAR(glm::length(v[k].position - centre), sk.nodes[ring].radius, 1e-5f);
+    }
+}
+
+TEST(BarkMesher, SharpTurnsGetExtraRings)
+{
+    // A hand-made two-internode branch with a 90 degree bend.
+    Skeleton sk;
+    Branch b;
+    b.nodeCount = 3;
+    b.maxNodes = 3;
+    b.trunk = true;
+    sk.branches.push_back(b);
+    sk.nodes = {{{0, 0, 0}, {1, 0, 0}, 0, 0.01f}, {{0, 1, 0}, {1, 0, 0}, 1, 0.01f}, {{1, 1, 0}, {0, 0, 1}, 2, 0.01f}};
+    BarkMesher mesher;
+    BarkMesh mesh;
+    mesher.mesh(sk, {}, mesh);
+    const uint32_t R = 3; // ceil(2 pi 0.01 / 0.03)
+    // Each internode turns 45 degrees between its end tangents: 1 + floor(0.785 / 0.35) = 3 rings.
+    EXPECT_EQ(mesh.vertices.size(), (1 + 3 + 3) * (R + 1) + 1);
+}
+
+TEST(BarkMesher, ReusesItsBuffersAcrossTrees)
+{
+    TreeBuilder builder;
+    TreeResult r;
+    builder.build(twoVolumeTree(1), r);
+    const BarkVertex* before = r.bark.vertices.data();
+    size_t capacity = r.bark.vertices.capacity();
+    builder.build(oneVolumeTree(1), r);
+    if (r.bark.vertices.size() <= capacity) {
+        EXPECT_EQ(r.bark.vertices.data(), before);
+    }
+}

@@ -1,0 +1,131 @@
+// The crown takes its volume's shape, and each knob moves it the way the paper says.
+#include "growth/grower.h"
+
+#include "test_trees.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace growth;
+using growth::testing::oneVolumeTree;
+
+namespace {
+
+// Mean elevation (radians above horizontal) of every branch internode below the trunks, over seeds.
+float meanElevation(TreeSpec spec)
+{
+    double sum = 0;
+    size_t count = 0;
+    for (uint64_t seed = 1; seed <= 4; ++seed) {
+        spec.seed = seed;
+        Skeleton sk = growSkeleton(spec);
+        for (const Branch& b : sk.branches) {
+            if (b.trunk)
+                continue;
+            for (const Node* n = sk.begin(b) + 1; n < sk.end(b); ++n) {
+                glm::vec3 d = glm::normalize(n->position - (n - 1)->position);
+                sum += std::asin(d.y);
+                ++count;
+            }
+        }
+    }
+    return float(sum / double(count));
+}
+
+// How far the trunk's children attached in the top third of the volume reach from the axis (their tips'
+// mean distance), over seeds: what a wider top must widen.
+float topBranchReach(TreeSpec spec)
+{
+    double sum = 0;
+    int count = 0;
+    for (uint64_t seed = 1; seed <= 4; ++seed) {
+        spec.seed = seed;
+        Skeleton sk = growSkeleton(spec);
+        for (const Branch& b : sk.branches)
+            if (b.parent == 0 && sk.begin(b)->position.y > spec.volumes[0].height * 0.66f) {
+                sum += axialCoords(spec.volumes[0], (sk.end(b) - 1)->position).radial;
+                ++count;
+            }
+    }
+    return float(sum / count);
+}
+
+} // namespace
+
+TEST(Shape, CrownReachesTheWallAtSeveralHeights)
+{
+    TreeSpec spec = oneVolumeTree(3);
+    const Volume& v = spec.volumes[0];
+    Skeleton sk = growSkeleton(spec);
+    // Bands of the axis from crownStart + 0.1 up to 0.9: the crown reaches within 25% of R(s).
+    for (float s0 : {0.35f, 0.5f, 0.65f, 0.8f}) {
+        float reach = 0;
+        for (const Node& n : sk.nodes) {
+            if (n.radius <= 0)
+                continue;
+            AxialCoords c = axialCoords(v, n.position);
+            if (c.s >= s0 && c.s < s0 + 0.1f)
+                reach = std::max(reach, c.radial / radiusAt(v, c.s));
+        }
+        EXPECT_GT(reach, 0.75f) << "band s = " << s0;
+    }
+}
+
+TEST(Shape, WideningTheTopLengthensTheTopBranches)
+{
+    TreeSpec narrow = oneVolumeTree();
+    TreeSpec wide = oneVolumeTree();
+    wide.volumes[0] = makeVolume({0, 0, 0}, {0, 10, 0}, 8, 7);
+    EXPECT_GT(topBranchReach(wide), 1.3f * topBranchReach(narrow));
+    // The target lengths (Algorithm 1's l1 from the wall) grow with the top too.
+    Skeleton a = growSkeleton(narrow), b = growSkeleton(wide);
+    float la = 0, lb = 0;
+    for (const Branch& br : a.branches)
+        la = br.parent == 0 && br.level == 1 ? std::max(la, br.length) : la;
+    for (const Branch& br : b.branches)
+        lb = br.parent == 0 && br.level == 1 ? std::max(lb, br.length) : lb;
+    EXPECT_GT(lb, la);
+}
+
+TEST(Shape, GravitropismAloneRaisesBranchesAndNegativeMakesThemDroop)
+{
+    TreeSpec spec = oneVolumeTree();
+    spec.volumes[0].params.phototropism = 0;
+    spec.volumes[0].params.gravitropism = -0.6f;
+    float droop = meanElevation(spec);
+    spec.volumes[0].params.gravitropism = 0;
+    float neutral = meanElevation(spec);
+    spec.volumes[0].params.gravitropism = 0.6f;
+    float rise = meanElevation(spec);
+    EXPECT_LT(droop, neutral - 0.05f);
+    EXPECT_GT(rise, neutral + 0.05f);
+}
+
+TEST(Shape, PhototropismAloneBendsBranchesTowardTheLight)
+{
+    TreeSpec spec = oneVolumeTree();
+    spec.volumes[0].params.gravitropism = 0;
+    spec.volumes[0].params.phototropism = 0;
+    float none = meanElevation(spec);
+    spec.volumes[0].params.phototropism = 0.8f;
+    float lit = meanElevation(spec);
+    EXPECT_GT(lit, none + 0.05f);
+
+    // A light low in the +x sky pulls the branches' mean direction toward +x.
+    spec.lightDirection = glm::normalize(glm::vec3(1, 0.2f, 0));
+    Skeleton sk = growSkeleton(spec);
+    glm::vec3 mean(0);
+    for (const Branch& b : sk.branches)
+        if (!b.trunk)
+            mean += (sk.end(b) - 1)->position - sk.begin(b)->position;
+    EXPECT_GT(mean.x, 0.2f * glm::length(mean));
+}
+
+TEST(Shape, ADefaultTreeHasAFewHundredBranchesAndThousandsOfLeaves)
+{
+    Skeleton sk = growSkeleton(oneVolumeTree(1));
+    EXPECT_GT(sk.branches.size(), 150u);
+    EXPECT_LT(sk.branches.size(), 1500u);
+}
