@@ -1,0 +1,18 @@
+# sylva_scene: the scene format (load, validate, save), terrain, scatter and expansion into growth specs.
+# nlohmann-json stays private and inside json_strict.cpp, scene_load.cpp and scene_save.cpp.
+add_library(sylva_scene STATIC
+  scene.cpp
+  json_strict.cpp
+  scene_load.cpp
+  scene_save.cpp
+  atomic_file.cpp
+  terrain.cpp
+  scatter.cpp
+  expand.cpp
+)
+target_link_libraries(sylva_scene
+  PUBLIC sylva_growth
+  PRIVATE nlohmann_json::nlohmann_json
+)
+# Terrain heights and scatter positions must not depend on whether the compiler fused multiply-adds.
+target_compile_options(sylva_scene PRIVATE -ffp-contract=off)

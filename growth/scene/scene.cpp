@@ -1,0 +1,26 @@
+#include "scene.h"
+
+#include "growth/rng.h"
+
+namespace scene {
+
+const Species* findSpecies(const Scene& scene, std::string_view name)
+{
+    for (const Species& s : scene.species)
+        if (s.name == name)
+            return &s;
+    return nullptr;
+}
+
+uint64_t treeSeed(const Scene& scene, const Tree& tree)
+{
+    return tree.seed ? *tree.seed : growth::hash64(scene.seed, tree.id);
+}
+
+uint64_t scatterSeed(const Scene& scene, size_t scatterIndex)
+{
+    const Scatter& s = scene.scatter[scatterIndex];
+    return s.seed ? *s.seed : growth::hash64(scene.seed, 0x5ca77e70ull + scatterIndex);
+}
+
+} // namespace scene

@@ -1,0 +1,215 @@
+// The scene Document: what a `sylva-scene` v1 file holds (scenes/README.md documents every field).
+//
+// Plain values, compared with operator== (load, save and load again gives an equal Document). Units:
+// metres, Y up, angles in DEGREES (the growth library takes radians: expand.h converts). Real numbers
+// are stored as double, exactly as read; integers as integers. Optional fields remember whether the
+// file gave them, so saving writes back what was read. The loader (scene_load.h) guarantees every
+// range stated here; a Document built by hand must respect them before saveScene() or expandScene().
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace scene {
+
+using Vec2 = std::array<double, 2>; // [x, z] on the ground
+using Vec3 = std::array<double, 3>; // [x, y, z]
+
+// A value drawn uniformly from [min, max] per tree (a single number in JSON when min == max).
+struct Range {
+    double min = 0;
+    double max = 0;
+    bool operator==(const Range&) const = default;
+};
+
+// An integer range, both ends inclusive.
+struct IntRange {
+    int min = 0;
+    int max = 0;
+    bool operator==(const IntRange&) const = default;
+};
+
+struct BranchAngle {
+    double bottom = 75; // degrees from the parent at the volume's bottom, [0, 180]
+    double top = 35;    // degrees at its top, [0, 180]
+    double jitter = 5;  // uniform +- degrees, [0, 90]
+    bool operator==(const BranchAngle&) const = default;
+};
+
+// Kim 2013, Eq. 1: k_s, k_theta, k_g, k_i in [0, 10]; weight 1 / (a0 + a1 * order), a0 in (0, 100],
+// a1 in [0, 100].
+struct Forces {
+    double slope = 0.5;
+    double tilt = 0.3;
+    double offset = 0.5;
+    double inclination = 0.5;
+    double a0 = 1;
+    double a1 = 1;
+    bool operator==(const Forces&) const = default;
+};
+
+struct Leaves {
+    int perBranch = 12;                // [0, 256]
+    double size = 0.12;                // metres, (0, 5]
+    Vec3 color = {0.23, 0.45, 0.12};   // linear RGB, each [0, 1]
+    double colorJitter = 0.15;         // [0, 1]
+    bool operator==(const Leaves&) const = default;
+};
+
+// The growth parameters of a volume or volume template; defaults are growth::VolumeParams' (DESIGN.md
+// section 2). In an explicit volume the tropisms are fixed (min == max); templates may give ranges.
+struct GrowthParams {
+    IntRange firstBuds = {8, 16};     // [0, branchBudget]
+    IntRange secondBuds = {4, 10};    // [0, 1000] and <= branchBudget
+    BranchAngle branchAngle;
+    double phyllotaxis = 137.5;       // degrees, [0, 360]
+    double azimuthJitter = 10;        // degrees, [0, 180]
+    double crownStart = 0.25;         // [0, 1)
+    Range gravitropism = {0.2, 0.2};  // per metre, [-1, 1]
+    Range phototropism = {0.1, 0.1};  // per metre, [0, 1]
+    double lengthRatio = 0.6;         // (0, 2]
+    int maxLevel = 3;                 // [1, 4]
+    Forces forces;
+    Leaves leaves;
+    bool operator==(const GrowthParams&) const = default;
+};
+
+enum class VolumeKind : uint8_t { Stacked, Independent };
+
+// The generated form: centres (tree-local metres) and diameters (metres, [0, 200]); cb != ct.
+struct Frustum {
+    Vec3 cb = {0, 0, 0};
+    Vec3 ct = {0, 1, 0};
+    double wb = 1;
+    double wt = 1;
+    bool operator==(const Frustum&) const = default;
+};
+
+// The drawn form (Kim 2013, Sec. 3.2): end points of the bottom and top diameters on a vertical drawing
+// plane (tree-local metres) and the plane's horizontal unit normal (toward the viewer).
+struct Lines {
+    std::array<Vec3, 2> bottom = {};
+    std::array<Vec3, 2> top = {};
+    Vec3 planeNormal = {0, 0, 1};
+    bool operator==(const Lines&) const = default;
+};
+
+// One volume of an explicit tree, in tree-local coordinates (the tree's base is the origin).
+struct Volume {
+    std::optional<std::string> name;
+    VolumeKind kind = VolumeKind::Stacked;
+    int parent = -1;                     // index of an earlier volume of the same tree; -1 only for volume 0
+    std::variant<Frustum, Lines> shape;  // which form the file used
+    std::optional<Vec3> attach;          // independent volumes only (required there), tree-local metres
+    GrowthParams params;                 // tropisms fixed (min == max)
+    bool operator==(const Volume&) const = default;
+};
+
+// Stack level k of a species' trees; every range is drawn per tree (per template with variants).
+struct VolumeTemplate {
+    Range height = {5, 5};      // metres, (0, 200]
+    Range bottomWidth = {4, 4}; // diameter, metres, [0, 200]
+    Range topWidth = {2, 2};    // diameter, metres, [0, 200]
+    Range tilt = {0, 0};        // degrees from vertical, [0, 60], toward a random azimuth
+    GrowthParams params;
+    bool operator==(const VolumeTemplate&) const = default;
+};
+
+struct Bark {
+    Vec3 color = {0.30, 0.24, 0.18}; // linear RGB, each [0, 1]
+    bool operator==(const Bark&) const = default;
+};
+
+struct Species {
+    std::string name;                    // [A-Za-z0-9_-]{1,64}, unique in the scene
+    int variants = 0;                    // 0: every tree unique; K in [1, 4096]: K shared grown templates
+    IntRange stackCount = {1, 1};        // stacked volumes per tree, [1, 16], max <= volumes.size()
+    std::vector<VolumeTemplate> volumes; // 1..16; template k gives stack level k
+    Bark bark;
+    // Set when the scene referenced a preset file: the path as written (relative to the scene file).
+    // The fields above then hold the preset's content, and saving writes only this reference.
+    std::optional<std::string> preset;
+    bool operator==(const Species&) const = default;
+};
+
+struct Tree {
+    uint32_t id = 0;                    // unique across explicit and scattered trees
+    Vec2 position = {0, 0};             // world [x, z] metres, on the terrain; y comes from the terrain
+    std::optional<uint64_t> seed;       // default hash64(scene seed, id)
+    std::optional<double> rotation;     // degrees about +Y, [-360, 360]
+    std::optional<std::string> species; // a species name; required when volumes is empty
+    std::vector<Volume> volumes;        // 0..64; non-empty: this tree's own volumes, overriding the species
+    bool operator==(const Tree&) const = default;
+};
+
+struct SpeciesWeight {
+    std::string species; // a species name of this scene
+    double weight = 1;   // (0, 1e6]
+    bool operator==(const SpeciesWeight&) const = default;
+};
+
+struct Area {
+    Vec2 center = {0, 0}; // world [x, z] metres
+    Vec2 size = {100, 100}; // metres, each (0, 100000]
+    bool operator==(const Area&) const = default;
+};
+
+// Poisson-disk scattered trees with ids firstId .. firstId + count - 1.
+struct Scatter {
+    int count = 0;                       // [0, 1000000]
+    std::optional<uint64_t> seed;        // default hash64(scene seed, 0x5ca77e70 + scatter index)
+    uint32_t firstId = 0;
+    std::optional<Area> area;            // default: the whole terrain; must lie on the terrain
+    double minDistance = 1;              // metres between trunks, (0, 1000]
+    std::vector<SpeciesWeight> species;  // non-empty, sorted by name, names unique
+    bool operator==(const Scatter&) const = default;
+};
+
+struct Terrain {
+    Vec2 size = {100, 100};       // metres along x and z, each (0, 100000], centred on the origin
+    double height = 0;            // noise amplitude in metres, [0, 1000]; 0 is flat
+    double featureSize = 40;      // metres between noise lattice points, (0, 100000]
+    std::optional<uint64_t> seed; // default derived from the scene seed (terrainSeed())
+    bool operator==(const Terrain&) const = default;
+};
+
+struct Light {
+    Vec3 direction = {0, 1, 0}; // unit vector toward the light (normalized on load)
+    bool operator==(const Light&) const = default;
+};
+
+struct Camera {
+    std::string name;           // non-empty, unique in the scene
+    Vec3 position = {0, 1.7, -10}; // world metres
+    Vec3 target = {0, 1.7, 0};     // world metres, != position
+    double fovY = 50;           // vertical field of view in degrees, (1, 179)
+    bool operator==(const Camera&) const = default;
+};
+
+struct Scene {
+    uint64_t seed = 1;
+    int branchBudget = 20000; // per tree, [1, 1000000]
+    Light light;
+    Terrain terrain;
+    std::vector<Camera> cameras;
+    std::vector<Species> species;
+    std::vector<Tree> trees;
+    std::vector<Scatter> scatter;
+    bool operator==(const Scene&) const = default;
+};
+
+// nullptr when the scene has no species of that name.
+const Species* findSpecies(const Scene& scene, std::string_view name);
+
+// A tree's seed: its own, else hash64(scene.seed, id).
+uint64_t treeSeed(const Scene& scene, const Tree& tree);
+
+// A scatter's seed: its own, else hash64(scene.seed, 0x5ca77e70 + index).
+uint64_t scatterSeed(const Scene& scene, size_t scatterIndex);
+
+} // namespace scene

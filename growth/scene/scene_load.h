@@ -1,0 +1,50 @@
+// The strict scene loader: a whole valid Document or every problem found, never half a scene.
+//
+// Everything in scenes/README.md is checked: unknown and duplicate keys, types, ranges, exact array
+// lengths, integers where integers are required, non-finite numbers (1e999), nesting deeper than
+// 128 levels, references (parents, species, presets) and cross-field limits (branch budget, ids,
+// whether a scatter can fit). Never throws and never crashes on any input bytes. Thread-safe.
+#pragma once
+
+#include "load_error.h"
+#include "scene.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace scene {
+
+struct LoadResult {
+    std::optional<Scene> scene;    // set exactly when errors is empty
+    std::vector<LoadError> errors; // in file order where that is known
+};
+
+// Reads and parses a `sylva-scene` file. A file that cannot be read gives one error
+// "cannot open: <strerror>" (a folder: "cannot open: Is a directory"). Presets resolve relative to
+// the file's folder.
+LoadResult loadScene(const std::filesystem::path& path);
+
+// Parses scene text; `fileName` names the text in errors and locates presets (relative to its folder).
+LoadResult parseScene(std::string_view text, std::string fileName);
+
+struct SpeciesLoadResult {
+    std::optional<Species> species; // preset unset; set exactly when errors is empty
+    std::vector<LoadError> errors;
+};
+
+// A `sylva-species` preset file on its own (checked against the largest branch budget, 1000000).
+SpeciesLoadResult loadSpeciesFile(const std::filesystem::path& path);
+SpeciesLoadResult parseSpeciesFile(std::string_view text, std::string fileName);
+
+// What `sylva validate` does for one file: loads it as a scene or a species preset (by its "format"),
+// expands a scene (expand.h) to catch what only expansion finds, and summarises it in one line.
+struct FileCheck {
+    std::vector<LoadError> errors;
+    std::string summary; // "scene: 4 species, 2 trees, 1 scatter, 302 trees in all" or "species preset: oak"
+};
+FileCheck checkFile(const std::filesystem::path& path);
+
+} // namespace scene

@@ -1,0 +1,306 @@
+#include "scene_save.h"
+
+#include <nlohmann/json.hpp>
+
+namespace scene {
+namespace {
+
+using Json = nlohmann::ordered_json; // keys in the order written here
+
+Json range(const Range& r) { return r.min == r.max ? Json(r.min) : Json::array({r.min, r.max}); }
+Json intRange(const IntRange& r) { return r.min == r.max ? Json(r.min) : Json::array({r.min, r.max}); }
+
+template <size_t N>
+Json vec(const std::array<double, N>& v)
+{
+    Json a = Json::array();
+    for (double x : v)
+        a.push_back(x);
+    return a;
+}
+
+// Only what differs from the defaults, so files stay short and a changed default reaches them.
+void writeGrowth(Json& o, const GrowthParams& g, bool tropismRanges)
+{
+    const GrowthParams d;
+    if (g.firstBuds != d.firstBuds)
+        o["firstBuds"] = intRange(g.firstBuds);
+    if (g.secondBuds != d.secondBuds)
+        o["secondBuds"] = intRange(g.secondBuds);
+    if (g.branchAngle != d.branchAngle) {
+        Json a = Json::object();
+        if (g.branchAngle.bottom != d.branchAngle.bottom)
+            a["bottom"] = g.branchAngle.bottom;
+        if (g.branchAngle.top != d.branchAngle.top)
+            a["top"] = g.branchAngle.top;
+        if (g.branchAngle.jitter != d.branchAngle.jitter)
+            a["jitter"] = g.branchAngle.jitter;
+        o["branchAngle"] = a;
+    }
+    if (g.phyllotaxis != d.phyllotaxis)
+        o["phyllotaxis"] = g.phyllotaxis;
+    if (g.azimuthJitter != d.azimuthJitter)
+        o["azimuthJitter"] = g.azimuthJitter;
+    if (g.crownStart != d.crownStart)
+        o["crownStart"] = g.crownStart;
+    if (g.gravitropism != d.gravitropism)
+        o["gravitropism"] = tropismRanges ? range(g.gravitropism) : Json(g.gravitropism.min);
+    if (g.phototropism != d.phototropism)
+        o["phototropism"] = tropismRanges ? range(g.phototropism) : Json(g.phototropism.min);
+    if (g.lengthRatio != d.lengthRatio)
+        o["lengthRatio"] = g.lengthRatio;
+    if (g.maxLevel != d.maxLevel)
+        o["maxLevel"] = g.maxLevel;
+    if (g.forces != d.forces) {
+        Json f = Json::object();
+        const Forces& x = g.forces;
+        const Forces& y = d.forces;
+        if (x.slope != y.slope)
+            f["slope"] = x.slope;
+        if (x.tilt != y.tilt)
+            f["tilt"] = x.tilt;
+        if (x.offset != y.offset)
+            f["offset"] = x.offset;
+        if (x.inclination != y.inclination)
+            f["inclination"] = x.inclination;
+        if (x.a0 != y.a0)
+            f["a0"] = x.a0;
+        if (x.a1 != y.a1)
+            f["a1"] = x.a1;
+        o["forces"] = f;
+    }
+    if (g.leaves != d.leaves) {
+        Json l = Json::object();
+        if (g.leaves.perBranch != d.leaves.perBranch)
+            l["perBranch"] = g.leaves.perBranch;
+        if (g.leaves.size != d.leaves.size)
+            l["size"] = g.leaves.size;
+        if (g.leaves.color != d.leaves.color)
+            l["color"] = vec(g.leaves.color);
+        if (g.leaves.colorJitter != d.leaves.colorJitter)
+            l["colorJitter"] = g.leaves.colorJitter;
+        o["leaves"] = l;
+    }
+}
+
+Json speciesBody(const Species& s)
+{
+    Json o = Json::object();
+    o["name"] = s.name;
+    if (s.variants != 0)
+        o["variants"] = s.variants;
+    if (s.stackCount != IntRange{1, 1})
+        o["stackCount"] = intRange(s.stackCount);
+    Json vs = Json::array();
+    for (const VolumeTemplate& t : s.volumes) {
+        Json v = Json::object();
+        v["height"] = range(t.height);
+        v["bottomWidth"] = range(t.bottomWidth);
+        v["topWidth"] = range(t.topWidth);
+        if (t.tilt != Range{0, 0})
+            v["tilt"] = range(t.tilt);
+        writeGrowth(v, t.params, true);
+        vs.push_back(std::move(v));
+    }
+    o["volumes"] = std::move(vs);
+    if (s.bark != Bark{})
+        o["bark"] = Json{{"color", vec(s.bark.color)}};
+    return o;
+}
+
+Json volume(const Volume& v)
+{
+    Json o = Json::object();
+    if (v.name)
+        o["name"] = *v.name;
+    if (v.kind == VolumeKind::Independent)
+        o["kind"] = "independent";
+    if (v.parent >= 0)
+        o["parent"] = v.parent;
+    if (const auto* f = std::get_if<Frustum>(&v.shape)) {
+        o["cb"] = vec(f->cb);
+        o["ct"] = vec(f->ct);
+        o["wb"] = f->wb;
+        o["wt"] = f->wt;
+    } else {
+        const Lines& l = std::get<Lines>(v.shape);
+        o["lines"] = Json{{"bottom", Json::array({vec(l.bottom[0]), vec(l.bottom[1])})},
+                          {"top", Json::array({vec(l.top[0]), vec(l.top[1])})},
+                          {"planeNormal", vec(l.planeNormal)}};
+    }
+    if (v.attach)
+        o["attach"] = vec(*v.attach);
+    writeGrowth(o, v.params, false);
+    return o;
+}
+
+Json toJson(const Scene& s)
+{
+    Json o = Json::object();
+    o["format"] = "sylva-scene";
+    o["version"] = 1;
+    o["seed"] = s.seed;
+    if (s.branchBudget != Scene{}.branchBudget)
+        o["branchBudget"] = s.branchBudget;
+    if (s.light != Light{})
+        o["light"] = Json{{"direction", vec(s.light.direction)}};
+    if (s.terrain != Terrain{}) {
+        Json t = Json::object();
+        t["size"] = vec(s.terrain.size);
+        t["height"] = s.terrain.height;
+        t["featureSize"] = s.terrain.featureSize;
+        if (s.terrain.seed)
+            t["seed"] = *s.terrain.seed;
+        o["terrain"] = std::move(t);
+    }
+    if (!s.cameras.empty()) {
+        Json cs = Json::array();
+        for (const Camera& c : s.cameras)
+            cs.push_back(Json{{"name", c.name}, {"position", vec(c.position)}, {"target", vec(c.target)}, {"fovY", c.fovY}});
+        o["cameras"] = std::move(cs);
+    }
+    if (!s.species.empty()) {
+        Json ss = Json::array();
+        for (const Species& sp : s.species)
+            ss.push_back(sp.preset ? Json{{"preset", *sp.preset}} : speciesBody(sp));
+        o["species"] = std::move(ss);
+    }
+    if (!s.trees.empty()) {
+        Json ts = Json::array();
+        for (const Tree& t : s.trees) {
+            Json j = Json::object();
+            j["id"] = t.id;
+            j["position"] = vec(t.position);
+            if (t.seed)
+                j["seed"] = *t.seed;
+            if (t.rotation)
+                j["rotation"] = *t.rotation;
+            if (t.species)
+                j["species"] = *t.species;
+            if (!t.volumes.empty()) {
+                Json vs = Json::array();
+                for (const Volume& v : t.volumes)
+                    vs.push_back(volume(v));
+                j["volumes"] = std::move(vs);
+            }
+            ts.push_back(std::move(j));
+        }
+        o["trees"] = std::move(ts);
+    }
+    if (!s.scatter.empty()) {
+        Json ss = Json::array();
+        for (const Scatter& sc : s.scatter) {
+            Json j = Json::object();
+            j["count"] = sc.count;
+            if (sc.seed)
+                j["seed"] = *sc.seed;
+            j["firstId"] = sc.firstId;
+            if (sc.area)
+                j["area"] = Json{{"center", vec(sc.area->center)}, {"size", vec(sc.area->size)}};
+            j["minDistance"] = sc.minDistance;
+            Json w = Json::object();
+            for (const SpeciesWeight& x : sc.species)
+                w[x.species] = x.weight;
+            j["species"] = std::move(w);
+            ss.push_back(std::move(j));
+        }
+        o["scatter"] = std::move(ss);
+    }
+    return o;
+}
+
+std::string scalar(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
+
+bool isScalarArray(const Json& j)
+{
+    if (!j.is_array())
+        return false;
+    for (const Json& e : j)
+        if (e.is_structured())
+            return false;
+    return true;
+}
+
+// An array of numbers (or of such arrays, like a drawn line) stays on one line.
+bool isInline(const Json& j)
+{
+    if (!j.is_array())
+        return false;
+    for (const Json& e : j)
+        if (e.is_object() || (e.is_array() && !isScalarArray(e)))
+            return false;
+    return true;
+}
+
+void print(const Json& j, int indent, std::string& out)
+{
+    if (isInline(j)) {
+        out += '[';
+        for (size_t i = 0; i < j.size(); ++i) {
+            if (i)
+                out += ", ";
+            if (j[i].is_array())
+                print(j[i], indent, out);
+            else
+                out += scalar(j[i]);
+        }
+        out += ']';
+        return;
+    }
+    if (!j.is_structured()) {
+        out += scalar(j);
+        return;
+    }
+    if (j.empty()) {
+        out += j.is_object() ? "{}" : "[]";
+        return;
+    }
+    const std::string pad(size_t(indent + 2), ' ');
+    out += j.is_object() ? "{\n" : "[\n";
+    size_t i = 0;
+    for (auto it = j.begin(); it != j.end(); ++it, ++i) {
+        out += pad;
+        if (j.is_object()) {
+            out += scalar(Json(it.key()));
+            out += ": ";
+        }
+        print(*it, indent + 2, out);
+        out += i + 1 < j.size() ? ",\n" : "\n";
+    }
+    out.append(size_t(indent), ' ');
+    out += j.is_object() ? '}' : ']';
+}
+
+std::string text(const Json& j)
+{
+    std::string out;
+    print(j, 0, out);
+    out += '\n';
+    return out;
+}
+
+} // namespace
+
+std::string serializeScene(const Scene& scene) { return text(toJson(scene)); }
+
+std::string serializeSpeciesFile(const Species& species)
+{
+    Json o = Json::object();
+    o["format"] = "sylva-species";
+    o["version"] = 1;
+    o["species"] = speciesBody(species);
+    return text(o);
+}
+
+WriteResult saveScene(const Scene& scene, const std::filesystem::path& path, const SaveOptions& options)
+{
+    std::string bytes;
+    try {
+        bytes = serializeScene(scene);
+    } catch (const std::exception& e) {
+        return {false, std::string("cannot serialize the scene: ") + e.what()};
+    }
+    return writeFileAtomic(path, bytes, {.failAfterBytes = options.failAfterBytes});
+}
+
+} // namespace scene
