@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# Usage: cli_test.sh SYLVA — run from the source root. Checks exit codes and the output contracts
+# other tools read (`sylva grow --json`, `sylva bench grow --json`).
+set -uo pipefail
+sylva=$1
+failures=0
+passes=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+check() { # check NAME EXPECTED_RC CMD...
+  local name=$1 expected=$2
+  shift 2
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local rc=$?
+  if [ "$rc" -ne "$expected" ]; then
+    echo "FAIL $name: exit $rc, expected $expected"; sed 's/^/  | /' "$tmp/out" "$tmp/err" | head -20
+    failures=$((failures + 1))
+  else
+    passes=$((passes + 1))
+  fi
+}
+expect() { # expect NAME CONDITION-COMMAND...
+  local name=$1
+  shift
+  if "$@" >/dev/null; then passes=$((passes + 1)); else echo "FAIL $name"; failures=$((failures + 1)); fi
+}
+
+check help 0 "$sylva" --help
+expect help-lists-grow grep -q "grow SCENE" "$tmp/out"
+check version 0 "$sylva" --version
+expect version-text grep -Eq '^sylva [0-9]+\.[0-9]+\.[0-9]+$' "$tmp/out"
+check unknown-command 2 "$sylva" frobnicate
+check grow-help 0 "$sylva" grow --help
+check grow-no-scene 2 "$sylva" grow
+check grow-bad-option 2 "$sylva" grow scenes/paper/fig3_two_line.json --threads zero
+check grow-missing-file 2 "$sylva" grow "$tmp/none.json"
+expect grow-missing-file-names-it grep -q "$tmp/none.json" "$tmp/err"
+check bench-no-name 2 "$sylva" bench
+
+# grow --json: the contract's keys, for every tree.
+check grow-json 0 "$sylva" grow scenes/paper/fig7_tropisms.json --json
+expect grow-json-keys jq -e '(.seconds | type == "number") and (.trees | length > 0) and
+  (.trees | all(has("id") and has("branches") and has("internodes") and has("leaves") and has("vertices")
+  and has("triangles") and has("hash")))' "$tmp/out"
+expect grow-json-counts jq -e '.trees | all(.branches > 10 and .triangles > 1000 and .leaves > 100)' "$tmp/out"
+
+# The same scene gives the same hashes with 1 and 2 threads.
+"$sylva" grow scenes/forest.json --json --threads 1 | jq -c '[.trees[] | [.id, .hash]]' >"$tmp/h1"
+"$sylva" grow scenes/forest.json --json --threads 2 | jq -c '[.trees[] | [.id, .hash]]' >"$tmp/h2"
+expect grow-threads-identical cmp -s "$tmp/h1" "$tmp/h2"
+expect grow-forest-has-trees jq -e 'length >= 100' "$tmp/h1"
+
+# --tree and --steps.
+check grow-one-tree 0 "$sylva" grow scenes/paper/fig4_independent.json --json --tree 0
+expect grow-one-tree-count jq -e '.trees | length == 1 and .[0].id == 0' "$tmp/out"
+check grow-unknown-tree 2 "$sylva" grow scenes/paper/fig4_independent.json --tree 999999
+"$sylva" grow scenes/paper/fig4_independent.json --json --steps 5 >"$tmp/partial"
+"$sylva" grow scenes/paper/fig4_independent.json --json >"$tmp/full"
+expect grow-steps-grow-less jq -e --slurpfile full "$tmp/full" '.trees[0].internodes < $full[0].trees[0].internodes' "$tmp/partial"
+
+# validate: one line per problem as FILE: /pointer: reason, exit 2; silence on success.
+check validate-good 0 "$sylva" validate scenes/forest.json
+expect validate-good-silent test ! -s "$tmp/out"
+printf '{"format": "sylva-scene", "version": 1, "seed": 1, "bogus": 2}' >"$tmp/bad.json"
+check validate-bad 2 "$sylva" validate "$tmp/bad.json"
+expect validate-bad-line grep -q "^$tmp/bad.json: /bogus: " "$tmp/out"
+
+# bench grow --json: the contract's keys.
+check bench-grow-json 0 "$sylva" bench grow --trees 4 --runs 1 --json
+expect bench-grow-keys jq -e 'has("trees_per_second") and has("median_ms") and has("p95_ms") and
+  has("triangles_per_second") and has("meshing_triangles_per_second") and has("first_tree_ms") and
+  .trees_per_second > 0' "$tmp/out"
+
+echo "cli: $passes passed, $failures failed"
+[ "$failures" -eq 0 ]
