@@ -14,6 +14,7 @@ namespace {
 constexpr uint64_t kLeafStream = 0x1eaf;
 constexpr float kPi = 3.14159265358979f;
 constexpr float kOuterFraction = 0.7f; // leaves sit on the outer 70% of a terminal branch
+constexpr float kInnerShade = 0.55f;   // brightness of a leaf on the volume's axis, 1 at its wall
 constexpr float kCosTilt = 0.6967067f; // a leaf's stalk-to-tip axis is 0.8 rad from its branch:
 constexpr float kSinTilt = 0.7173561f; // cos(0.8), sin(0.8)
 
@@ -59,7 +60,8 @@ void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<Lea
     for (const Branch& br : skeleton.branches) {
         if (br.childCount != 0 || br.level == 0 || br.nodeCount < 2)
             continue;
-        const LeafParams& lp = spec.volumes[size_t(br.volume)].params.leaves;
+        const Volume& volume = spec.volumes[size_t(br.volume)];
+        const LeafParams& lp = volume.params.leaves;
         if (lp.perBranch <= 0)
             continue;
         const Node* n = skeleton.begin(br);
@@ -98,7 +100,12 @@ void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<Lea
             leaf.position = p;
             leaf.size = lp.size * scale;
             leaf.orientation = q;
-            leaf.color = packColor(lp.color * shade);
+            // Leaves deep inside the crown get less sky: darken them toward the volume's axis (a cheap,
+            // baked ambient occlusion; ours).
+            AxialCoords c = axialCoords(volume, p);
+            float outer = std::clamp(c.radial / std::max(radiusAt(volume, std::clamp(c.s, 0.0f, 1.0f)), 1e-3f), 0.0f, 1.0f);
+            float shadeDepth = kInnerShade + (1.0f - kInnerShade) * outer;
+            leaf.color = packColor(lp.color * shade * shadeDepth);
             out.push_back(leaf);
         }
     }

@@ -31,9 +31,10 @@ void TreeBuilder::build(const TreeSpec& spec, TreeResult& out, const BuildOption
         lo = glm::min(lo, v.position);
         hi = glm::max(hi, v.position);
     }
+    // A card's far corner is sqrt(0.5^2 + 1) = 1.118 sizes from its stalk.
     for (const LeafInstance& l : out.leaves) {
-        lo = glm::min(lo, l.position - glm::vec3(l.size));
-        hi = glm::max(hi, l.position + glm::vec3(l.size));
+        lo = glm::min(lo, l.position - glm::vec3(1.1181f * l.size));
+        hi = glm::max(hi, l.position + glm::vec3(1.1181f * l.size));
     }
     if (lo.x > hi.x)
         lo = hi = out.skeleton.nodes.empty() ? glm::vec3(0) : out.skeleton.nodes[0].position;

@@ -39,7 +39,7 @@ std::vector<uint64_t> hashesWithThreads(int threads)
 
 // The pinned hash of the reference tree. It changes only when growth or meshing changes on purpose:
 // then update it in the same commit and say why (DESIGN.md section 2: pinned defaults).
-constexpr uint64_t kPinnedOneVolumeHash = 0x5d038016116807eull;
+constexpr uint64_t kPinnedOneVolumeHash = 0xdf15c38e1cfde882ull;
 
 TEST(Determinism, OneVolumeTreeHasThePinnedHash)
 {

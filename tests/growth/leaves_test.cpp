@@ -56,9 +56,15 @@ TEST(Leaves, ColourAndSizeComeFromTheVolume)
     std::vector<LeafInstance> leaves;
     placeLeaves(sk, spec, leaves);
     ASSERT_FALSE(leaves.empty());
+    bool innerDarker = false;
     for (const LeafInstance& l : leaves) {
-        ASSERT_EQ(l.color, 0xff0000ffu);
+        // Red at full brightness on the wall, down to 0.55 of it on the axis (baked occlusion).
+        uint32_t red = l.color & 0xff;
+        ASSERT_EQ(l.color & 0xffffff00u, 0xff000000u);
+        ASSERT_GE(red, uint32_t(0.55f * 255.0f) - 1);
+        innerDarker = innerDarker || red < 200;
         ASSERT_GE(l.size, 0.4f - 1e-6f);
         ASSERT_LE(l.size, 0.6f + 1e-6f);
     }
+    EXPECT_TRUE(innerDarker);
 }
