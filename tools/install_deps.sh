@@ -20,15 +20,32 @@ for p in "${packages[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
+if [ ${#missing[@]} -ne 0 ]; then
+  echo "install_deps: installing ${missing[*]}" >&2
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "install_deps: missing packages and not root; run as root or install: ${missing[*]}" >&2
+    exit 1
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-echo "install_deps: installing ${missing[*]}" >&2
-if [ "$(id -u)" -ne 0 ]; then
-  echo "install_deps: missing packages and not root; run as root or install: ${missing[*]}" >&2
-  exit 1
+# The Khronos glTF validator for the export tests, pinned by its committed lock file. This image ships
+# NodeSource's node with npm (Debian's nodejs/npm packages conflict with it); only a machine without
+# node gets Debian's.
+cd "$(dirname "$0")/.."
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "install_deps: node and npm are missing and not root; install nodejs and npm" >&2
+    exit 1
+  fi
+  echo "install_deps: installing nodejs npm" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
 fi
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq
-apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+if [ ! -f tests/export/gltf-validator/node_modules/gltf-validator/package.json ]; then
+  echo "install_deps: installing gltf-validator (npm ci)" >&2
+  npm ci --prefix tests/export/gltf-validator --no-audit --no-fund --loglevel=error >/dev/null
+fi

@@ -1,0 +1,257 @@
+// glTF export in memory: the shipped paper scenes and a small forest, read back with tinygltf and
+// compared with the grown trees.
+#include "export_test_util.h"
+
+#include "growth/scene/terrain.h"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+
+namespace export_test {
+namespace {
+
+std::vector<std::filesystem::path> paperScenes()
+{
+    std::vector<std::filesystem::path> scenes;
+    for (const auto& entry : std::filesystem::directory_iterator(sourceDir() / "scenes/paper"))
+        if (entry.path().extension() == ".json")
+            scenes.push_back(entry.path());
+    std::sort(scenes.begin(), scenes.end());
+    return scenes;
+}
+
+TEST(LeafCard, IdentityOrientationSpansTheCardFrame)
+{
+    growth::LeafInstance leaf{{1, 2, 3}, 0.5f, {0, 0, 0, 1}, 0xff00ff00u};
+    sylva::LeafCard card = sylva::leafCard(leaf);
+    EXPECT_EQ(card.corners[0], glm::vec3(0.75f, 2, 3));
+    EXPECT_EQ(card.corners[1], glm::vec3(1.25f, 2, 3));
+    EXPECT_EQ(card.corners[2], glm::vec3(1.25f, 2.5f, 3));
+    EXPECT_EQ(card.corners[3], glm::vec3(0.75f, 2.5f, 3));
+    EXPECT_EQ(card.normal, glm::vec3(0, 0, 1));
+}
+
+TEST(LeafCard, RotatedCardKeepsItsShapeAndFacesItsNormal)
+{
+    // 90 degrees about +X: the card's +Y (stalk to tip) becomes +Z, its normal -Y.
+    const float h = std::sqrt(0.5f);
+    growth::LeafInstance leaf{{0, 0, 0}, 2.0f, {h, 0, 0, h}, 0xffffffffu};
+    sylva::LeafCard card = sylva::leafCard(leaf);
+    EXPECT_NEAR(glm::distance(card.corners[0], card.corners[1]), 2.0f, 1e-6f);
+    EXPECT_NEAR(glm::distance(card.corners[1], card.corners[2]), 2.0f, 1e-6f);
+    EXPECT_NEAR(card.corners[2].z, 2.0f, 1e-6f);
+    EXPECT_NEAR(card.normal.y, -1.0f, 1e-6f);
+    // Counter-clockwise seen from the normal's side.
+    glm::vec3 faceNormal = glm::cross(card.corners[1] - card.corners[0], card.corners[2] - card.corners[0]);
+    EXPECT_GT(glm::dot(faceNormal, card.normal), 0.0f);
+}
+
+TEST(DecodeNormal, Snorm8BecomesUnitFloat)
+{
+    int8_t up[4] = {0, 127, 0, 0}, diagonal[4] = {90, 90, 0, 0}, extreme[4] = {-128, 0, 0, 0}, zero[4] = {0, 0, 0, 0};
+    EXPECT_EQ(sylva::decodeNormal(up), glm::vec3(0, 1, 0));
+    EXPECT_NEAR(glm::length(sylva::decodeNormal(diagonal)), 1.0f, 1e-6f);
+    EXPECT_EQ(sylva::decodeNormal(extreme), glm::vec3(-1, 0, 0));
+    EXPECT_EQ(sylva::decodeNormal(zero), glm::vec3(0, 1, 0));
+}
+
+TEST(TerrainMesh, GridCountsWindingAndNormals)
+{
+    scene::Scene s;
+    s.terrain.size = {10, 6};
+    s.terrain.height = 2;
+    s.terrain.featureSize = 5;
+    sylva::TerrainMesh mesh = sylva::makeTerrainMesh(s, {.cellSize = 0.5f, .maxCells = 512});
+    EXPECT_EQ(mesh.cellsX, 20);
+    EXPECT_EQ(mesh.cellsZ, 12);
+    ASSERT_EQ(mesh.positions.size(), 21u * 13u);
+    ASSERT_EQ(mesh.normals.size(), mesh.positions.size());
+    EXPECT_EQ(mesh.triangleCount(), 20u * 12u * 2u);
+    EXPECT_EQ(mesh.positions.front().x, -5.0f);
+    EXPECT_EQ(mesh.positions.front().z, -3.0f);
+    EXPECT_EQ(mesh.positions.back().x, 5.0f);
+    EXPECT_EQ(mesh.positions.back().z, 3.0f);
+    for (size_t t = 0; t < mesh.indices.size(); t += 3) {
+        glm::vec3 a = mesh.positions[mesh.indices[t]], b = mesh.positions[mesh.indices[t + 1]],
+                  c = mesh.positions[mesh.indices[t + 2]];
+        ASSERT_GT(glm::cross(b - a, c - a).y, 0.0f) << "triangle " << t / 3 << " faces down";
+    }
+    for (const glm::vec3& n : mesh.normals) {
+        ASSERT_NEAR(glm::length(n), 1.0f, 1e-5f);
+        ASSERT_GT(n.y, 0.0f);
+    }
+}
+
+TEST(TerrainMesh, HugeTerrainIsCappedAndFlatTerrainIsFlat)
+{
+    scene::Scene s;
+    s.terrain.size = {100000, 50};
+    sylva::TerrainMesh mesh = sylva::makeTerrainMesh(s, {.cellSize = 1.0f, .maxCells = 64});
+    EXPECT_EQ(mesh.cellsX, 64);
+    EXPECT_EQ(mesh.cellsZ, 50);
+    for (const glm::vec3& p : mesh.positions)
+        ASSERT_EQ(p.y, 0.0f);
+    for (const glm::vec3& n : mesh.normals)
+        ASSERT_EQ(n, glm::vec3(0, 1, 0));
+}
+
+class PaperScene : public ::testing::TestWithParam<std::filesystem::path> {};
+
+TEST_P(PaperScene, GlbMatchesTheGrownTrees)
+{
+    auto grown = growScene(GetParam());
+    ASSERT_FALSE(grown->trees.empty());
+    sylva::ExportOptions options;
+    Exported exported = exportGrown(*grown, options);
+    ASSERT_TRUE(exported.result.ok);
+    checkExport(*grown, options, exported, false);
+}
+
+TEST_P(PaperScene, GltfTextWithTerrainMatchesTheGrownTrees)
+{
+    auto grown = growScene(GetParam());
+    sylva::ExportOptions options;
+    options.format = sylva::GltfFormat::Text;
+    Exported exported = exportGrown(*grown, options, true);
+    ASSERT_TRUE(exported.result.ok);
+    checkExport(*grown, options, exported, true);
+    // Textures live in buffer views: the only data URI is the buffer's own.
+    std::string text(exported.result.bytes.begin(), exported.result.bytes.end());
+    EXPECT_EQ(text.find("data:image"), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, PaperScene, ::testing::ValuesIn(paperScenes()),
+                         [](const ::testing::TestParamInfo<std::filesystem::path>& p) { return p.param.stem().string(); });
+
+TEST(PaperScenes, AllThreeAreExported)
+{
+    EXPECT_EQ(paperScenes().size(), 3u);
+}
+
+TEST(SmallForest, RepeatedTemplatesAreInstanced)
+{
+    auto grown = growScene(smallForest());
+    ASSERT_GE(grown->trees.size(), 6u);
+    // The scene is built so that instancing is exercised: some template is shared.
+    ASSERT_LT(grown->results.size(), grown->trees.size());
+    sylva::ExportOptions options;
+    Exported exported = exportGrown(*grown, options);
+    ASSERT_TRUE(exported.result.ok);
+    EXPECT_GE(exported.result.stats.instancedGroups, 1u);
+    checkExport(*grown, options, exported, false);
+    size_t sceneTriangles = 0;
+    for (size_t k : grown->resultOfTree)
+        sceneTriangles += growth::statsOf(grown->results[k]).triangles;
+    EXPECT_EQ(exported.result.stats.sceneTriangles, sceneTriangles);
+}
+
+TEST(SmallForest, NoInstancingWritesPlainNodesSharingMeshes)
+{
+    auto grown = growScene(smallForest());
+    sylva::ExportOptions options;
+    options.instancing = false;
+    Exported exported = exportGrown(*grown, options);
+    ASSERT_TRUE(exported.result.ok);
+    EXPECT_EQ(exported.result.stats.instancedGroups, 0u);
+    EXPECT_TRUE(exported.model.extensionsUsed.empty());
+    EXPECT_EQ(exported.model.scenes[0].nodes.size(), grown->trees.size());
+    EXPECT_EQ(exported.model.meshes.size(), 2 * grown->results.size());
+    checkExport(*grown, options, exported, false);
+}
+
+TEST(SmallForest, NoLeavesWritesBarkOnly)
+{
+    auto grown = growScene(smallForest());
+    sylva::ExportOptions options;
+    options.leaves = false;
+    Exported exported = exportGrown(*grown, options);
+    ASSERT_TRUE(exported.result.ok);
+    EXPECT_EQ(exported.model.meshes.size(), grown->results.size());
+    for (const tinygltf::Material& m : exported.model.materials)
+        EXPECT_NE(m.name, "leaves");
+    checkExport(*grown, options, exported, false);
+}
+
+TEST(SmallForest, TerrainAndTreesShareTheGround)
+{
+    auto grown = growScene(smallForest());
+    sylva::ExportOptions options;
+    Exported exported = exportGrown(*grown, options, true);
+    ASSERT_TRUE(exported.result.ok);
+    checkExport(*grown, options, exported, true);
+    // Trees stand on the terrain: each base is within a cell's height change of the mesh's ground.
+    for (const scene::ExpandedTree& t : grown->trees) {
+        float ground = scene::terrainHeight(grown->scene, float(t.position.x), float(t.position.z));
+        EXPECT_NEAR(t.position.y, ground, 1e-4) << t.id;
+    }
+}
+
+TEST(SmallForest, OneTreeByIdIsAPlainNode)
+{
+    auto grown = growScene(smallForest(), 12);
+    ASSERT_EQ(grown->trees.size(), 1u);
+    sylva::ExportOptions options;
+    Exported exported = exportGrown(*grown, options);
+    ASSERT_TRUE(exported.result.ok);
+    EXPECT_EQ(exported.result.stats.instancedGroups, 0u);
+    ASSERT_EQ(exported.model.scenes[0].nodes.size(), 1u);
+    EXPECT_EQ(exported.model.nodes[size_t(exported.model.scenes[0].nodes[0])].name.rfind("tree 12", 0), 0u);
+    checkExport(*grown, options, exported, false);
+}
+
+TEST(SmallForest, ExportIsDeterministic)
+{
+    auto a = growScene(smallForest());
+    auto b = growScene(smallForest());
+    sylva::ExportOptions options;
+    sylva::ExportResult first = sylva::buildGltf(
+        sylva::makeExportInput(*a, &a->terrain), options);
+    sylva::ExportResult second = sylva::buildGltf(
+        sylva::makeExportInput(*b, &b->terrain), options);
+    ASSERT_TRUE(first.ok && second.ok);
+    EXPECT_EQ(first.bytes, second.bytes);
+}
+
+TEST(BuildGltf, AnEmptyForestIsAnError)
+{
+    sylva::ExportInput input;
+    sylva::ExportResult result = sylva::buildGltf(input, {});
+    EXPECT_FALSE(result.ok);
+    EXPECT_TRUE(result.bytes.empty());
+    EXPECT_NE(result.error.find("no trees"), std::string::npos) << result.error;
+}
+
+TEST(BuildGltf, ABadTemplateReferenceIsAnError)
+{
+    growth::TreeResult tree;
+    sylva::ExportInput input;
+    input.templates.push_back({&tree, "t", "", {0.3f, 0.2f, 0.1f}});
+    input.trees.push_back({.id = 4, .species = "", .templateIndex = 1});
+    sylva::ExportResult result = sylva::buildGltf(input, {});
+    EXPECT_FALSE(result.ok);
+    EXPECT_NE(result.error.find("tree 4"), std::string::npos) << result.error;
+}
+
+TEST(BuildGltf, ReportsProgressToTheEnd)
+{
+    auto grown = growScene(smallForest());
+    sylva::ExportOptions options;
+    size_t calls = 0, lastDone = 0, lastTotal = 0;
+    options.progress = [&](size_t done, size_t total) {
+        EXPECT_GT(done, lastDone);
+        calls++;
+        lastDone = done;
+        lastTotal = total;
+    };
+    sylva::ExportResult result =
+        sylva::buildGltf(sylva::makeExportInput(*grown, nullptr),
+                         options);
+    ASSERT_TRUE(result.ok);
+    EXPECT_EQ(lastTotal, grown->results.size() + grown->trees.size());
+    EXPECT_EQ(lastDone, lastTotal);
+    EXPECT_EQ(calls, lastTotal);
+}
+
+} // namespace
+} // namespace export_test
