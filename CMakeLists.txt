@@ -34,6 +34,8 @@ find_package(TBB 2021 CONFIG REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 
 add_subdirectory(growth)
+add_subdirectory(shaders)
+add_subdirectory(engine)
 add_subdirectory(tools)
 
 if(SYLVA_BUILD_TESTS)

@@ -14,11 +14,15 @@ CliArgs::CliArgs(int argc, char** argv, std::vector<std::string> valued, std::ve
     };
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
-        if (arg.size() < 3 || arg.compare(0, 2, "--") != 0) {
+        std::string name;
+        if (arg.size() == 2 && arg[0] == '-' && arg[1] != '-' && has(valued_, arg.substr(1))) {
+            name = arg.substr(1); // a short option such as -o
+        } else if (arg.size() >= 3 && arg.compare(0, 2, "--") == 0) {
+            name = arg.substr(2);
+        } else {
             positional_.push_back(arg);
             continue;
         }
-        std::string name = arg.substr(2);
         std::optional<std::string> inlineValue;
         if (size_t eq = name.find('='); eq != std::string::npos) {
             inlineValue = name.substr(eq + 1);

@@ -1,5 +1,5 @@
-// A small command-line parser for sylva's subcommands: `--name value`, `--name=value` and flags,
-// positional arguments in order. Errors are returned, never thrown, and name the option.
+// A small command-line parser for sylva's subcommands: `--name value`, `--name=value`, `-n value` for a
+// one-letter option, and flags; positional arguments in order. Errors are returned, never thrown, and name the option.
 #pragma once
 
 #include <cstdint>

@@ -190,11 +190,13 @@ int runBench(int argc, char** argv)
 {
     if (argc >= 2 && std::string(argv[1]) == "grow")
         return benchGrow(argc - 1, argv + 1);
+    if (argc >= 2 && std::string(argv[1]) == "render")
+        return runBenchRender(argc - 1, argv + 1);
     if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
         std::fputs(kBenchUsage, stdout);
         return 0;
     }
-    std::fprintf(stderr, "sylva bench: expected a benchmark name: grow\n\n%s", kBenchUsage);
+    std::fprintf(stderr, "sylva bench: expected a benchmark name: grow or render\n\n%s", kBenchUsage);
     return 2;
 }
 

@@ -4,16 +4,11 @@
 #include "commands.h"
 #include "grow_report.h"
 
-#include "growth/forest_grower.h"
+#include "grown_scene.h"
+
 #include "growth/tree_hash.h"
-#include "growth/scene/expand.h"
-#include "growth/scene/scene_load.h"
 
-#include <tbb/info.h>
-
-#include <chrono>
 #include <cstdio>
-#include <unordered_map>
 
 namespace sylva {
 
@@ -51,67 +46,30 @@ int runGrow(int argc, char** argv)
     }
     const std::string& path = args.positional()[0];
 
-    scene::LoadResult loaded = scene::loadScene(path);
-    if (!loaded.scene) {
-        for (const scene::LoadError& e : loaded.errors)
-            std::fprintf(stderr, "%s\n", scene::formatError(e).c_str());
+    GrownScene grown;
+    std::vector<std::string> errors;
+    if (!growScene(path, {.threads = threads, .steps = steps, .onlyTree = treeId, .progress = true}, grown, errors)) {
+        for (const std::string& e : errors)
+            std::fprintf(stderr, "%s\n", e.c_str());
         return 2;
     }
-    scene::ExpandResult expanded = scene::expandScene(*loaded.scene, path);
-    if (!expanded.errors.empty()) {
-        for (const scene::LoadError& e : expanded.errors)
-            std::fprintf(stderr, "%s\n", scene::formatError(e).c_str());
-        return 2;
-    }
-    std::vector<scene::ExpandedTree>& trees = expanded.trees;
-    if (treeId >= 0) {
-        std::erase_if(trees, [&](const scene::ExpandedTree& t) { return t.id != uint32_t(treeId); });
-        if (trees.empty()) {
-            std::fprintf(stderr, "%s: no tree with id %lld\n", path.c_str(), (long long)treeId);
-            return 2;
-        }
-    }
-
-    // Trees that share a grown template (species variants) are grown once.
-    std::vector<growth::TreeSpec> specs;
-    std::vector<size_t> specOfTree(trees.size());
-    std::unordered_map<uint64_t, size_t> specOfTemplate;
-    for (size_t i = 0; i < trees.size(); ++i) {
-        auto [it, inserted] = specOfTemplate.try_emplace(trees[i].templateKey, specs.size());
-        if (inserted)
-            specs.push_back(trees[i].spec);
-        specOfTree[i] = it->second;
-    }
-
-    growth::ForestOptions options;
-    options.threads = threads;
-    options.build.maxSteps = steps;
-    ProgressBar bar("growing");
-    options.progress = [&](growth::ForestProgress p) { bar.update(p.done, p.total); };
-    std::vector<growth::TreeResult> results;
-    std::vector<double> seconds;
-    auto t0 = std::chrono::steady_clock::now();
-    growth::ForestGrower().grow(specs, results, options, &seconds);
-    double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    bar.finish();
-
+    const std::vector<scene::ExpandedTree>& trees = grown.trees;
     std::vector<TreeReport> reports(trees.size());
     for (size_t i = 0; i < trees.size(); ++i) {
-        const growth::TreeResult& r = results[specOfTree[i]];
+        const growth::TreeResult& r = grown.results[grown.resultOfTree[i]];
         reports[i].id = trees[i].id;
         reports[i].species = trees[i].species;
         reports[i].stats = growth::statsOf(r);
         reports[i].hash = growth::hashTree(r);
-        reports[i].milliseconds = 1000.0 * seconds[specOfTree[i]];
+        reports[i].milliseconds = 1000.0 * grown.seconds[grown.resultOfTree[i]];
         reports[i].variant = trees[i].variant;
     }
-    int usedThreads = threads > 0 ? threads : tbb::info::default_concurrency();
     if (args.flag("json"))
-        printTreeJson(reports, total, usedThreads);
+        printTreeJson(reports, grown.growSeconds, grown.threads);
     else if (args.flag("summary"))
-        printTreeSummary(reports, total, usedThreads);
+        printTreeSummary(reports, grown.growSeconds, grown.threads);
     else
-        printTreeTable(reports, total, usedThreads);
+        printTreeTable(reports, grown.growSeconds, grown.threads);
     return 0;
 }
 

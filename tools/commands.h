@@ -7,5 +7,9 @@ namespace sylva {
 int runValidate(int argc, char** argv);
 int runGrow(int argc, char** argv);
 int runBench(int argc, char** argv);
+int runRender(int argc, char** argv);
+int runView(int argc, char** argv);
+int runBenchRender(int argc, char** argv);
+int runExport(int argc, char** argv);
 
 } // namespace sylva

@@ -1,0 +1,86 @@
+// The plain data the renderer draws: tree meshes (bark and leaf cards, tree-local), tree instances,
+// the terrain, overlay lines, the camera and the light. Nothing here knows how trees are grown.
+#pragma once
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <span>
+
+namespace engine {
+
+// 24 bytes: position, snorm8 normal (w unused), uv. Bark and terrain use it.
+struct MeshVertex {
+    glm::vec3 position;
+    int8_t normal[4];
+    float uv[2];
+};
+static_assert(sizeof(MeshVertex) == 24);
+
+// 36 bytes: one leaf card. Its frame: +Y from the stalk to the tip, +Z the blade's normal; the card
+// spans x in [-size/2, size/2], y in [0, size].
+struct LeafCard {
+    glm::vec3 position;
+    float size;
+    glm::vec4 orientation; // unit quaternion (x, y, z, w)
+    uint32_t color;        // RGBA8, R in the low byte
+};
+static_assert(sizeof(LeafCard) == 36);
+
+// One tree shape, drawn by any number of instances. Spans are read during the call that takes them.
+struct TreeMeshDesc {
+    std::span<const MeshVertex> vertices;
+    std::span<const uint32_t> indices; // triangle list into `vertices`
+    std::span<const LeafCard> leaves;
+    glm::vec3 boundsMin{0}, boundsMax{0}; // tree-local
+};
+
+struct TreeInstanceDesc {
+    uint32_t mesh = 0;                    // index into the meshes given to setTreeMeshes
+    glm::vec3 position{0};                // world position of the tree's base
+    float scale = 1;
+    glm::vec4 rotation{0, 0, 0, 1};       // unit quaternion (x, y, z, w)
+    glm::vec3 barkColor{0.35f, 0.28f, 0.22f};
+    bool highlighted = false;             // drawn with the selection tint
+};
+
+struct TerrainDesc {
+    std::span<const MeshVertex> vertices;
+    std::span<const uint32_t> indices;
+};
+
+struct LineVertex {
+    glm::vec3 position;
+    uint32_t color; // RGBA8
+};
+static_assert(sizeof(LineVertex) == 16);
+
+struct Camera {
+    glm::vec3 position{0, 2, -10};
+    glm::vec3 forward{0, 0, 1}; // unit
+    glm::vec3 up{0, 1, 0};
+    float fovY = 0.8727f;       // radians (50 degrees)
+    float nearPlane = 0.1f;
+    float farPlane = 3000.0f;
+};
+
+enum class LeafMode : uint32_t { Axis = 0, Facing = 1, Card = 2 };
+
+struct Lighting {
+    glm::vec3 sunDirection{0.4f, 0.8f, 0.3f}; // toward the sun; normalized by the renderer
+    glm::vec3 sunColor{2.1f, 1.95f, 1.75f};
+    glm::vec3 skyHorizon{0.72f, 0.80f, 0.88f};
+    glm::vec3 skyZenith{0.30f, 0.48f, 0.78f};
+    float fogDensity = 0.004f;                // per metre
+    bool shadows = true;
+    LeafMode leafMode = LeafMode::Axis;
+};
+
+struct FrameStats {
+    uint32_t drawCalls = 0;   // vkCmdDraw* calls, an indirect draw counting once
+    uint64_t triangles = 0;   // submitted in the main pass
+    bool shadowRendered = false;
+};
+
+} // namespace engine

@@ -1,0 +1,46 @@
+#include "vk_check.h"
+
+namespace engine {
+
+const char* resultName(VkResult result)
+{
+    switch (result) {
+#define SYLVA_RESULT_NAME(r) case r: return #r;
+        SYLVA_RESULT_NAME(VK_SUCCESS)
+        SYLVA_RESULT_NAME(VK_NOT_READY)
+        SYLVA_RESULT_NAME(VK_TIMEOUT)
+        SYLVA_RESULT_NAME(VK_EVENT_SET)
+        SYLVA_RESULT_NAME(VK_EVENT_RESET)
+        SYLVA_RESULT_NAME(VK_INCOMPLETE)
+        SYLVA_RESULT_NAME(VK_ERROR_OUT_OF_HOST_MEMORY)
+        SYLVA_RESULT_NAME(VK_ERROR_OUT_OF_DEVICE_MEMORY)
+        SYLVA_RESULT_NAME(VK_ERROR_INITIALIZATION_FAILED)
+        SYLVA_RESULT_NAME(VK_ERROR_DEVICE_LOST)
+        SYLVA_RESULT_NAME(VK_ERROR_MEMORY_MAP_FAILED)
+        SYLVA_RESULT_NAME(VK_ERROR_LAYER_NOT_PRESENT)
+        SYLVA_RESULT_NAME(VK_ERROR_EXTENSION_NOT_PRESENT)
+        SYLVA_RESULT_NAME(VK_ERROR_FEATURE_NOT_PRESENT)
+        SYLVA_RESULT_NAME(VK_ERROR_INCOMPATIBLE_DRIVER)
+        SYLVA_RESULT_NAME(VK_ERROR_TOO_MANY_OBJECTS)
+        SYLVA_RESULT_NAME(VK_ERROR_FORMAT_NOT_SUPPORTED)
+        SYLVA_RESULT_NAME(VK_ERROR_FRAGMENTED_POOL)
+        SYLVA_RESULT_NAME(VK_ERROR_UNKNOWN)
+        SYLVA_RESULT_NAME(VK_ERROR_OUT_OF_POOL_MEMORY)
+        SYLVA_RESULT_NAME(VK_ERROR_SURFACE_LOST_KHR)
+        SYLVA_RESULT_NAME(VK_ERROR_NATIVE_WINDOW_IN_USE_KHR)
+        SYLVA_RESULT_NAME(VK_SUBOPTIMAL_KHR)
+        SYLVA_RESULT_NAME(VK_ERROR_OUT_OF_DATE_KHR)
+        SYLVA_RESULT_NAME(VK_ERROR_VALIDATION_FAILED_EXT)
+#undef SYLVA_RESULT_NAME
+    default:
+        return "VK_RESULT_UNKNOWN";
+    }
+}
+
+void throwVulkanError(VkResult result, const char* call, const char* file, int line)
+{
+    throw VulkanError(std::string(file) + ":" + std::to_string(line) + ": " + call + " failed: " +
+                      resultName(result) + " (" + std::to_string(int(result)) + ")");
+}
+
+} // namespace engine

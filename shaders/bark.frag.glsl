@@ -1,0 +1,38 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+
+layout(set = 0, binding = kBindingBarkTexture) uniform sampler2D barkTexture;
+
+layout(location = 0) in vec3 inWorld;
+layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec2 inUv;
+layout(location = 3) in vec4 inColor;
+
+layout(location = 0) out vec4 outColor;
+
+void main()
+{
+    vec2 uv = vec2(inUv.x, inUv.y * 0.5);
+    vec3 bark = texture(barkTexture, uv).rgb;
+
+    // Normal variation from the bark's luminance (screen-space derivative bump mapping, Mikkelsen 2010).
+    vec3 n = normalize(inNormal);
+    float height = dot(bark, vec3(0.333));
+    vec3 dpdx = dFdx(inWorld), dpdy = dFdy(inWorld);
+    float dhdx = dFdx(height), dhdy = dFdy(height);
+    vec3 r1 = cross(dpdy, n), r2 = cross(n, dpdx);
+    float det = dot(dpdx, r1);
+    if (abs(det) > 1e-12) {
+        vec3 grad = sign(det) * (dhdx * r1 + dhdy * r2);
+        n = normalize(abs(det) * n - 0.6 * grad);
+    }
+
+    vec3 albedo = bark * inColor.rgb * 1.2;
+    vec3 sun = frame.sunDirection.xyz;
+    float diffuse = max(dot(n, sun), 0.0) * sunVisibility(inWorld, n);
+    vec3 color = albedo * (ambient(n) + frame.sunColor.rgb * diffuse);
+    if (inColor.w > 0.5)
+        color = mix(color, vec3(1.0, 0.75, 0.2), 0.35);
+    outColor = vec4(toneMap(applyFog(color, inWorld)), 1.0);
+}

@@ -1,0 +1,68 @@
+// Layouts and binding slots shared by the C++ renderer and the GLSL shaders. One set (set 0) serves
+// every pipeline. C++ checks the struct layouts with static_asserts in engine/renderer.cpp.
+#ifndef SYLVA_SHADERS_INTEROP_H
+#define SYLVA_SHADERS_INTEROP_H
+
+#ifdef __cplusplus
+#include <glm/glm.hpp>
+#include <cstdint>
+namespace shader {
+using vec4 = glm::vec4;
+using mat4 = glm::mat4;
+using uint = uint32_t;
+#define SYLVA_CONST static constexpr uint
+#else
+#define SYLVA_CONST const uint
+#endif
+
+SYLVA_CONST kBindingFrame = 0;         // uniform FrameUniforms
+SYLVA_CONST kBindingInstances = 1;     // storage TreeInstance[]: one per drawn tree
+SYLVA_CONST kBindingLeaves = 2;        // storage uint[]: leaves, kLeafWords words each
+SYLVA_CONST kBindingLeafTexture = 3;   // combined image sampler: the generated leaf (alpha = blade)
+SYLVA_CONST kBindingBarkTexture = 4;   // combined image sampler: the generated bark
+SYLVA_CONST kBindingShadowMap = 5;     // combined image sampler with depth compare: the sun's shadow map
+
+SYLVA_CONST kLeafWords = 9;            // position xyz, size, orientation quaternion xyzw, RGBA8 colour
+
+SYLVA_CONST kPassMain = 0;             // push constant `pass`: shade into the colour target
+SYLVA_CONST kPassShadow = 1;           // ... or write depth as seen from the sun
+
+SYLVA_CONST kLeafModeAxis = 0;         // leaves turn about their stalk axis toward the camera
+SYLVA_CONST kLeafModeFacing = 1;       // leaves face the camera (screen-aligned)
+SYLVA_CONST kLeafModeCard = 2;         // leaves keep their grown 3D orientation
+
+// Per frame. std140: only vec4 and mat4 members.
+struct FrameUniforms {
+    mat4 viewProj;
+    mat4 inverseViewProj;
+    mat4 lightViewProj;
+    vec4 cameraPosition;   // xyz world position, w unused
+    vec4 cameraRight;      // xyz, w = leaf mode
+    vec4 cameraUp;         // xyz, w unused
+    vec4 sunDirection;     // xyz unit vector toward the sun, w = 1 with shadows, 0 without
+    vec4 sunColor;         // rgb radiance of the sun
+    vec4 skyHorizon;       // rgb, w = fog density per metre
+    vec4 skyZenith;        // rgb, w unused
+    vec4 shadowParams;     // x = 1 / shadow map size, y = depth bias, zw unused
+};
+
+// Per drawn tree. std430.
+struct TreeInstance {
+    vec4 positionScale;    // world position of the tree's base, uniform scale
+    vec4 rotation;         // unit quaternion xyzw, tree-local to world
+    vec4 barkColor;        // rgb tint of the bark texture, w = 1 when highlighted (selection)
+};
+
+// Push constants.
+struct DrawConstants {
+    uint pass;             // kPassMain or kPassShadow
+    uint padding0;
+    uint padding1;
+    uint padding2;
+};
+
+#ifdef __cplusplus
+} // namespace shader
+#endif
+
+#endif

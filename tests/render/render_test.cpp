@@ -1,0 +1,151 @@
+// Render tests: scenes rendered on lavapipe under the validation layer, compared with golden PNGs.
+// Zero validation errors are required, during the renders and at device teardown.
+#include "image_compare.h"
+#include "render_scene.h"
+
+#include "engine/headless.h"
+#include "engine/vk/device.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+using namespace sylva;
+using sylva::testing::RgbaImage;
+
+namespace {
+
+constexpr uint32_t kWidth = 640, kHeight = 360;
+
+// One validated lavapipe device for the whole binary (instance creation with the layer costs ~0.3 s).
+class VulkanEnvironment : public ::testing::Environment {
+public:
+    void SetUp() override
+    {
+        engine::DeviceOptions options;
+        options.validation = true;
+        options.choice = "lavapipe";
+        device = engine::createDevice(options);
+    }
+    void TearDown() override
+    {
+        engine::destroyDevice(device);
+        EXPECT_EQ(engine::validationErrorCount(), 0u) << "validation errors (leaks are reported at teardown)";
+    }
+    engine::Device device;
+};
+
+VulkanEnvironment* gVulkan = nullptr;
+
+std::string sourcePath(const std::string& relative) { return std::string(SYLVA_SOURCE_DIR) + "/" + relative; }
+
+RgbaImage renderScene(const std::string& scenePath, int threads = 0, bool shadows = true)
+{
+    GrownScene grown;
+    std::vector<std::string> errors;
+    GrowSceneOptions options;
+    options.threads = threads;
+    options.progress = false;
+    EXPECT_TRUE(growScene(sourcePath(scenePath), options, grown, errors)) << (errors.empty() ? "" : errors[0]);
+    engine::RendererOptions rendererOptions;
+    rendererOptions.framesInFlight = 1;
+    engine::Renderer renderer(gVulkan->device, rendererOptions);
+    uploadScene(grown, renderer);
+    engine::Lighting lighting = sceneLighting(grown);
+    lighting.shadows = shadows;
+    renderer.setLighting(lighting);
+    engine::OffscreenTarget target(gVulkan->device, kWidth, kHeight);
+    std::optional<engine::Camera> camera = sceneCamera(grown, "");
+    EXPECT_TRUE(camera.has_value());
+    target.renderFrame(renderer, *camera, true);
+    RgbaImage image;
+    image.width = int(kWidth);
+    image.height = int(kHeight);
+    image.pixels = target.pixels();
+    return image;
+}
+
+struct GoldenCase {
+    const char* name;
+    const char* scene;
+    sylva::testing::Tolerance tolerance;
+};
+
+class Golden : public ::testing::TestWithParam<GoldenCase> {};
+
+TEST_P(Golden, MatchesItsGoldenImage)
+{
+    const GoldenCase& c = GetParam();
+    uint32_t errorsBefore = engine::validationErrorCount();
+    RgbaImage actual = renderScene(c.scene);
+    EXPECT_EQ(engine::validationErrorCount(), errorsBefore) << "validation errors while rendering " << c.scene;
+
+    std::string golden = sourcePath(std::string("tests/golden/") + c.name + ".png");
+    if (const char* bless = std::getenv("SYLVA_BLESS"); bless && std::string(bless) == "1") {
+        ASSERT_TRUE(sylva::testing::writePng(golden, actual));
+        GTEST_SKIP() << "blessed " << golden;
+    }
+    RgbaImage expected;
+    ASSERT_TRUE(sylva::testing::readPng(golden, expected)) << "no golden " << golden << " (SYLVA_BLESS=1 writes it)";
+    sylva::testing::Comparison cmp = sylva::testing::compareImages(actual, expected, c.tolerance);
+    if (!cmp.match) {
+        std::filesystem::create_directories(SYLVA_RENDER_OUT);
+        std::string base = std::string(SYLVA_RENDER_OUT) + "/" + c.name;
+        sylva::testing::writePng(base + ".actual.png", actual);
+        sylva::testing::writePng(base + ".diff.png", sylva::testing::diffImage(actual, expected));
+        FAIL() << c.name << ": " << cmp.message << "; wrote " << base << ".actual.png and .diff.png";
+    }
+}
+
+// Lavapipe renders bit-identically run to run (TOOLCHAIN.md), so the tolerances only absorb a
+// handful of pixels a Mesa update might move.
+INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
+                         ::testing::Values(GoldenCase{"fig3_two_line", "scenes/paper/fig3_two_line.json", {2, 0.0005}},
+                                           GoldenCase{"fig4_independent", "scenes/paper/fig4_independent.json", {2, 0.0005}},
+                                           GoldenCase{"fig7_tropisms", "scenes/paper/fig7_tropisms.json", {2, 0.0005}},
+                                           GoldenCase{"render_forest", "tests/scenes/render_forest.json", {2, 0.001}}),
+                         [](const ::testing::TestParamInfo<GoldenCase>& p) { return std::string(p.param.name); });
+
+TEST(Render, TheSameSceneTwiceIsBitIdentical)
+{
+    RgbaImage a = renderScene("tests/scenes/render_forest.json");
+    RgbaImage b = renderScene("tests/scenes/render_forest.json");
+    EXPECT_TRUE(a.pixels == b.pixels);
+}
+
+TEST(Render, OneAndTwoGrowthThreadsRenderTheSameImage)
+{
+    RgbaImage one = renderScene("tests/scenes/render_forest.json", 1);
+    RgbaImage two = renderScene("tests/scenes/render_forest.json", 2);
+    EXPECT_TRUE(one.pixels == two.pixels);
+}
+
+TEST(Render, ShadowsDarkenTheGroundUnderTrees)
+{
+    RgbaImage lit = renderScene("scenes/paper/fig3_two_line.json", 0, false);
+    RgbaImage shadowed = renderScene("scenes/paper/fig3_two_line.json", 0, true);
+    // The ground around the trunk's foot: the bottom quarter of the image, middle third.
+    auto luminance = [](const RgbaImage& img) {
+        double sum = 0;
+        for (int y = img.height * 3 / 4; y < img.height; ++y)
+            for (int x = img.width / 3; x < img.width * 2 / 3; ++x) {
+                const uint8_t* p = &img.pixels[(size_t(y) * size_t(img.width) + size_t(x)) * 4];
+                sum += p[0] + p[1] + p[2];
+            }
+        return sum;
+    };
+    EXPECT_LT(luminance(shadowed), luminance(lit) * 0.97);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    ::testing::InitGoogleTest(&argc, argv);
+    gVulkan = new VulkanEnvironment;
+    ::testing::AddGlobalTestEnvironment(gVulkan);
+    return RUN_ALL_TESTS();
+}

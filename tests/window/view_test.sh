@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Usage: view_test.sh SYLVA — run from the source root. Opens `sylva view` on the Fig. 3 scene under
+# Xvfb with the UI hidden, flies forward with W, clicks the tree to select it, looks right with a
+# right-button drag, resizes the window to 0x0 and back, quits with Esc, and checks what happened.
+set -uo pipefail
+sylva=$(readlink -f "$1")
+for tool in xvfb-run xdotool import convert jq; do
+  command -v "$tool" >/dev/null || { echo "skip: $tool is not installed"; exit 77; }
+done
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva
+
+xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
+  set -u
+  tmp=$SYLVA_TEST_TMP
+  "$SYLVA_BIN" view scenes/paper/fig3_two_line.json --hide-ui --validate --width 640 --height 360 \
+      >"$tmp/out.json" 2>"$tmp/err.log" &
+  pid=$!
+  wid=$(xdotool search --sync --name "^Sylva" | head -1)
+  xdotool windowfocus "$wid"
+  sleep 2
+  shot() { import -window root -crop 640x360+0+0 "$tmp/$1.png"; }
+  shot before
+  xdotool keydown w; sleep 1.5; xdotool keyup w; sleep 0.5
+  shot forward
+  xdotool mousemove 330 120 sleep 0.2 click 1 sleep 0.5
+  xdotool mousemove 320 180 sleep 0.2 mousedown 3 sleep 0.2 mousemove 360 180 sleep 0.3 mousemove 400 180 sleep 0.3 mouseup 3
+  sleep 0.5
+  shot turned
+  xdotool windowsize "$wid" 0 0; sleep 1
+  xdotool windowsize "$wid" 640 360; sleep 1
+  xdotool key Escape
+  for i in $(seq 1 100); do kill -0 $pid 2>/dev/null || break; sleep 0.2; done
+  if kill -0 $pid 2>/dev/null; then echo "sylva view did not exit on Esc"; kill $pid; exit 1; fi
+  wait $pid
+  echo $? >"$tmp/rc"
+'
+failures=0
+passes=0
+expect() { # NAME CONDITION...
+  local name=$1; shift
+  if "$@" >/dev/null 2>&1; then passes=$((passes + 1)); else echo "FAIL $name"; failures=$((failures + 1)); fi
+}
+sky_fraction() { # the share of sky-blue pixels in the image's upper half
+  convert "$1" -crop 640x180+0+0 -fx '(b > r + 0.06) ? 1 : 0' -format '%[fx:mean]' info:
+}
+expect exit-code test "$(cat "$tmp/rc" 2>/dev/null)" = 0
+expect pose-printed jq -e '.camera.position | length == 3' "$tmp/out.json"
+expect no-validation-errors jq -e '.validation_errors == 0' "$tmp/out.json"
+expect frames-drawn jq -e '.frames > 10' "$tmp/out.json"
+expect click-selects-the-tree jq -e '.selected == 0' "$tmp/out.json"
+# The scene's camera: moving forward is along (target - position); turning right is toward its right.
+cam=$(jq -c '.cameras[0]' scenes/paper/fig3_two_line.json)
+expect w-flies-forward jq -e --argjson c "$cam" '
+  ($c.target | .[0] - $c.position[0]) as $fx | ($c.target | .[2] - $c.position[2]) as $fz |
+  (($fx * $fx + $fz * $fz) | sqrt) as $n |
+  ((.camera.position[0] - $c.position[0]) * $fx + (.camera.position[2] - $c.position[2]) * $fz) / $n > 2' "$tmp/out.json"
+expect drag-turns-right jq -e --argjson c "$cam" '
+  ($c.target | .[0] - $c.position[0]) as $fx | ($c.target | .[2] - $c.position[2]) as $fz |
+  (.camera.forward[0] * (-$fz) + .camera.forward[2] * $fx) / (($fx * $fx + $fz * $fz) | sqrt) > 0.05' "$tmp/out.json"
+# Flying toward the tree makes it fill more of the view: less sky above the horizon.
+before=$(sky_fraction "$tmp/before.png"); forward=$(sky_fraction "$tmp/forward.png")
+expect tree-grows-in-view awk -v a="$before" -v b="$forward" 'BEGIN { exit !(b < a - 0.02) }'
+expect turned-view-changed test "$(compare -metric AE "$tmp/forward.png" "$tmp/turned.png" null: 2>&1)" -gt 1000
+if [ "$failures" -ne 0 ]; then
+  echo "stderr of sylva view:"; sed 's/^/  | /' "$tmp/err.log" | tail -20
+  echo "stdout:"; cat "$tmp/out.json"
+  echo "sky fraction before $before, after flying forward $forward"
+  mkdir -p "${SYLVA_TEST_KEEP:-/tmp}/sylva-view-test" && cp "$tmp"/*.png "${SYLVA_TEST_KEEP:-/tmp}/sylva-view-test/"
+fi
+echo "window: $passes passed, $failures failed"
+[ "$failures" -eq 0 ]

@@ -1,0 +1,263 @@
+// sylva render: a scene rendered headless into a PNG; sylva bench render: frame times.
+#include "cli_args.h"
+#include "commands.h"
+#include "render_scene.h"
+
+#include "engine/headless.h"
+#include "engine/textures/texture_gen.h"
+#include "engine/vk/device.h"
+#include "growth/scene/atomic_file.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+namespace sylva {
+
+namespace {
+
+const char* kRenderUsage = R"(usage: sylva render SCENE -o OUT.png [--width W] [--height H] [--camera NAME]
+                    [--frames N] [--time-step DT] [--device D] [--validate] [--no-shadows] [--json]
+
+Renders SCENE headless (no window needed; Mesa's lavapipe works) into an opaque PNG.
+  --width, --height   image size in pixels (default 1280 x 720)
+  --camera NAME       one of the scene's cameras (default: its first, or a view framing the scene)
+  --frames N          render N frames and save the last (default 1); frames advance by --time-step
+  --time-step DT      seconds per frame (default 1/60); time never comes from the clock
+  --device D          lavapipe, a device index or a name substring (default: the best GPU)
+  --validate          run under the Khronos validation layer; validation errors make it fail
+  --json              print {"device", "frame_ms", "draw_calls", "triangles", "validation_errors", ...}
+)";
+
+const char* kBenchRenderUsage = R"(usage: sylva bench render [--scene S] [--frames N] [--width W] [--height H]
+                          [--camera NAME] [--device D] [--no-shadows] [--json]
+
+Renders N frames (default 30, after 3 warm-up frames) of SCENE (default scenes/forest.json) and
+reports the median and 95th-percentile frame time, triangles and draw calls per frame.
+)";
+
+using Clock = std::chrono::steady_clock;
+
+struct RenderSetup {
+    std::string scenePath;
+    uint32_t width = 1280, height = 720;
+    std::string camera;
+    std::string device;
+    bool validate = false;
+    bool shadows = true;
+};
+
+double percentile(std::vector<double> v, double q)
+{
+    if (v.empty())
+        return 0;
+    std::sort(v.begin(), v.end());
+    double pos = q * double(v.size() - 1);
+    size_t i = size_t(pos);
+    double f = pos - double(i);
+    return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+// Grows the scene and prepares a device, a renderer and an offscreen target. Prints errors itself.
+struct RenderSession {
+    GrownScene grown;
+    engine::Device device;
+    std::unique_ptr<engine::Renderer> renderer;
+    std::unique_ptr<engine::OffscreenTarget> target;
+    engine::Camera camera;
+
+    ~RenderSession()
+    {
+        target.reset();
+        renderer.reset();
+        if (device.device)
+            engine::destroyDevice(device);
+    }
+};
+
+int openSession(const RenderSetup& setup, RenderSession& s)
+{
+    std::vector<std::string> errors;
+    if (!growScene(setup.scenePath, {}, s.grown, errors)) {
+        for (const std::string& e : errors)
+            std::fprintf(stderr, "%s\n", e.c_str());
+        return 2;
+    }
+    std::optional<engine::Camera> camera = sceneCamera(s.grown, setup.camera);
+    if (!camera) {
+        std::fprintf(stderr, "%s: no camera named '%s'\n", setup.scenePath.c_str(), setup.camera.c_str());
+        return 2;
+    }
+    s.camera = *camera;
+    engine::DeviceOptions deviceOptions;
+    deviceOptions.validation = setup.validate;
+    deviceOptions.choice = setup.device;
+    s.device = engine::createDevice(deviceOptions);
+    std::fprintf(stderr, "device: %s (%s)\n", s.device.name.c_str(), s.device.driver.c_str());
+    engine::RendererOptions rendererOptions;
+    rendererOptions.framesInFlight = 1;
+    s.renderer = std::make_unique<engine::Renderer>(s.device, rendererOptions);
+    uploadScene(s.grown, *s.renderer);
+    engine::Lighting lighting = sceneLighting(s.grown);
+    lighting.shadows = setup.shadows;
+    s.renderer->setLighting(lighting);
+    s.target = std::make_unique<engine::OffscreenTarget>(s.device, setup.width, setup.height);
+    return 0;
+}
+
+bool parseSetup(CliArgs& args, RenderSetup& setup)
+{
+    setup.width = uint32_t(args.integer("width", 1280, 16, 16384));
+    setup.height = uint32_t(args.integer("height", 720, 16, 16384));
+    setup.camera = args.value("camera").value_or("");
+    setup.device = args.value("device").value_or("");
+    setup.validate = args.flag("validate");
+    setup.shadows = !args.flag("no-shadows");
+    return args.ok();
+}
+
+} // namespace
+
+int runRender(int argc, char** argv)
+{
+    CliArgs args(argc, argv, {"o", "output", "width", "height", "camera", "frames", "time-step", "device"},
+                 {"validate", "no-shadows", "json", "help"});
+    if (args.flag("help")) {
+        std::fputs(kRenderUsage, stdout);
+        return 0;
+    }
+    RenderSetup setup;
+    int frames = int(args.integer("frames", 1, 1, 100000));
+    std::optional<std::string> output = args.value("o") ? args.value("o") : args.value("output");
+    double timeStep = 1.0 / 60.0;
+    if (std::optional<std::string> dt = args.value("time-step")) {
+        char* end = nullptr;
+        timeStep = std::strtod(dt->c_str(), &end);
+        if (end == dt->c_str() || *end != '\0' || !(timeStep > 0) || timeStep > 10) {
+            std::fprintf(stderr, "sylva render: --time-step must be a number of seconds in (0, 10], not '%s'\n",
+                         dt->c_str());
+            return 2;
+        }
+    }
+    if (!parseSetup(args, setup) || args.positional().size() != 1 || !output) {
+        std::fprintf(stderr, "sylva render: %s\n\n%s",
+                     !args.ok() ? args.error().c_str() : !output ? "missing -o OUT.png" : "expected one SCENE",
+                     kRenderUsage);
+        return 2;
+    }
+    setup.scenePath = args.positional()[0];
+
+    RenderSession s;
+    if (int rc = openSession(setup, s))
+        return rc;
+    engine::FrameStats stats;
+    std::vector<double> frameMs;
+    for (int f = 0; f < frames; ++f) {
+        // The animation clock: frame f shows time f * timeStep (nothing in the scene moves yet).
+        auto t0 = Clock::now();
+        stats = s.target->renderFrame(*s.renderer, s.camera, f + 1 == frames);
+        frameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
+    double simulated = frames * timeStep;
+    std::vector<uint8_t> png = engine::encodePng({int(setup.width), int(setup.height), s.target->pixels()});
+    scene::WriteResult written =
+        scene::writeFileAtomic(*output, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()), {});
+    const std::string deviceName = s.device.name;
+    s.target.reset();
+    s.renderer.reset();
+    engine::destroyDevice(s.device); // leak errors are reported here, so count after it
+    uint32_t validationErrors = engine::validationErrorCount();
+    if (!written.ok) {
+        std::fprintf(stderr, "%s: %s\n", output->c_str(), written.error.c_str());
+        return 2;
+    }
+    if (args.flag("json")) {
+        nlohmann::ordered_json out;
+        out["file"] = *output;
+        out["device"] = deviceName;
+        out["width"] = setup.width;
+        out["height"] = setup.height;
+        out["frames"] = frames;
+        out["simulated_seconds"] = simulated;
+        out["frame_ms"] = frameMs.back();
+        out["median_frame_ms"] = percentile(frameMs, 0.5);
+        out["draw_calls"] = stats.drawCalls;
+        out["triangles"] = stats.triangles;
+        out["trees"] = s.grown.trees.size();
+        out["grow_seconds"] = s.grown.growSeconds;
+        out["validation_errors"] = validationErrors;
+        std::printf("%s\n", out.dump(2).c_str());
+    } else {
+        std::printf("%s: %ux%u, %zu trees, %llu triangles, %u draw calls, %.2f ms per frame\n", output->c_str(),
+                    setup.width, setup.height, s.grown.trees.size(), (unsigned long long)stats.triangles,
+                    stats.drawCalls, frameMs.back());
+    }
+    if (setup.validate && validationErrors > 0) {
+        std::fprintf(stderr, "sylva render: %u validation errors\n", validationErrors);
+        return 1;
+    }
+    return 0;
+}
+
+int runBenchRender(int argc, char** argv)
+{
+    CliArgs args(argc, argv, {"scene", "frames", "width", "height", "camera", "device"},
+                 {"validate", "no-shadows", "json", "help"});
+    if (args.flag("help")) {
+        std::fputs(kBenchRenderUsage, stdout);
+        return 0;
+    }
+    RenderSetup setup;
+    int frames = int(args.integer("frames", 30, 1, 100000));
+    if (!parseSetup(args, setup) || !args.positional().empty()) {
+        std::fprintf(stderr, "sylva bench render: %s\n\n%s", args.ok() ? "unexpected argument" : args.error().c_str(),
+                     kBenchRenderUsage);
+        return 2;
+    }
+    setup.scenePath = args.value("scene").value_or(findDataFile("scenes/forest.json"));
+    RenderSession s;
+    if (int rc = openSession(setup, s))
+        return rc;
+    engine::FrameStats stats;
+    auto t0 = Clock::now();
+    engine::FrameStats first = s.target->renderFrame(*s.renderer, s.camera, false);
+    double firstMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    for (int i = 0; i < 2; ++i)
+        s.target->renderFrame(*s.renderer, s.camera, false);
+    std::vector<double> frameMs;
+    for (int f = 0; f < frames; ++f) {
+        t0 = Clock::now();
+        stats = s.target->renderFrame(*s.renderer, s.camera, false);
+        frameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
+    double median = percentile(frameMs, 0.5);
+    if (args.flag("json")) {
+        nlohmann::ordered_json out;
+        out["benchmark"] = "render";
+        out["scene"] = setup.scenePath;
+        out["device"] = s.device.name;
+        out["width"] = setup.width;
+        out["height"] = setup.height;
+        out["frames"] = frames;
+        out["median_ms"] = median;
+        out["p95_ms"] = percentile(frameMs, 0.95);
+        out["fps"] = 1000.0 / median;
+        out["triangles"] = stats.triangles;
+        out["draw_calls"] = stats.drawCalls;
+        out["first_frame_ms"] = firstMs;
+        out["first_frame_renders_shadows"] = first.shadowRendered;
+        out["trees"] = s.grown.trees.size();
+        std::printf("%s\n", out.dump(2).c_str());
+    } else {
+        std::printf("bench render: %s at %ux%u on %s, median of %d frames\n", setup.scenePath.c_str(), setup.width,
+                    setup.height, s.device.name.c_str(), frames);
+        std::printf("  %.2f ms per frame (p95 %.2f ms, %.1f fps), %llu triangles, %u draw calls per frame\n", median,
+                    percentile(frameMs, 0.95), 1000.0 / median, (unsigned long long)stats.triangles, stats.drawCalls);
+        std::printf("  first frame (with the shadow map) %.2f ms\n", firstMs);
+    }
+    return 0;
+}
+
+} // namespace sylva

@@ -1,0 +1,239 @@
+// sylva view: the fly-through window. WASD + QE to fly, right mouse drag to look, wheel for speed,
+// left click selects a tree, F frames it, H hides the UI and overlays, P saves a screenshot, Esc quits.
+// On exit it prints the camera pose as one JSON line (tests read it).
+#include "cli_args.h"
+#include "commands.h"
+#include "render_scene.h"
+#include "view_camera.h"
+
+#include "engine/textures/texture_gen.h"
+#include "engine/vk/vk_check.h"
+#include "engine/window/window.h"
+#include "growth/scene/atomic_file.h"
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+
+namespace sylva {
+
+namespace {
+
+const char* kViewUsage = R"(usage: sylva view [SCENE] [--device D] [--validate] [--hide-ui] [--camera NAME]
+                  [--width W] [--height H] [--screenshot-dir DIR]
+
+Opens SCENE (default scenes/forest.json) in a window and flies through it.
+  W A S D       fly forward, left, back, right        Q E     down, up
+  right drag    look around                           wheel   flying speed
+  left click    select a tree                         F       frame the selection
+  H             hide / show the UI and overlays       P       screenshot into --screenshot-dir (default .)
+  Esc           quit (the camera pose is printed as JSON)
+)";
+
+uint32_t rgba(float r, float g, float b, float a)
+{
+    auto c = [](float x) { return uint32_t(std::clamp(x, 0.0f, 1.0f) * 255.0f + 0.5f); };
+    return c(r) | (c(g) << 8) | (c(b) << 16) | (c(a) << 24);
+}
+
+// A volume's wire frustum in world space: rings at the bottom and top, four side lines.
+void appendFrustum(const growth::Volume& v, const scene::ExpandedTree& tree, uint32_t color,
+                   std::vector<engine::LineVertex>& out)
+{
+    glm::vec3 a = v.axis;
+    glm::vec3 ref = std::fabs(a.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    glm::vec3 e1 = glm::normalize(glm::cross(a, ref)), e2 = glm::cross(a, e1);
+    float c = std::cos(tree.rotation), s = std::sin(tree.rotation);
+    auto world = [&](glm::vec3 p) {
+        p *= tree.scale;
+        return glm::vec3(c * p.x + s * p.z, p.y, -s * p.x + c * p.z) + glm::vec3(tree.position);
+    };
+    constexpr int kSegments = 32;
+    for (int ring = 0; ring < 2; ++ring) {
+        glm::vec3 centre = ring == 0 ? v.cb : v.ct;
+        float r = 0.5f * (ring == 0 ? v.wb : v.wt);
+        for (int i = 0; i < kSegments; ++i) {
+            float t0 = 6.2831853f * float(i) / kSegments, t1 = 6.2831853f * float(i + 1) / kSegments;
+            out.push_back({world(centre + r * (std::cos(t0) * e1 + std::sin(t0) * e2)), color});
+            out.push_back({world(centre + r * (std::cos(t1) * e1 + std::sin(t1) * e2)), color});
+        }
+    }
+    for (int i = 0; i < 4; ++i) {
+        float t = 1.5707963f * float(i);
+        glm::vec3 d = std::cos(t) * e1 + std::sin(t) * e2;
+        out.push_back({world(v.cb + 0.5f * v.wb * d), color});
+        out.push_back({world(v.ct + 0.5f * v.wt * d), color});
+    }
+}
+
+struct KeyEdges {
+    bool down[GLFW_KEY_LAST + 1] = {};
+    bool pressed(GLFWwindow* w, int key)
+    {
+        bool now = glfwGetKey(w, key) == GLFW_PRESS;
+        bool edge = now && !down[key];
+        down[key] = now;
+        return edge;
+    }
+};
+
+} // namespace
+
+int runView(int argc, char** argv)
+{
+    CliArgs args(argc, argv, {"device", "camera", "width", "height", "screenshot-dir"}, {"validate", "hide-ui", "help"});
+    if (args.flag("help")) {
+        std::fputs(kViewUsage, stdout);
+        return 0;
+    }
+    int width = int(args.integer("width", 1280, 64, 16384));
+    int height = int(args.integer("height", 720, 64, 16384));
+    if (!args.ok() || args.positional().size() > 1) {
+        std::fprintf(stderr, "sylva view: %s\n\n%s", args.ok() ? "expected at most one SCENE" : args.error().c_str(),
+                     kViewUsage);
+        return 2;
+    }
+    std::string path = args.positional().empty() ? findDataFile("scenes/forest.json") : args.positional()[0];
+    std::string screenshotDir = args.value("screenshot-dir").value_or(".");
+
+    GrownScene grown;
+    std::vector<std::string> errors;
+    if (!growScene(path, {}, grown, errors)) {
+        for (const std::string& e : errors)
+            std::fprintf(stderr, "%s\n", e.c_str());
+        return 2;
+    }
+    std::optional<engine::Camera> start = sceneCamera(grown, args.value("camera").value_or(""));
+    if (!start) {
+        std::fprintf(stderr, "%s: no camera named '%s'\n", path.c_str(), args.value("camera")->c_str());
+        return 2;
+    }
+
+    engine::WindowOptions windowOptions;
+    windowOptions.width = width;
+    windowOptions.height = height;
+    windowOptions.title = "Sylva - " + path;
+    windowOptions.device.validation = args.flag("validate");
+    windowOptions.device.choice = args.value("device").value_or("");
+    uint32_t validationErrors = 0;
+    FlyCamera camera(*start);
+    int frames = 0;
+    std::optional<uint32_t> selected;
+    {
+        engine::Window window(windowOptions);
+        std::fprintf(stderr, "device: %s (%s)\n", window.device().name.c_str(), window.device().driver.c_str());
+        engine::RendererOptions rendererOptions;
+        rendererOptions.colorFormat = window.colorFormat();
+        rendererOptions.framesInFlight = window.framesInFlight();
+        engine::Renderer renderer(window.device(), rendererOptions);
+        uploadScene(grown, renderer);
+
+        bool showUi = !args.flag("hide-ui");
+        KeyEdges keys;
+        bool leftWasDown = false;
+        double lastX = 0, lastY = 0;
+        int screenshots = 0;
+        auto last = std::chrono::steady_clock::now();
+        double frameMs = 0;
+        engine::FrameStats stats;
+
+        while (!window.shouldClose()) {
+            engine::Window::Frame frame;
+            if (!window.beginFrame(frame)) {
+                glfwWaitEventsTimeout(0.05);
+                continue;
+            }
+            auto now = std::chrono::steady_clock::now();
+            float dt = std::min(std::chrono::duration<float>(now - last).count(), 0.1f);
+            frameMs = 0.9 * frameMs + 0.1 * 1000.0 * dt;
+            last = now;
+            GLFWwindow* w = window.handle();
+            ImGuiIO& io = ImGui::GetIO();
+
+            // Fly-through controls.
+            glm::vec3 move(0);
+            if (!io.WantCaptureKeyboard) {
+                move.z += glfwGetKey(w, GLFW_KEY_W) == GLFW_PRESS ? 1.0f : 0.0f;
+                move.z -= glfwGetKey(w, GLFW_KEY_S) == GLFW_PRESS ? 1.0f : 0.0f;
+                move.x += glfwGetKey(w, GLFW_KEY_D) == GLFW_PRESS ? 1.0f : 0.0f;
+                move.x -= glfwGetKey(w, GLFW_KEY_A) == GLFW_PRESS ? 1.0f : 0.0f;
+                move.y += glfwGetKey(w, GLFW_KEY_E) == GLFW_PRESS ? 1.0f : 0.0f;
+                move.y -= glfwGetKey(w, GLFW_KEY_Q) == GLFW_PRESS ? 1.0f : 0.0f;
+                if (keys.pressed(w, GLFW_KEY_H))
+                    showUi = !showUi;
+                if (keys.pressed(w, GLFW_KEY_F) && selected)
+                    camera.frame(treeBounds(grown, *selected));
+                if (keys.pressed(w, GLFW_KEY_ESCAPE))
+                    window.requestClose();
+            }
+            bool screenshot = !io.WantCaptureKeyboard && keys.pressed(w, GLFW_KEY_P);
+            camera.fly(move, dt);
+            double x = 0, y = 0;
+            glfwGetCursorPos(w, &x, &y);
+            if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS && !io.WantCaptureMouse)
+                camera.look(float(x - lastX), float(y - lastY));
+            if (!io.WantCaptureMouse && io.MouseWheel != 0)
+                camera.changeSpeed(io.MouseWheel);
+            bool leftDown = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+            if (leftDown && !leftWasDown && !io.WantCaptureMouse) {
+                int winW = 0, winH = 0;
+                glfwGetWindowSize(w, &winW, &winH);
+                std::optional<uint32_t> hit = pickTree(grown, camera.camera(), float(x), float(y), float(winW), float(winH));
+                if (hit != selected) {
+                    selected = hit;
+                    uploadInstances(grown, renderer, selected);
+                }
+            }
+            leftWasDown = leftDown;
+            lastX = x;
+            lastY = y;
+
+            // Overlays: the selected tree's volumes as wire frusta.
+            std::vector<engine::LineVertex> lines;
+            if (selected) {
+                const scene::ExpandedTree& t = grown.trees[*selected];
+                for (size_t v = 0; v < t.spec.volumes.size(); ++v)
+                    appendFrustum(t.spec.volumes[v], t, v == 0 ? rgba(1, 0.3f, 0.2f, 0.9f) : rgba(1, 0.8f, 0.2f, 0.9f), lines);
+            }
+            renderer.setLines(frame.slot, lines);
+            renderer.setOverlaysVisible(showUi);
+
+            window.beginUi();
+            if (showUi)
+                drawPanel(grown, window.device(), stats, frameMs, camera, selected);
+            stats = renderer.record(frame.cmd, frame.target, camera.camera(), frame.slot);
+            std::vector<uint8_t> pixels;
+            window.endFrame(frame, showUi, screenshot ? &pixels : nullptr);
+            if (screenshot) {
+                std::string file = screenshotDir + "/sylva-screenshot-" + std::to_string(++screenshots) + ".png";
+                std::vector<uint8_t> png = engine::encodePng({int(window.width()), int(window.height()), pixels});
+                scene::WriteResult written = scene::writeFileAtomic(
+                    file, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()), {});
+                std::fprintf(stderr, written.ok ? "screenshot: %s\n" : "screenshot failed: %s\n",
+                             written.ok ? file.c_str() : written.error.c_str());
+            }
+            ++frames;
+        }
+    }
+    validationErrors = engine::validationErrorCount();
+
+    nlohmann::ordered_json out;
+    const engine::Camera& c = camera.camera();
+    out["camera"] = {{"position", {c.position.x, c.position.y, c.position.z}},
+                     {"forward", {c.forward.x, c.forward.y, c.forward.z}},
+                     {"yaw", camera.yaw()},
+                     {"pitch", camera.pitch()}};
+    out["frames"] = frames;
+    out["selected"] = selected ? nlohmann::ordered_json(grown.trees[*selected].id) : nlohmann::ordered_json();
+    out["validation_errors"] = validationErrors;
+    std::printf("%s\n", out.dump().c_str());
+    if (windowOptions.device.validation && validationErrors > 0)
+        return 1;
+    return 0;
+}
+
+} // namespace sylva

@@ -1,0 +1,37 @@
+// A scene loaded, expanded and grown: the app layer's shared starting point for grow, render, view
+// and export. Trees that share a template (species variants) share one grown result.
+#pragma once
+
+#include "growth/scene/expand.h"
+#include "growth/scene/scene.h"
+#include "growth/tree_builder.h"
+
+#include <string>
+#include <vector>
+
+namespace sylva {
+
+struct GrownScene {
+    std::string path;
+    scene::Scene scene;
+    std::vector<scene::ExpandedTree> trees;    // sorted by id
+    std::vector<growth::TreeResult> results;   // one per distinct template
+    std::vector<double> seconds;               // build time of each result
+    std::vector<size_t> resultOfTree;          // trees[i] is drawn with results[resultOfTree[i]]
+    double growSeconds = 0;                    // wall time of the whole parallel growth
+    int threads = 0;                           // worker threads used
+};
+
+struct GrowSceneOptions {
+    int threads = 0;         // 0: all cores
+    int steps = -1;          // stop growth after this many steps (negative: full growth)
+    int64_t onlyTree = -1;   // grow only the tree with this id
+    bool progress = true;    // a progress bar on stderr when it is a terminal
+};
+
+// Loads, validates, expands and grows `path`. On bad input returns false and fills `errors` with
+// lines "file: /pointer: reason" (the caller exits with code 2).
+bool growScene(const std::string& path, const GrowSceneOptions& options, GrownScene& out,
+               std::vector<std::string>& errors);
+
+} // namespace sylva
