@@ -9,10 +9,14 @@ add_library(sylva_engine STATIC
   vk/resources.cpp
   vk/pipeline.cpp
   renderer.cpp
+  lod.cpp
   headless.cpp
 )
 target_include_directories(sylva_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(sylva_engine PUBLIC Vulkan::Vulkan glm::glm PRIVATE sylva_textures sylva_shaders)
+find_package(meshoptimizer REQUIRED)
+find_package(TBB 2021 CONFIG REQUIRED)
+target_link_libraries(sylva_engine PUBLIC Vulkan::Vulkan glm::glm PRIVATE sylva_textures sylva_shaders
+                      meshoptimizer::meshoptimizer TBB::tbb)
 # Vulkan structs are written `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};`, zeroing the rest on purpose.
 target_compile_options(sylva_engine PRIVATE -Wno-missing-field-initializers)
 

@@ -1,13 +1,14 @@
 #include "renderer.h"
 
+#include "lod.h"
 #include "textures/texture_gen.h"
 #include "vk/pipeline.h"
 #include "vk/vk_check.h"
 
-#include "interop.h"
-
 #include "bark_frag.spv.h"
 #include "bark_vert.spv.h"
+#include "impostor_frag.spv.h"
+#include "impostor_vert.spv.h"
 #include "leaf_frag.spv.h"
 #include "leaf_shadow_frag.spv.h"
 #include "leaf_vert.spv.h"
@@ -21,6 +22,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,16 +32,23 @@
 namespace engine {
 
 // The std140/std430 layouts the shaders expect (shaders/interop.h).
-static_assert(sizeof(shader::FrameUniforms) == 3 * 64 + 8 * 16);
+static_assert(sizeof(shader::FrameUniforms) == 3 * 64 + 9 * 16);
 static_assert(offsetof(shader::FrameUniforms, cameraPosition) == 192);
-static_assert(offsetof(shader::FrameUniforms, shadowParams) == 192 + 7 * 16);
-static_assert(sizeof(shader::TreeInstance) == 48);
-static_assert(sizeof(shader::DrawConstants) == 16);
+static_assert(offsetof(shader::FrameUniforms, atlasParams) == 192 + 8 * 16);
+static_assert(sizeof(shader::TreeInstance) == 64);
+static_assert(sizeof(shader::MeshInfo) == 32);
+static_assert(sizeof(shader::DrawConstants) == 80 && offsetof(shader::DrawConstants, captureViewProj) == 16);
 static_assert(sizeof(LeafCard) == shader::kLeafWords * 4);
 
 namespace {
 
-constexpr VkBufferUsageFlags kArena = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+// Level 1: bark simplified to a tenth within 2% of the tree's size; a quarter of the leaves, each
+// twice as large (four times the area) so the crown keeps its cover.
+constexpr float kLod1BarkFraction = 0.1f;
+constexpr float kLod1BarkError = 0.02f;
+constexpr uint32_t kLod1LeafDivisor = 4;
+constexpr float kLod1LeafScale = 2.0f;
+constexpr uint32_t kMaxAtlasSide = 8192;
 
 template <size_t N>
 std::span<const uint32_t> spirv(const uint32_t (&code)[N])
@@ -47,13 +56,55 @@ std::span<const uint32_t> spirv(const uint32_t (&code)[N])
     return {code, N};
 }
 
-VkPipelineStageFlags2 kFragmentTests =
+const VkPipelineStageFlags2 kFragmentTests =
     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+const VkShaderStageFlags kAllGraphics = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
 // A device-local arena of at least 16 bytes (Vulkan has no empty buffers), filled by uploads.
 Buffer makeArena(const Device& device, VkDeviceSize bytes, VkBufferUsageFlags usage)
 {
-    return createBuffer(device, std::max<VkDeviceSize>(bytes, 16), usage | kArena, MemoryUse::Device);
+    return createBuffer(device, std::max<VkDeviceSize>(bytes, 16), usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                        MemoryUse::Device);
+}
+
+// Grows a host-visible buffer to hold `bytes`; returns true when it was replaced.
+bool ensureHostBuffer(const Device& device, Buffer& b, VkDeviceSize bytes, VkBufferUsageFlags usage)
+{
+    if (b.buffer && b.size >= bytes)
+        return false;
+    destroyBuffer(device, b);
+    b = createBuffer(device, std::max<VkDeviceSize>(bytes + bytes / 2, 256), usage, MemoryUse::Upload);
+    return true;
+}
+
+// The six planes of a view-projection's frustum (Gribb and Hartmann), normals pointing inward.
+void frustumPlanes(const glm::mat4& m, glm::vec4 planes[6])
+{
+    glm::vec4 r0(m[0][0], m[1][0], m[2][0], m[3][0]), r1(m[0][1], m[1][1], m[2][1], m[3][1]),
+        r2(m[0][2], m[1][2], m[2][2], m[3][2]), r3(m[0][3], m[1][3], m[2][3], m[3][3]);
+    planes[0] = r3 + r0;
+    planes[1] = r3 - r0;
+    planes[2] = r3 + r1;
+    planes[3] = r3 - r1;
+    planes[4] = r2; // depth 0..1
+    planes[5] = r3 - r2;
+    for (int i = 0; i < 6; ++i)
+        planes[i] /= glm::length(glm::vec3(planes[i]));
+}
+
+// Sorts commands[start..] by key[start..] (ascending, stable: ties keep mesh order, so frames are
+// deterministic).
+template <typename Command>
+void sortByKey(std::vector<Command>& commands, const std::vector<float>& key, size_t start)
+{
+    std::vector<size_t> order(commands.size() - start);
+    for (size_t i = 0; i < order.size(); ++i)
+        order[i] = start + i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return key[a] < key[b]; });
+    std::vector<Command> sorted(order.size());
+    for (size_t i = 0; i < order.size(); ++i)
+        sorted[i] = commands[order[i]];
+    std::copy(sorted.begin(), sorted.end(), commands.begin() + std::ptrdiff_t(start));
 }
 
 } // namespace
@@ -71,21 +122,21 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
     VkDevice dev = device_.device;
 
     VkDescriptorSetLayoutBinding bindings[] = {
-        {shader::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
-         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {shader::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kAllGraphics, nullptr},
         {shader::kBindingInstances, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
         {shader::kBindingLeaves, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
         {shader::kBindingLeafTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {shader::kBindingBarkTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {shader::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {shader::kBindingMeshes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+        {shader::kBindingImpostors, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
     };
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.bindingCount = uint32_t(std::size(bindings));
     setInfo.pBindings = bindings;
     VK_CHECK(vkCreateDescriptorSetLayout(dev, &setInfo, nullptr, &setLayout_));
 
-    VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                             sizeof(shader::DrawConstants)};
+    VkPushConstantRange push{kAllGraphics, 0, sizeof(shader::DrawConstants)};
     VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layoutInfo.setLayoutCount = 1;
     layoutInfo.pSetLayouts = &setLayout_;
@@ -93,21 +144,23 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
     layoutInfo.pPushConstantRanges = &push;
     VK_CHECK(vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &pipelineLayout_));
 
-    const uint32_t slots = options_.framesInFlight;
-    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
-                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * slots},
-                                    {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3 * slots}};
+    // Sets: per frame slot one for the main pass and one for the shadow pass, then one for impostor
+    // captures.
+    const uint32_t setCount = 2 * options_.framesInFlight + 1;
+    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, setCount},
+                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * setCount},
+                                    {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4 * setCount}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = slots;
+    poolInfo.maxSets = setCount;
     poolInfo.poolSizeCount = uint32_t(std::size(sizes));
     poolInfo.pPoolSizes = sizes;
     VK_CHECK(vkCreateDescriptorPool(dev, &poolInfo, nullptr, &descriptorPool_));
-    std::vector<VkDescriptorSetLayout> layouts(slots, setLayout_);
+    std::vector<VkDescriptorSetLayout> layouts(setCount, setLayout_);
     VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     alloc.descriptorPool = descriptorPool_;
-    alloc.descriptorSetCount = slots;
+    alloc.descriptorSetCount = setCount;
     alloc.pSetLayouts = layouts.data();
-    sets_.resize(slots);
+    sets_.resize(setCount);
     VK_CHECK(vkAllocateDescriptorSets(dev, &alloc, sets_.data()));
 
     // Textures Sylva generates itself, once (no asset files).
@@ -126,48 +179,79 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
     sampler.addressModeU = sampler.addressModeV = sampler.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
     sampler.maxLod = VK_LOD_CLAMP_NONE;
     VK_CHECK(vkCreateSampler(dev, &sampler, nullptr, &textureSampler_));
-    VkSamplerCreateInfo shadow = sampler;
-    shadow.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-    shadow.addressModeU = shadow.addressModeV = shadow.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VkSamplerCreateInfo clamped = sampler;
+    clamped.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    clamped.addressModeU = clamped.addressModeV = clamped.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    clamped.maxLod = 0;
+    VK_CHECK(vkCreateSampler(dev, &clamped, nullptr, &atlasSampler_));
+    VkSamplerCreateInfo shadow = clamped;
     shadow.compareEnable = VK_TRUE;
     shadow.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-    shadow.maxLod = 0;
     VK_CHECK(vkCreateSampler(dev, &shadow, nullptr, &shadowSampler_));
 
     shadowMap_ = createImage(device_, {options_.shadowMapSize, options_.shadowMapSize, VK_FORMAT_D32_SFLOAT,
-                                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, 1});
+                                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                           VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                       1});
+    // Every pipeline's descriptor set names the shadow map, so it starts cleared and readable.
+    submitAndWait(device_, [&](VkCommandBuffer cmd) {
+        VkImageMemoryBarrier2 toClear = imageBarrier(shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_PIPELINE_STAGE_2_NONE,
+                                                     0, VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                                                     VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+        pipelineBarrier(cmd, &toClear, 1);
+        VkClearDepthStencilValue one{1.0f, 0};
+        VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+        vkCmdClearDepthStencilImage(cmd, shadowMap_.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &one, 1, &range);
+        VkImageMemoryBarrier2 toRead = imageBarrier(shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT,
+                                                    VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                                                    VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
+        pipelineBarrier(cmd, &toRead, 1);
+    });
+    shadowInitialized_ = true;
 
-    frameUniforms_.resize(slots);
-    lineBuffers_.resize(slots);
-    lineCounts_.assign(slots, 0);
-    for (uint32_t i = 0; i < slots; ++i)
-        frameUniforms_[i] = createBuffer(device_, sizeof(shader::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                         MemoryUse::Upload);
+    slots_.resize(options_.framesInFlight);
+    for (SlotBuffers& s : slots_) {
+        s.uniforms = createBuffer(device_, sizeof(shader::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                  MemoryUse::Upload);
+        ensureHostBuffer(device_, s.instances, sizeof(shader::TreeInstance), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+        ensureHostBuffer(device_, s.barkCommands, sizeof(VkDrawIndexedIndirectCommand), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+        ensureHostBuffer(device_, s.leafCommands, sizeof(VkDrawIndirectCommand), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    }
+    captureUniforms_ = createBuffer(device_, sizeof(shader::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                    MemoryUse::Upload);
+    captureInstance_ = createBuffer(device_, sizeof(shader::TreeInstance), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                    MemoryUse::Upload);
+    shader::TreeInstance identity{};
+    identity.positionScale = glm::vec4(0, 0, 0, 1);
+    identity.rotation = glm::vec4(0, 0, 0, 1);
+    identity.barkColor = glm::vec4(0.35f, 0.28f, 0.22f, 0);
+    identity.params = glm::vec4(kLod1LeafScale, 0, 0, 0);
+    std::memcpy(captureInstance_.mapped, &identity, sizeof(identity));
 
-    setTreeMeshes({});
-    setInstances({});
     createPipelines();
+    setTreeMeshes({});
 }
 
 Renderer::~Renderer()
 {
     VkDevice dev = device_.device;
     vkDeviceWaitIdle(dev);
-    for (VkPipeline p : {barkPipeline_, barkShadowPipeline_, leafPipeline_, leafShadowPipeline_, terrainPipeline_,
-                         skyPipeline_, linePipeline_})
+    for (VkPipeline p : {barkPipeline_, barkShadowPipeline_, leafPipeline_, leafShadowPipeline_, barkCapturePipeline_,
+                         leafCapturePipeline_, terrainPipeline_, skyPipeline_, linePipeline_, impostorPipeline_})
         vkDestroyPipeline(dev, p, nullptr);
-    for (Buffer* b : {&barkVertices_, &barkIndices_, &leafCards_, &instances_, &barkCommands_, &leafCommands_,
-                      &terrainVertices_, &terrainIndices_})
+    for (Buffer* b : {&barkVertices_, &barkIndices_, &leafCards_, &meshInfos_, &shadowInstances_, &shadowBarkCommands_,
+                      &shadowLeafCommands_, &captureUniforms_, &captureInstance_, &terrainVertices_, &terrainIndices_})
         destroyBuffer(device_, *b);
-    for (Buffer& b : frameUniforms_)
-        destroyBuffer(device_, b);
-    for (Buffer& b : lineBuffers_)
-        destroyBuffer(device_, b);
-    destroyImage(device_, leafTexture_);
-    destroyImage(device_, barkTexture_);
-    destroyImage(device_, shadowMap_);
-    vkDestroySampler(dev, textureSampler_, nullptr);
-    vkDestroySampler(dev, shadowSampler_, nullptr);
+    for (SlotBuffers& s : slots_)
+        for (Buffer* b : {&s.uniforms, &s.instances, &s.barkCommands, &s.leafCommands, &s.lines})
+            destroyBuffer(device_, *b);
+    for (GpuImage* i : {&leafTexture_, &barkTexture_, &shadowMap_, &impostorAtlas_})
+        destroyImage(device_, *i);
+    for (VkSampler s : {textureSampler_, shadowSampler_, atlasSampler_})
+        vkDestroySampler(dev, s, nullptr);
     vkDestroyDescriptorPool(dev, descriptorPool_, nullptr);
     vkDestroyPipelineLayout(dev, pipelineLayout_, nullptr);
     vkDestroyDescriptorSetLayout(dev, setLayout_, nullptr);
@@ -187,6 +271,8 @@ void Renderer::createPipelines()
     VkShaderModule skyFrag = createShaderModule(dev, spirv(kSpirv_sky_frag));
     VkShaderModule lineVert = createShaderModule(dev, spirv(kSpirv_lines_vert));
     VkShaderModule lineFrag = createShaderModule(dev, spirv(kSpirv_lines_frag));
+    VkShaderModule impostorVert = createShaderModule(dev, spirv(kSpirv_impostor_vert));
+    VkShaderModule impostorFrag = createShaderModule(dev, spirv(kSpirv_impostor_frag));
 
     VertexLayout meshLayout;
     meshLayout.bindings = {{0, sizeof(MeshVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
@@ -208,6 +294,9 @@ void Renderer::createPipelines()
     bark.fragment = barkFrag;
     bark.vertexLayout = &meshLayout;
     barkPipeline_ = createGraphicsPipeline(dev, bark);
+    GraphicsPipelineInfo barkCapture = bark;
+    barkCapture.depthFormat = VK_FORMAT_D32_SFLOAT;
+    barkCapturePipeline_ = createGraphicsPipeline(dev, barkCapture);
 
     GraphicsPipelineInfo barkShadow = bark;
     barkShadow.fragment = VK_NULL_HANDLE;
@@ -222,6 +311,9 @@ void Renderer::createPipelines()
     leaf.fragment = leafFrag;
     leaf.cull = VK_CULL_MODE_NONE;
     leafPipeline_ = createGraphicsPipeline(dev, leaf);
+    GraphicsPipelineInfo leafCapture = leaf;
+    leafCapture.depthFormat = VK_FORMAT_D32_SFLOAT;
+    leafCapturePipeline_ = createGraphicsPipeline(dev, leafCapture);
 
     GraphicsPipelineInfo leafShadow = leaf;
     leafShadow.fragment = leafShadowFrag;
@@ -235,6 +327,12 @@ void Renderer::createPipelines()
     terrain.fragment = terrainFrag;
     terrain.vertexLayout = &meshLayout;
     terrainPipeline_ = createGraphicsPipeline(dev, terrain);
+
+    GraphicsPipelineInfo impostor = main;
+    impostor.vertex = impostorVert;
+    impostor.fragment = impostorFrag;
+    impostor.cull = VK_CULL_MODE_NONE;
+    impostorPipeline_ = createGraphicsPipeline(dev, impostor);
 
     GraphicsPipelineInfo sky = main;
     sky.vertex = skyVert;
@@ -256,93 +354,222 @@ void Renderer::createPipelines()
     linePipeline_ = createGraphicsPipeline(dev, lines);
 
     for (VkShaderModule m : {barkVert, barkFrag, leafVert, leafFrag, leafShadowFrag, terrainVert, terrainFrag, skyVert,
-                             skyFrag, lineVert, lineFrag})
+                             skyFrag, lineVert, lineFrag, impostorVert, impostorFrag})
         vkDestroyShaderModule(dev, m, nullptr);
 }
 
-void Renderer::writeDescriptors()
+void Renderer::writeDescriptors(uint32_t set, const Buffer& uniforms, const Buffer& instances)
 {
-    for (size_t slot = 0; slot < sets_.size(); ++slot) {
-        VkDescriptorBufferInfo frame{frameUniforms_[slot].buffer, 0, sizeof(shader::FrameUniforms)};
-        VkDescriptorBufferInfo inst{instances_.buffer, 0, VK_WHOLE_SIZE};
-        VkDescriptorBufferInfo leaves{leafCards_.buffer, 0, VK_WHOLE_SIZE};
-        VkDescriptorImageInfo leafTex{textureSampler_, leafTexture_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        VkDescriptorImageInfo barkTex{textureSampler_, barkTexture_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        VkDescriptorImageInfo shadow{shadowSampler_, shadowMap_.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL};
-        VkWriteDescriptorSet w[6] = {};
-        for (VkWriteDescriptorSet& x : w) {
-            x.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-            x.dstSet = sets_[slot];
-            x.descriptorCount = 1;
-        }
-        w[0].dstBinding = shader::kBindingFrame;
-        w[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        w[0].pBufferInfo = &frame;
-        w[1].dstBinding = shader::kBindingInstances;
-        w[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        w[1].pBufferInfo = &inst;
-        w[2].dstBinding = shader::kBindingLeaves;
-        w[2].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        w[2].pBufferInfo = &leaves;
-        w[3].dstBinding = shader::kBindingLeafTexture;
-        w[3].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        w[3].pImageInfo = &leafTex;
-        w[4].dstBinding = shader::kBindingBarkTexture;
-        w[4].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        w[4].pImageInfo = &barkTex;
-        w[5].dstBinding = shader::kBindingShadowMap;
-        w[5].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        w[5].pImageInfo = &shadow;
-        vkUpdateDescriptorSets(device_.device, 6, w, 0, nullptr);
+    VkDescriptorBufferInfo frame{uniforms.buffer, 0, sizeof(shader::FrameUniforms)};
+    VkDescriptorBufferInfo inst{instances.buffer, 0, VK_WHOLE_SIZE};
+    VkDescriptorBufferInfo leaves{leafCards_.buffer, 0, VK_WHOLE_SIZE};
+    VkDescriptorBufferInfo meshInfo{meshInfos_.buffer, 0, VK_WHOLE_SIZE};
+    VkDescriptorImageInfo leafTex{textureSampler_, leafTexture_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkDescriptorImageInfo barkTex{textureSampler_, barkTexture_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkDescriptorImageInfo shadow{shadowSampler_, shadowMap_.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL};
+    VkDescriptorImageInfo atlas{atlasSampler_, impostorAtlas_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    struct Binding {
+        uint32_t slot;
+        VkDescriptorType type;
+        const VkDescriptorBufferInfo* buffer;
+        const VkDescriptorImageInfo* image;
+    } bindings[] = {
+        {shader::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &frame, nullptr},
+        {shader::kBindingInstances, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &inst, nullptr},
+        {shader::kBindingLeaves, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &leaves, nullptr},
+        {shader::kBindingMeshes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &meshInfo, nullptr},
+        {shader::kBindingLeafTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &leafTex},
+        {shader::kBindingBarkTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &barkTex},
+        {shader::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &shadow},
+        {shader::kBindingImpostors, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &atlas},
+    };
+    VkWriteDescriptorSet writes[std::size(bindings)] = {};
+    for (size_t i = 0; i < std::size(bindings); ++i) {
+        writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+        writes[i].dstSet = sets_[set];
+        writes[i].dstBinding = bindings[i].slot;
+        writes[i].descriptorCount = 1;
+        writes[i].descriptorType = bindings[i].type;
+        writes[i].pBufferInfo = bindings[i].buffer;
+        writes[i].pImageInfo = bindings[i].image;
     }
+    vkUpdateDescriptorSets(device_.device, uint32_t(std::size(writes)), writes, 0, nullptr);
 }
 
 void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
 {
     VK_CHECK(vkDeviceWaitIdle(device_.device));
-    size_t vertexCount = 0, indexCount = 0, leafCount = 0;
-    for (const TreeMeshDesc& m : meshes) {
-        vertexCount += m.vertices.size();
-        indexCount += m.indices.size();
-        leafCount += m.leaves.size();
-    }
+
+    // Level 1 bark for every mesh, in parallel: simplification is the expensive step here.
+    std::vector<std::vector<uint32_t>> lod1(meshes.size());
+    tbb::parallel_for(size_t(0), meshes.size(), [&](size_t m) {
+        lod1[m] = simplifyBark(meshes[m].vertices, meshes[m].indices, kLod1BarkFraction, kLod1BarkError);
+    });
+
     // Counts, offsets, then one upload per arena. Bytes are copied, not elements, so callers may pass
     // any layout-identical vertex type through a byte-reinterpreting span.
-    std::vector<std::byte> vertices(vertexCount * sizeof(MeshVertex)), indices(indexCount * sizeof(uint32_t)),
-        leaves(leafCount * sizeof(LeafCard));
+    size_t vertexCount = 0, indexCount = 0, leafCount = 0;
+    for (size_t m = 0; m < meshes.size(); ++m) {
+        vertexCount += meshes[m].vertices.size();
+        indexCount += meshes[m].indices.size() + lod1[m].size();
+        leafCount += meshes[m].leaves.size();
+    }
+    std::vector<std::byte> vertices(vertexCount * sizeof(MeshVertex));
+    std::vector<uint32_t> indices(indexCount);
+    std::vector<LeafCard> leaves(leafCount);
+    std::vector<shader::MeshInfo> infos(std::max<size_t>(meshes.size(), 1));
     meshes_.clear();
     size_t v = 0, i = 0, l = 0;
-    for (const TreeMeshDesc& m : meshes) {
+    for (size_t m = 0; m < meshes.size(); ++m) {
+        const TreeMeshDesc& d = meshes[m];
         MeshRange r;
-        r.firstIndex = uint32_t(i);
-        r.indexCount = uint32_t(m.indices.size());
         r.vertexOffset = int32_t(v);
+        r.firstIndex[0] = uint32_t(i);
+        r.indexCount[0] = uint32_t(d.indices.size());
+        r.firstIndex[1] = uint32_t(i + d.indices.size());
+        r.indexCount[1] = uint32_t(lod1[m].size());
         r.firstLeaf = uint32_t(l);
-        r.leafCount = uint32_t(m.leaves.size());
-        r.boundsMin = m.boundsMin;
-        r.boundsMax = m.boundsMax;
+        r.leafCount[0] = uint32_t(d.leaves.size());
+        r.leafCount[1] = uint32_t((d.leaves.size() + kLod1LeafDivisor - 1) / kLod1LeafDivisor);
+        r.boundsMin = d.boundsMin;
+        r.boundsMax = d.boundsMax;
+        r.impostorCell = -1;
         meshes_.push_back(r);
-        if (!m.vertices.empty())
-            std::memcpy(vertices.data() + v * sizeof(MeshVertex), m.vertices.data(), m.vertices.size_bytes());
-        if (!m.indices.empty())
-            std::memcpy(indices.data() + i * sizeof(uint32_t), m.indices.data(), m.indices.size_bytes());
-        if (!m.leaves.empty())
-            std::memcpy(leaves.data() + l * sizeof(LeafCard), m.leaves.data(), m.leaves.size_bytes());
-        v += m.vertices.size();
-        i += m.indices.size();
-        l += m.leaves.size();
+        if (!d.vertices.empty())
+            std::memcpy(vertices.data() + v * sizeof(MeshVertex), d.vertices.data(), d.vertices.size_bytes());
+        if (!d.indices.empty())
+            std::memcpy(indices.data() + i, d.indices.data(), d.indices.size_bytes());
+        if (!lod1[m].empty())
+            std::memcpy(indices.data() + i + d.indices.size(), lod1[m].data(), lod1[m].size() * sizeof(uint32_t));
+        spreadLeaves(d.leaves, leaves.data() + l);
+        v += d.vertices.size();
+        i += d.indices.size() + lod1[m].size();
+        l += d.leaves.size();
     }
-    destroyBuffer(device_, barkVertices_);
-    destroyBuffer(device_, barkIndices_);
-    destroyBuffer(device_, leafCards_);
+
+    // Impostor atlas: one cell per mesh, as many as fit in an 8192-pixel square.
+    destroyImage(device_, impostorAtlas_);
+    uint32_t perRow = std::max(1u, kMaxAtlasSide / options_.impostorWidth);
+    uint32_t maxRows = kMaxAtlasSide / options_.impostorHeight;
+    uint32_t cells = std::min<uint32_t>(uint32_t(meshes.size()), perRow * maxRows);
+    atlasPerRow_ = std::max(1u, std::min(perRow, cells));
+    atlasRows_ = std::max(1u, (cells + atlasPerRow_ - 1) / atlasPerRow_);
+    impostorAtlas_ = createImage(device_, {atlasPerRow_ * options_.impostorWidth, atlasRows_ * options_.impostorHeight,
+                                           options_.colorFormat,
+                                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, 1});
+    for (uint32_t m = 0; m < meshes_.size(); ++m) {
+        if (options_.lod1Pixels > 0 && m < cells)
+            meshes_[m].impostorCell = int32_t(m);
+        infos[m].boundsMin = glm::vec4(meshes_[m].boundsMin, float(meshes_[m].impostorCell));
+        infos[m].boundsMax = glm::vec4(meshes_[m].boundsMax, 0);
+    }
+
+    for (Buffer* b : {&barkVertices_, &barkIndices_, &leafCards_, &meshInfos_})
+        destroyBuffer(device_, *b);
     barkVertices_ = makeArena(device_, vertices.size(), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    barkIndices_ = makeArena(device_, indices.size(), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    leafCards_ = makeArena(device_, leaves.size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    barkIndices_ = makeArena(device_, indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    leafCards_ = makeArena(device_, leaves.size() * sizeof(LeafCard), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    meshInfos_ = makeArena(device_, infos.size() * sizeof(shader::MeshInfo), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     uploadBuffer(device_, barkVertices_, 0, vertices.data(), vertices.size());
-    uploadBuffer(device_, barkIndices_, 0, indices.data(), indices.size());
-    uploadBuffer(device_, leafCards_, 0, leaves.data(), leaves.size());
+    uploadBuffer(device_, barkIndices_, 0, indices.data(), indices.size() * sizeof(uint32_t));
+    uploadBuffer(device_, leafCards_, 0, leaves.data(), leaves.size() * sizeof(LeafCard));
+    uploadBuffer(device_, meshInfos_, 0, infos.data(), infos.size() * sizeof(shader::MeshInfo));
+
     instanceDescs_.clear();
     setInstances({});
+    captureImpostors();
+}
+
+void Renderer::captureImpostors()
+{
+    VK_CHECK(vkDeviceWaitIdle(device_.device)); // frames in flight may sample the atlas
+    // Each mesh drawn once, at level 1, with an orthographic side view fitted to its bounds, lit by the
+    // sun and without fog or shadows; the background stays transparent.
+    shader::FrameUniforms u{};
+    u.viewProj = glm::mat4(1);
+    u.cameraPosition = glm::vec4(0, 0, -10000, 0);
+    u.cameraRight = glm::vec4(-1, 0, 0, float(uint32_t(lighting_.leafMode)));
+    u.cameraUp = glm::vec4(0, 1, 0, 0);
+    u.sunDirection = glm::vec4(lighting_.sunDirection, 0);
+    u.sunColor = glm::vec4(lighting_.sunColor, 0);
+    u.skyHorizon = glm::vec4(lighting_.skyHorizon, 0);
+    u.skyZenith = glm::vec4(lighting_.skyZenith, 0);
+    std::memcpy(captureUniforms_.mapped, &u, sizeof(u));
+    const uint32_t captureSet = 2 * options_.framesInFlight;
+    writeDescriptors(captureSet, captureUniforms_, captureInstance_);
+
+    GpuImage depth = createImage(device_, {impostorAtlas_.width, impostorAtlas_.height, VK_FORMAT_D32_SFLOAT,
+                                           VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, 1});
+    submitAndWait(device_, [&](VkCommandBuffer cmd) {
+        VkImageMemoryBarrier2 before[2] = {
+            imageBarrier(impostorAtlas_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_NONE, 0,
+                         VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL),
+            imageBarrier(depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_PIPELINE_STAGE_2_NONE, 0, VK_IMAGE_LAYOUT_UNDEFINED,
+                         kFragmentTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                         VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL)};
+        pipelineBarrier(cmd, before, 2);
+        VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        color.imageView = impostorAtlas_.view;
+        color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        color.clearValue.color = {{0, 0, 0, 0}};
+        VkRenderingAttachmentInfo depthInfo{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        depthInfo.imageView = depth.view;
+        depthInfo.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+        depthInfo.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        depthInfo.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        depthInfo.clearValue.depthStencil = {1.0f, 0};
+        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        info.renderArea = {{0, 0}, {impostorAtlas_.width, impostorAtlas_.height}};
+        info.layerCount = 1;
+        info.colorAttachmentCount = 1;
+        info.pColorAttachments = &color;
+        info.pDepthAttachment = &depthInfo;
+        vkCmdBeginRendering(cmd, &info);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &sets_[captureSet], 0,
+                                nullptr);
+        VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &barkVertices_.buffer, &offset);
+        vkCmdBindIndexBuffer(cmd, barkIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
+        for (const MeshRange& r : meshes_) {
+            if (r.impostorCell < 0)
+                continue;
+            uint32_t col = uint32_t(r.impostorCell) % atlasPerRow_, row = uint32_t(r.impostorCell) / atlasPerRow_;
+            VkViewport vp{float(col * options_.impostorWidth), float(row * options_.impostorHeight),
+                          float(options_.impostorWidth), float(options_.impostorHeight), 0, 1};
+            VkRect2D scissor{{int32_t(col * options_.impostorWidth), int32_t(row * options_.impostorHeight)},
+                             {options_.impostorWidth, options_.impostorHeight}};
+            vkCmdSetViewport(cmd, 0, 1, &vp);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            // The same framing the impostor card uses: centred on the bounds, as wide as the wider
+            // horizontal extent, from the base to the top; seen from -z.
+            float halfWidth = 0.5f * std::max(r.boundsMax.x - r.boundsMin.x, r.boundsMax.z - r.boundsMin.z);
+            glm::vec3 centre(0.5f * (r.boundsMin.x + r.boundsMax.x), 0, 0.5f * (r.boundsMin.z + r.boundsMax.z));
+            float depthRange = 2.0f * halfWidth + 1.0f;
+            glm::mat4 view = glm::lookAt(centre - glm::vec3(0, 0, depthRange), centre, glm::vec3(0, 1, 0));
+            // Bottom and top swapped: Vulkan's framebuffer y points down (off-centre, so flipping
+            // proj[1][1] alone would also need the translation flipped).
+            glm::mat4 proj = glm::ortho(-halfWidth, halfWidth, r.boundsMax.y, r.boundsMin.y, 0.0f, 2.0f * depthRange);
+            shader::DrawConstants c{shader::kPassCapture, 0, 0, 0, proj * view};
+            vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(c), &c);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, barkCapturePipeline_);
+            if (r.indexCount[1] > 0)
+                vkCmdDrawIndexed(cmd, r.indexCount[1], 1, r.firstIndex[1], r.vertexOffset, 0);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, leafCapturePipeline_);
+            if (r.leafCount[1] > 0)
+                vkCmdDraw(cmd, 6 * r.leafCount[1], 1, 6 * r.firstLeaf, 0);
+        }
+        vkCmdEndRendering(cmd);
+        VkImageMemoryBarrier2 after = imageBarrier(
+            impostorAtlas_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        pipelineBarrier(cmd, &after, 1);
+    });
+    destroyImage(device_, depth);
 }
 
 void Renderer::setInstances(std::span<const TreeInstanceDesc> instances)
@@ -354,49 +581,61 @@ void Renderer::setInstances(std::span<const TreeInstanceDesc> instances)
             throw std::invalid_argument("tree instance names mesh " + std::to_string(d.mesh) + " of " +
                                         std::to_string(meshes_.size()));
 
-    // Instances grouped by mesh (stable, so the order within a mesh is the caller's): each mesh's
-    // instances are contiguous and one indirect command draws them all.
-    std::vector<uint32_t> order(instanceDescs_.size());
-    for (uint32_t i = 0; i < order.size(); ++i)
-        order[i] = i;
-    std::stable_sort(order.begin(), order.end(),
+    // Instances grouped by mesh (stable, so the order within a mesh is the caller's).
+    instanceOrder_.resize(instanceDescs_.size());
+    for (uint32_t i = 0; i < instanceOrder_.size(); ++i)
+        instanceOrder_[i] = i;
+    std::stable_sort(instanceOrder_.begin(), instanceOrder_.end(),
                      [&](uint32_t a, uint32_t b) { return instanceDescs_[a].mesh < instanceDescs_[b].mesh; });
-    std::vector<shader::TreeInstance> gpu(order.size());
-    std::vector<VkDrawIndexedIndirectCommand> bark;
-    std::vector<VkDrawIndirectCommand> leaves;
-    barkTrianglesPerFrame_ = leafTrianglesPerFrame_ = 0;
-    for (uint32_t i = 0; i < order.size();) {
-        uint32_t mesh = instanceDescs_[order[i]].mesh;
-        uint32_t first = i;
-        for (; i < order.size() && instanceDescs_[order[i]].mesh == mesh; ++i) {
-            const TreeInstanceDesc& d = instanceDescs_[order[i]];
-            gpu[i].positionScale = glm::vec4(d.position, d.scale);
-            gpu[i].rotation = d.rotation;
-            gpu[i].barkColor = glm::vec4(d.barkColor, d.highlighted ? 1.0f : 0.0f);
-        }
-        const MeshRange& r = meshes_[mesh];
-        uint32_t count = i - first;
-        if (r.indexCount > 0)
-            bark.push_back({r.indexCount, count, r.firstIndex, r.vertexOffset, first});
-        if (r.leafCount > 0)
-            leaves.push_back({6 * r.leafCount, count, 6 * r.firstLeaf, first});
-        barkTrianglesPerFrame_ += uint64_t(r.indexCount / 3) * count;
-        leafTrianglesPerFrame_ += uint64_t(r.leafCount) * 2 * count;
+    instanceSpheres_.resize(instanceDescs_.size());
+    instanceHeights_.resize(instanceDescs_.size());
+    for (size_t i = 0; i < instanceDescs_.size(); ++i) {
+        const TreeInstanceDesc& d = instanceDescs_[i];
+        const MeshRange& r = meshes_[d.mesh];
+        glm::quat q(d.rotation.w, d.rotation.x, d.rotation.y, d.rotation.z);
+        glm::vec3 centre = d.position + q * (0.5f * (r.boundsMin + r.boundsMax) * d.scale);
+        instanceSpheres_[i] = glm::vec4(centre, 0.5f * glm::length(r.boundsMax - r.boundsMin) * d.scale);
+        instanceHeights_[i] = (r.boundsMax.y - r.boundsMin.y) * d.scale;
     }
-    destroyBuffer(device_, instances_);
-    destroyBuffer(device_, barkCommands_);
-    destroyBuffer(device_, leafCommands_);
-    instances_ = makeArena(device_, gpu.size() * sizeof(shader::TreeInstance), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-    barkCommands_ = makeArena(device_, bark.size() * sizeof(bark[0]), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-    leafCommands_ = makeArena(device_, leaves.size() * sizeof(leaves[0]), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-    uploadBuffer(device_, instances_, 0, gpu.data(), gpu.size() * sizeof(shader::TreeInstance));
-    uploadBuffer(device_, barkCommands_, 0, bark.data(), bark.size() * sizeof(bark[0]));
-    uploadBuffer(device_, leafCommands_, 0, leaves.data(), leaves.size() * sizeof(leaves[0]));
-    drawCommandCount_ = uint32_t(bark.size());
-    leafDrawCount_ = uint32_t(leaves.size());
-    writeDescriptors();
+    for (uint32_t slot = 0; slot < slots_.size(); ++slot)
+        writeDescriptors(slot, slots_[slot].uniforms, slots_[slot].instances);
+    buildShadowDraws();
     updateSceneBounds();
     shadowDirty_ = true;
+}
+
+void Renderer::buildShadowDraws()
+{
+    // Every tree at level 1, grouped by mesh.
+    std::vector<shader::TreeInstance> gpu(instanceOrder_.size());
+    std::vector<VkDrawIndexedIndirectCommand> bark;
+    std::vector<VkDrawIndirectCommand> leaves;
+    for (uint32_t i = 0; i < instanceOrder_.size();) {
+        uint32_t mesh = instanceDescs_[instanceOrder_[i]].mesh;
+        uint32_t first = i;
+        for (; i < instanceOrder_.size() && instanceDescs_[instanceOrder_[i]].mesh == mesh; ++i) {
+            const TreeInstanceDesc& d = instanceDescs_[instanceOrder_[i]];
+            gpu[i] = {glm::vec4(d.position, d.scale), d.rotation, glm::vec4(d.barkColor, 0),
+                      glm::vec4(kLod1LeafScale, float(mesh), 0, 0)};
+        }
+        const MeshRange& r = meshes_[mesh];
+        if (r.indexCount[1] > 0)
+            bark.push_back({r.indexCount[1], i - first, r.firstIndex[1], r.vertexOffset, first});
+        if (r.leafCount[1] > 0)
+            leaves.push_back({6 * r.leafCount[1], i - first, 6 * r.firstLeaf, first});
+    }
+    for (Buffer* b : {&shadowInstances_, &shadowBarkCommands_, &shadowLeafCommands_})
+        destroyBuffer(device_, *b);
+    shadowInstances_ = makeArena(device_, gpu.size() * sizeof(gpu[0]), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    shadowBarkCommands_ = makeArena(device_, bark.size() * sizeof(bark[0]), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    shadowLeafCommands_ = makeArena(device_, leaves.size() * sizeof(leaves[0]), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    uploadBuffer(device_, shadowInstances_, 0, gpu.data(), gpu.size() * sizeof(gpu[0]));
+    uploadBuffer(device_, shadowBarkCommands_, 0, bark.data(), bark.size() * sizeof(bark[0]));
+    uploadBuffer(device_, shadowLeafCommands_, 0, leaves.data(), leaves.size() * sizeof(leaves[0]));
+    shadowBarkCount_ = uint32_t(bark.size());
+    shadowLeafCount_ = uint32_t(leaves.size());
+    for (uint32_t slot = 0; slot < slots_.size(); ++slot)
+        writeDescriptors(options_.framesInFlight + slot, slots_[slot].uniforms, shadowInstances_);
 }
 
 void Renderer::setTerrain(const TerrainDesc& terrain)
@@ -421,38 +660,33 @@ void Renderer::setTerrain(const TerrainDesc& terrain)
 
 void Renderer::setLighting(const Lighting& lighting)
 {
-    bool sunMoved = glm::normalize(lighting.sunDirection) != glm::normalize(lighting_.sunDirection) ||
-                    lighting.shadows != lighting_.shadows || lighting.leafMode != lighting_.leafMode;
+    glm::vec3 sun = glm::normalize(lighting.sunDirection);
+    bool changed = sun != lighting_.sunDirection || lighting.shadows != lighting_.shadows ||
+                   lighting.leafMode != lighting_.leafMode || lighting.sunColor != lighting_.sunColor;
     lighting_ = lighting;
-    lighting_.sunDirection = glm::normalize(lighting.sunDirection);
-    shadowDirty_ = shadowDirty_ || sunMoved;
+    lighting_.sunDirection = sun;
+    if (changed) {
+        shadowDirty_ = true;
+        if (!meshes_.empty())
+            captureImpostors(); // impostors carry the sun's lighting
+    }
 }
 
 void Renderer::setLines(uint32_t slot, std::span<const LineVertex> vertices)
 {
-    Buffer& b = lineBuffers_[slot];
-    if (b.size < vertices.size_bytes()) {
-        destroyBuffer(device_, b);
-        b = createBuffer(device_, std::max<VkDeviceSize>(vertices.size_bytes() * 2, 4096),
-                         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUse::Upload);
-    }
+    SlotBuffers& s = slots_[slot];
+    ensureHostBuffer(device_, s.lines, std::max<VkDeviceSize>(vertices.size_bytes(), 16), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     if (!vertices.empty())
-        std::memcpy(b.mapped, vertices.data(), vertices.size_bytes());
-    lineCounts_[slot] = uint32_t(vertices.size());
+        std::memcpy(s.lines.mapped, vertices.data(), vertices.size_bytes());
+    s.lineCount = uint32_t(vertices.size());
 }
 
 void Renderer::updateSceneBounds()
 {
     glm::vec3 lo(INFINITY), hi(-INFINITY);
-    for (const TreeInstanceDesc& d : instanceDescs_) {
-        const MeshRange& r = meshes_[d.mesh];
-        // A conservative box around the rotated, scaled mesh bounds.
-        glm::vec3 c = 0.5f * (r.boundsMin + r.boundsMax) * d.scale;
-        float radius = 0.5f * glm::length(r.boundsMax - r.boundsMin) * d.scale;
-        glm::quat q(d.rotation.w, d.rotation.x, d.rotation.y, d.rotation.z);
-        glm::vec3 centre = d.position + q * c;
-        lo = glm::min(lo, centre - glm::vec3(radius));
-        hi = glm::max(hi, centre + glm::vec3(radius));
+    for (const glm::vec4& s : instanceSpheres_) {
+        lo = glm::min(lo, glm::vec3(s) - glm::vec3(s.w));
+        hi = glm::max(hi, glm::vec3(s) + glm::vec3(s.w));
     }
     if (terrainIndexCount_ > 0) {
         lo = glm::min(lo, terrainMin_);
@@ -466,30 +700,119 @@ void Renderer::updateSceneBounds()
     sceneMax_ = hi;
 }
 
-void Renderer::drawTrees(VkCommandBuffer cmd, uint32_t pass, FrameStats* stats)
+void Renderer::cullAndSelect(const Camera& camera, float aspect, uint32_t viewportHeight, uint32_t slot)
 {
-    shader::DrawConstants constants{pass, 0, 0, 0};
-    vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                       sizeof(constants), &constants);
-    if (drawCommandCount_ > 0) {
+    glm::vec4 planes[6];
+    frustumPlanes(viewProjection(camera, aspect), planes);
+    // Pixels per metre at distance 1: a tree h metres tall at distance d is h * k / d pixels.
+    const float k = 0.5f * float(viewportHeight) / std::tan(0.5f * camera.fovY);
+
+    frameInstances_.clear();
+    frameBark_.clear();
+    frameLeaves_.clear();
+    lodStats_ = LodStats{};
+    std::vector<uint32_t> levelOf(instanceOrder_.size());
+    std::vector<float> distanceOf(instanceOrder_.size(), 0.0f);
+    for (size_t o = 0; o < instanceOrder_.size(); ++o) {
+        uint32_t i = instanceOrder_[o];
+        const glm::vec4& s = instanceSpheres_[i];
+        bool visible = true;
+        for (const glm::vec4& p : planes)
+            visible = visible && glm::dot(glm::vec3(p), glm::vec3(s)) + p.w > -s.w;
+        if (!visible) {
+            levelOf[o] = 3;
+            lodStats_.culled++;
+            continue;
+        }
+        float distance = std::max(glm::length(glm::vec3(s) - camera.position) - s.w, 0.1f);
+        distanceOf[o] = distance;
+        float pixels = instanceHeights_[i] * k / distance;
+        uint32_t level = pixels >= options_.lod0Pixels ? 0 : pixels >= options_.lod1Pixels ? 1 : 2;
+        if (forcedLod_ >= 0)
+            level = uint32_t(forcedLod_);
+        if (level == 2 && meshes_[instanceDescs_[i].mesh].impostorCell < 0)
+            level = 1;
+        levelOf[o] = level;
+    }
+
+    // Instances in level order, grouped by mesh within a level; a command per (level, mesh), the
+    // commands of a level sorted front to back so near trees fill the depth buffer first and hide
+    // the fragments behind them (shading, not triangles, is what lavapipe pays most for).
+    std::vector<float> barkKey, leafKey;
+    for (uint32_t level = 0; level < 3; ++level) {
+        size_t barkStart = frameBark_.size(), leafStart = frameLeaves_.size();
+        if (level == 2)
+            impostorFirst_ = uint32_t(frameInstances_.size());
+        for (size_t o = 0; o < instanceOrder_.size();) {
+            uint32_t mesh = instanceDescs_[instanceOrder_[o]].mesh;
+            uint32_t first = uint32_t(frameInstances_.size());
+            float nearest = INFINITY;
+            for (; o < instanceOrder_.size() && instanceDescs_[instanceOrder_[o]].mesh == mesh; ++o) {
+                if (levelOf[o] != level)
+                    continue;
+                nearest = std::min(nearest, distanceOf[o]);
+                const TreeInstanceDesc& d = instanceDescs_[instanceOrder_[o]];
+                frameInstances_.push_back({glm::vec4(d.position, d.scale), d.rotation,
+                                           glm::vec4(d.barkColor, d.highlighted ? 1.0f : 0.0f),
+                                           glm::vec4(level == 0 ? 1.0f : kLod1LeafScale, float(mesh), 0, 0)});
+            }
+            uint32_t count = uint32_t(frameInstances_.size()) - first;
+            if (count == 0)
+                continue;
+            lodStats_.instances[level] += count;
+            const MeshRange& r = meshes_[mesh];
+            if (level == 2) {
+                lodStats_.triangles[2] += 2ull * count;
+                continue;
+            }
+            if (r.indexCount[level] > 0) {
+                frameBark_.push_back({r.indexCount[level], count, r.firstIndex[level], r.vertexOffset, first});
+                barkKey.push_back(nearest);
+            }
+            if (r.leafCount[level] > 0) {
+                frameLeaves_.push_back({6 * r.leafCount[level], count, 6 * r.firstLeaf, first});
+                leafKey.push_back(nearest);
+            }
+            lodStats_.triangles[level] += (uint64_t(r.indexCount[level] / 3) + 2ull * r.leafCount[level]) * count;
+        }
+        sortByKey(frameBark_, barkKey, barkStart);
+        sortByKey(frameLeaves_, leafKey, leafStart);
+    }
+    impostorCount_ = uint32_t(frameInstances_.size()) - impostorFirst_;
+    barkCount_ = uint32_t(frameBark_.size());
+    leafCount_ = uint32_t(frameLeaves_.size());
+
+    SlotBuffers& sb = slots_[slot];
+    if (ensureHostBuffer(device_, sb.instances, std::max<size_t>(frameInstances_.size(), 1) * sizeof(shader::TreeInstance),
+                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT))
+        writeDescriptors(slot, sb.uniforms, sb.instances);
+    ensureHostBuffer(device_, sb.barkCommands, std::max<size_t>(frameBark_.size(), 1) * sizeof(VkDrawIndexedIndirectCommand),
+                     VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    ensureHostBuffer(device_, sb.leafCommands, std::max<size_t>(frameLeaves_.size(), 1) * sizeof(VkDrawIndirectCommand),
+                     VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    std::memcpy(sb.instances.mapped, frameInstances_.data(), frameInstances_.size() * sizeof(shader::TreeInstance));
+    std::memcpy(sb.barkCommands.mapped, frameBark_.data(), frameBark_.size() * sizeof(VkDrawIndexedIndirectCommand));
+    std::memcpy(sb.leafCommands.mapped, frameLeaves_.data(), frameLeaves_.size() * sizeof(VkDrawIndirectCommand));
+}
+
+void Renderer::drawTrees(VkCommandBuffer cmd, VkBuffer barkCommands, uint32_t barkCount, VkBuffer leafCommands,
+                         uint32_t leafCount, uint32_t pass)
+{
+    shader::DrawConstants constants{pass, 0, 0, 0, glm::mat4(1)};
+    vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(constants), &constants);
+    if (barkCount > 0) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                           pass == shader::kPassShadow ? barkShadowPipeline_ : barkPipeline_);
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &barkVertices_.buffer, &offset);
         vkCmdBindIndexBuffer(cmd, barkIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
-        vkCmdDrawIndexedIndirect(cmd, barkCommands_.buffer, 0, drawCommandCount_, sizeof(VkDrawIndexedIndirectCommand));
-        if (stats)
-            stats->drawCalls++;
+        vkCmdDrawIndexedIndirect(cmd, barkCommands, 0, barkCount, sizeof(VkDrawIndexedIndirectCommand));
     }
-    if (leafDrawCount_ > 0) {
+    if (leafCount > 0) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                           pass == shader::kPassShadow ? leafShadowPipeline_ : leafPipeline_);
-        vkCmdDrawIndirect(cmd, leafCommands_.buffer, 0, leafDrawCount_, sizeof(VkDrawIndirectCommand));
-        if (stats)
-            stats->drawCalls++;
+        vkCmdDrawIndirect(cmd, leafCommands, 0, leafCount, sizeof(VkDrawIndirectCommand));
     }
-    if (stats)
-        stats->triangles += barkTrianglesPerFrame_ + leafTrianglesPerFrame_;
 }
 
 void Renderer::renderShadowMap(VkCommandBuffer cmd)
@@ -528,7 +851,8 @@ void Renderer::renderShadowMap(VkCommandBuffer cmd)
         vkCmdSetViewport(cmd, 0, 1, &vp);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
         vkCmdSetDepthBias(cmd, 1.5f, 0.0f, 2.0f);
-        drawTrees(cmd, shader::kPassShadow, nullptr);
+        drawTrees(cmd, shadowBarkCommands_.buffer, shadowBarkCount_, shadowLeafCommands_.buffer, shadowLeafCount_,
+                  shader::kPassShadow);
     }
     vkCmdEndRendering(cmd);
 
@@ -541,38 +865,44 @@ void Renderer::renderShadowMap(VkCommandBuffer cmd)
     shadowDirty_ = false;
 }
 
+shader::FrameUniforms Renderer::frameUniforms(const Camera& camera, float aspect) const
+{
+    shader::FrameUniforms u{};
+    u.viewProj = viewProjection(camera, aspect);
+    u.inverseViewProj = glm::inverse(u.viewProj);
+    u.lightViewProj = lightViewProj_;
+    glm::vec3 right = glm::normalize(glm::cross(camera.forward, camera.up));
+    glm::vec3 up = glm::cross(right, camera.forward);
+    u.cameraPosition = glm::vec4(camera.position, 0);
+    u.cameraRight = glm::vec4(right, float(uint32_t(lighting_.leafMode)));
+    u.cameraUp = glm::vec4(up, 0);
+    u.sunDirection = glm::vec4(lighting_.sunDirection, lighting_.shadows ? 1.0f : 0.0f);
+    u.sunColor = glm::vec4(lighting_.sunColor, 0);
+    u.skyHorizon = glm::vec4(lighting_.skyHorizon, lighting_.fogDensity);
+    u.skyZenith = glm::vec4(lighting_.skyZenith, 0);
+    u.shadowParams = glm::vec4(1.0f / float(shadowMap_.width), 0.0005f, 0, 0);
+    u.atlasParams = glm::vec4(float(atlasPerRow_), float(atlasRows_), 0, 0);
+    return u;
+}
+
 FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, const Camera& camera, uint32_t slot)
 {
     FrameStats stats;
-    // The shadow pass, when due, sets the light matrix; the uniforms written below (before submission)
-    // hold it for both passes.
-    bool shadowNow = shadowDirty_ || !shadowInitialized_;
+    SlotBuffers& sb = slots_[slot];
+    const float aspect = float(target.width) / float(std::max(target.height, 1u));
+    cullAndSelect(camera, aspect, target.height, slot);
 
-    // Frame uniforms (the light matrix is the one the shadow pass below uses).
-    auto writeUniforms = [&] {
-        shader::FrameUniforms u{};
-        float aspect = float(target.width) / float(std::max(target.height, 1u));
-        u.viewProj = viewProjection(camera, aspect);
-        u.inverseViewProj = glm::inverse(u.viewProj);
-        u.lightViewProj = lightViewProj_;
-        glm::vec3 right = glm::normalize(glm::cross(camera.forward, camera.up));
-        glm::vec3 up = glm::cross(right, camera.forward);
-        u.cameraPosition = glm::vec4(camera.position, 0);
-        u.cameraRight = glm::vec4(right, float(uint32_t(lighting_.leafMode)));
-        u.cameraUp = glm::vec4(up, 0);
-        u.sunDirection = glm::vec4(lighting_.sunDirection, lighting_.shadows ? 1.0f : 0.0f);
-        u.sunColor = glm::vec4(lighting_.sunColor, 0);
-        u.skyHorizon = glm::vec4(lighting_.skyHorizon, lighting_.fogDensity);
-        u.skyZenith = glm::vec4(lighting_.skyZenith, 0);
-        u.shadowParams = glm::vec4(1.0f / float(shadowMap_.width), 0.0005f, 0, 0);
-        std::memcpy(frameUniforms_[slot].mapped, &u, sizeof(u));
-    };
-    if (shadowNow) {
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &sets_[slot], 0, nullptr);
+    // The shadow pass, when due, sets the light matrix; the uniforms written below (before submission)
+    // hold it for every pass of this frame, the shadow set reading the same slot's buffer.
+    if (shadowDirty_ || !shadowInitialized_) {
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1,
+                                &sets_[options_.framesInFlight + slot], 0, nullptr);
         renderShadowMap(cmd);
         stats.shadowRendered = true;
+        stats.drawCalls += (shadowBarkCount_ > 0) + (shadowLeafCount_ > 0);
     }
-    writeUniforms();
+    shader::FrameUniforms u = frameUniforms(camera, aspect);
+    std::memcpy(sb.uniforms.mapped, &u, sizeof(u));
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &sets_[slot], 0, nullptr);
 
     VkImageMemoryBarrier2 before[2] = {
@@ -610,10 +940,21 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
     vkCmdSetViewport(cmd, 0, 1, &vp);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
 
-    shader::DrawConstants constants{shader::kPassMain, 0, 0, 0};
-    vkCmdPushConstants(cmd, pipelineLayout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                       sizeof(constants), &constants);
+    shader::DrawConstants constants{shader::kPassMain, 0, 0, 0, glm::mat4(1)};
+    vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(constants), &constants);
+    drawTrees(cmd, sb.barkCommands.buffer, barkCount_, sb.leafCommands.buffer, leafCount_, shader::kPassMain);
+    stats.drawCalls += (barkCount_ > 0) + (leafCount_ > 0);
+    if (impostorCount_ > 0) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, impostorPipeline_);
+        vkCmdDraw(cmd, 6, impostorCount_, 0, impostorFirst_);
+        stats.drawCalls++;
+    }
+    stats.triangles += lodStats_.triangles[0] + lodStats_.triangles[1] + lodStats_.triangles[2];
+    // The terrain after the trees (and the sky last): what the trees cover fails the depth test before
+    // it is shaded.
     if (terrainIndexCount_ > 0) {
+        shader::DrawConstants terrainConstants{shader::kPassMain, 0, 0, 0, glm::mat4(1)};
+        vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(terrainConstants), &terrainConstants);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, terrainPipeline_);
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &terrainVertices_.buffer, &offset);
@@ -622,17 +963,16 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
         stats.drawCalls++;
         stats.triangles += terrainIndexCount_ / 3;
     }
-    drawTrees(cmd, shader::kPassMain, &stats);
 
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipeline_);
     vkCmdDraw(cmd, 3, 1, 0, 0);
     stats.drawCalls++;
 
-    if (overlaysVisible_ && lineCounts_[slot] > 0) {
+    if (overlaysVisible_ && sb.lineCount > 0) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, linePipeline_);
         VkDeviceSize offset = 0;
-        vkCmdBindVertexBuffers(cmd, 0, 1, &lineBuffers_[slot].buffer, &offset);
-        vkCmdDraw(cmd, lineCounts_[slot], 1, 0, 0);
+        vkCmdBindVertexBuffers(cmd, 0, 1, &sb.lines.buffer, &offset);
+        vkCmdDraw(cmd, sb.lineCount, 1, 0, 0);
         stats.drawCalls++;
     }
     vkCmdEndRendering(cmd);

@@ -3,8 +3,13 @@
 //
 // Bark of every tree mesh lives in one vertex and one index arena, leaves in one card arena; all
 // instances of all meshes are drawn with one indexed indirect draw (bark) and one indirect draw
-// (leaves), a command per mesh, so draw calls do not grow with the tree count. The shadow map is
-// re-rendered only when geometry or the sun changed.
+// (leaves), a command per mesh and level of detail, so draw calls do not grow with the tree count.
+//
+// Level of detail, chosen per instance and frame from the tree's height on screen after frustum
+// culling: level 0 is the full mesh; level 1 a meshoptimizer-simplified bark and a third of the
+// leaves, grown to keep the crown's cover; far trees are impostors, one card showing the tree's
+// capture in an atlas. Each tree is drawn at exactly one level, so there are no holes. The shadow map
+// (level 1 for every tree) is re-rendered only when geometry or the sun changed.
 //
 // Thread safety: one thread. Content setters wait for the GPU to go idle (they replace buffers a
 // frame in flight may read); record() never waits.
@@ -13,6 +18,8 @@
 #include "render_types.h"
 #include "vk/device.h"
 #include "vk/resources.h"
+
+#include "shaders/interop.h"
 
 #include <vulkan/vulkan.h>
 
@@ -29,6 +36,17 @@ struct RendererOptions {
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     uint32_t shadowMapSize = 2048;
     uint32_t framesInFlight = 2; // frame slots: record(slot) for slot < framesInFlight
+    // A tree at least this many pixels tall on screen is drawn at level 0, at least lod1Pixels at
+    // level 1, smaller ones as impostors. lod1Pixels = 0 turns impostors off.
+    float lod0Pixels = 420.0f;
+    float lod1Pixels = 150.0f;
+    uint32_t impostorWidth = 96, impostorHeight = 128; // atlas cell, pixels
+};
+
+struct LodStats {
+    uint32_t instances[3] = {}; // drawn at level 0, level 1, as impostors
+    uint32_t culled = 0;
+    uint64_t triangles[3] = {};
 };
 
 // Where a frame goes. The colour image must allow COLOR_ATTACHMENT usage; the depth image is the
@@ -58,6 +76,9 @@ public:
     // Overlay lines for frame slot `slot` (pairs of vertices; drawn on top of the scene, depth-tested).
     void setLines(uint32_t slot, std::span<const LineVertex> vertices);
     void setOverlaysVisible(bool visible) { overlaysVisible_ = visible; }
+    // Overrides the level of detail for every tree (0, 1 or 2 = impostor), or -1 to choose by distance.
+    void forceLod(int level) { forcedLod_ = level; }
+    const LodStats& lodStats() const { return lodStats_; }
 
     // Records one frame. `slot` selects the per-frame uniform buffer: the caller guarantees the
     // previous frame that used it has finished.
@@ -71,17 +92,27 @@ public:
 
 private:
     struct MeshRange {
-        uint32_t firstIndex, indexCount;
         int32_t vertexOffset;
-        uint32_t firstLeaf, leafCount;
+        uint32_t firstIndex[2], indexCount[2]; // bark triangles per level
+        uint32_t firstLeaf, leafCount[2];      // a level draws a prefix of the mesh's (spread) leaves
         glm::vec3 boundsMin, boundsMax;
+        int32_t impostorCell;                  // -1: no impostor (level 1 instead)
+    };
+    struct SlotBuffers {
+        Buffer uniforms, instances, barkCommands, leafCommands, lines;
+        uint32_t lineCount = 0;
     };
 
     void createPipelines();
-    void writeDescriptors();
+    void writeDescriptors(uint32_t set, const Buffer& uniforms, const Buffer& instances);
     void updateSceneBounds();
+    void buildShadowDraws();
+    void captureImpostors();
     void renderShadowMap(VkCommandBuffer cmd);
-    void drawTrees(VkCommandBuffer cmd, uint32_t pass, FrameStats* stats);
+    void cullAndSelect(const Camera& camera, float aspect, uint32_t viewportHeight, uint32_t slot);
+    void drawTrees(VkCommandBuffer cmd, VkBuffer barkCommands, uint32_t barkCount, VkBuffer leafCommands,
+                   uint32_t leafCount, uint32_t pass);
+    shader::FrameUniforms frameUniforms(const Camera& camera, float aspect) const;
 
     const Device& device_;
     RendererOptions options_;
@@ -89,28 +120,40 @@ private:
     VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
     VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
     VkDescriptorPool descriptorPool_ = VK_NULL_HANDLE;
-    std::vector<VkDescriptorSet> sets_;
+    std::vector<VkDescriptorSet> sets_; // main per slot, shadow per slot, then impostor capture
     VkPipeline barkPipeline_ = VK_NULL_HANDLE, barkShadowPipeline_ = VK_NULL_HANDLE;
     VkPipeline leafPipeline_ = VK_NULL_HANDLE, leafShadowPipeline_ = VK_NULL_HANDLE;
+    VkPipeline barkCapturePipeline_ = VK_NULL_HANDLE, leafCapturePipeline_ = VK_NULL_HANDLE;
     VkPipeline terrainPipeline_ = VK_NULL_HANDLE, skyPipeline_ = VK_NULL_HANDLE, linePipeline_ = VK_NULL_HANDLE;
+    VkPipeline impostorPipeline_ = VK_NULL_HANDLE;
 
-    GpuImage leafTexture_, barkTexture_, shadowMap_;
-    VkSampler textureSampler_ = VK_NULL_HANDLE, shadowSampler_ = VK_NULL_HANDLE;
+    GpuImage leafTexture_, barkTexture_, shadowMap_, impostorAtlas_;
+    VkSampler textureSampler_ = VK_NULL_HANDLE, shadowSampler_ = VK_NULL_HANDLE, atlasSampler_ = VK_NULL_HANDLE;
+    uint32_t atlasPerRow_ = 1, atlasRows_ = 1;
 
-    Buffer barkVertices_, barkIndices_, leafCards_;
+    Buffer barkVertices_, barkIndices_, leafCards_, meshInfos_;
     std::vector<MeshRange> meshes_;
-    Buffer instances_, barkCommands_, leafCommands_;
-    uint32_t drawCommandCount_ = 0, leafDrawCount_ = 0;
-    uint64_t barkTrianglesPerFrame_ = 0, leafTrianglesPerFrame_ = 0;
     std::vector<TreeInstanceDesc> instanceDescs_;
+    std::vector<uint32_t> instanceOrder_;   // instance indices sorted by mesh
+    std::vector<glm::vec4> instanceSpheres_; // world bounding spheres (xyz centre, w radius)
+    std::vector<float> instanceHeights_;    // world height of each instance's tree
+
+    // The shadow pass draws every tree at level 1 from these static buffers.
+    Buffer shadowInstances_, shadowBarkCommands_, shadowLeafCommands_, captureUniforms_, captureInstance_;
+    uint32_t shadowBarkCount_ = 0, shadowLeafCount_ = 0;
+
+    // Per frame slot: what culling and level selection chose.
+    std::vector<SlotBuffers> slots_;
+    uint32_t barkCount_ = 0, leafCount_ = 0, impostorFirst_ = 0, impostorCount_ = 0;
+    std::vector<shader::TreeInstance> frameInstances_;
+    std::vector<VkDrawIndexedIndirectCommand> frameBark_;
+    std::vector<VkDrawIndirectCommand> frameLeaves_;
+    LodStats lodStats_;
+    int forcedLod_ = -1;
 
     Buffer terrainVertices_, terrainIndices_;
     uint32_t terrainIndexCount_ = 0;
     glm::vec3 terrainMin_{0}, terrainMax_{0};
-
-    std::vector<Buffer> frameUniforms_;
-    std::vector<Buffer> lineBuffers_;
-    std::vector<uint32_t> lineCounts_;
     bool overlaysVisible_ = true;
 
     Lighting lighting_;

@@ -8,6 +8,7 @@ set(SYLVA_SHADER_SOURCES
   leaf.vert.glsl leaf.frag.glsl leaf_shadow.frag.glsl
   terrain.vert.glsl terrain.frag.glsl
   sky.vert.glsl sky.frag.glsl
+  impostor.vert.glsl impostor.frag.glsl
   lines.vert.glsl lines.frag.glsl
 )
 set(SYLVA_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/spirv)

@@ -23,5 +23,7 @@ void main()
     outNormal = rotateByQuaternion(inst.rotation, normalize(inNormal.xyz));
     outUv = inUv;
     outColor = inst.barkColor;
-    gl_Position = (draw.pass == kPassShadow ? frame.lightViewProj : frame.viewProj) * vec4(world, 1.0);
+    mat4 viewProj = draw.pass == kPassShadow ? frame.lightViewProj
+                  : draw.pass == kPassCapture ? draw.captureViewProj : frame.viewProj;
+    gl_Position = viewProj * vec4(world, 1.0);
 }

@@ -11,7 +11,8 @@ vec3 rotateByQuaternion(vec4 q, vec3 v)
     return v + q.w * t + cross(q.xyz, t);
 }
 
-// Fraction of sunlight reaching a world point: 3x3 PCF over the shadow map.
+// Fraction of sunlight reaching a world point: four bilinear depth-compare taps (each a 2x2 PCF in
+// the sampler), so soft edges cost four samples. Fragment work dominates on lavapipe.
 float sunVisibility(vec3 worldPos, vec3 normal)
 {
     if (frame.sunDirection.w < 0.5)
@@ -22,17 +23,32 @@ float sunVisibility(vec3 worldPos, vec3 normal)
     if (uv.x <= 0.0 || uv.y <= 0.0 || uv.x >= 1.0 || uv.y >= 1.0 || p.z >= 1.0)
         return 1.0;
     float texel = frame.shadowParams.x;
-    float sum = 0.0;
-    for (int y = -1; y <= 1; ++y)
-        for (int x = -1; x <= 1; ++x)
-            sum += texture(shadowMap, vec3(uv + vec2(x, y) * texel, p.z - frame.shadowParams.y));
-    return sum / 9.0;
+    float z = p.z - frame.shadowParams.y;
+    float sum = texture(shadowMap, vec3(uv + vec2(-0.75, -0.75) * texel, z)) +
+                texture(shadowMap, vec3(uv + vec2(0.75, -0.75) * texel, z)) +
+                texture(shadowMap, vec3(uv + vec2(-0.75, 0.75) * texel, z)) +
+                texture(shadowMap, vec3(uv + vec2(0.75, 0.75) * texel, z));
+    return sum * 0.25;
+}
+
+// One bilinear tap: for leaves, whose own cut-outs hide the difference, at a quarter of the cost.
+float sunVisibilityFast(vec3 worldPos, vec3 normal)
+{
+    if (frame.sunDirection.w < 0.5)
+        return 1.0;
+    vec4 p = frame.lightViewProj * vec4(worldPos + normal * 0.03, 1.0);
+    p.xyz /= p.w;
+    vec2 uv = p.xy * 0.5 + 0.5;
+    if (uv.x <= 0.0 || uv.y <= 0.0 || uv.x >= 1.0 || uv.y >= 1.0 || p.z >= 1.0)
+        return 1.0;
+    return texture(shadowMap, vec3(uv, p.z - frame.shadowParams.y));
 }
 
 vec3 skyColor(vec3 dir)
 {
+    // sqrt instead of pow: lavapipe shades on the CPU, where every transcendental counts.
     float up = clamp(dir.y, 0.0, 1.0);
-    return mix(frame.skyHorizon.rgb, frame.skyZenith.rgb, pow(up, 0.6));
+    return mix(frame.skyHorizon.rgb, frame.skyZenith.rgb, sqrt(up));
 }
 
 // Hemispheric ambient: sky from above, warm ground bounce from below.

@@ -21,11 +21,14 @@ SYLVA_CONST kBindingLeaves = 2;        // storage uint[]: leaves, kLeafWords wor
 SYLVA_CONST kBindingLeafTexture = 3;   // combined image sampler: the generated leaf (alpha = blade)
 SYLVA_CONST kBindingBarkTexture = 4;   // combined image sampler: the generated bark
 SYLVA_CONST kBindingShadowMap = 5;     // combined image sampler with depth compare: the sun's shadow map
+SYLVA_CONST kBindingMeshes = 6;        // storage MeshInfo[]: per tree mesh, for impostors
+SYLVA_CONST kBindingImpostors = 7;     // combined image sampler: the impostor atlas, one cell per mesh
 
 SYLVA_CONST kLeafWords = 9;            // position xyz, size, orientation quaternion xyzw, RGBA8 colour
 
 SYLVA_CONST kPassMain = 0;             // push constant `pass`: shade into the colour target
 SYLVA_CONST kPassShadow = 1;           // ... or write depth as seen from the sun
+SYLVA_CONST kPassCapture = 2;          // ... or draw one mesh into its impostor cell (captureViewProj)
 
 SYLVA_CONST kLeafModeAxis = 0;         // leaves turn about their stalk axis toward the camera
 SYLVA_CONST kLeafModeFacing = 1;       // leaves face the camera (screen-aligned)
@@ -44,6 +47,7 @@ struct FrameUniforms {
     vec4 skyHorizon;       // rgb, w = fog density per metre
     vec4 skyZenith;        // rgb, w unused
     vec4 shadowParams;     // x = 1 / shadow map size, y = depth bias, zw unused
+    vec4 atlasParams;      // x = impostor cells per atlas row, y = atlas rows, zw unused
 };
 
 // Per drawn tree. std430.
@@ -51,14 +55,23 @@ struct TreeInstance {
     vec4 positionScale;    // world position of the tree's base, uniform scale
     vec4 rotation;         // unit quaternion xyzw, tree-local to world
     vec4 barkColor;        // rgb tint of the bark texture, w = 1 when highlighted (selection)
+    vec4 params;           // x = leaf size scale (thinned leaves grow to keep the crown's cover),
+                           // y = mesh index, zw unused
+};
+
+// Per tree mesh. std430.
+struct MeshInfo {
+    vec4 boundsMin;        // tree-local bounds; w = impostor atlas cell, or -1 without one
+    vec4 boundsMax;        // w unused
 };
 
 // Push constants.
 struct DrawConstants {
-    uint pass;             // kPassMain or kPassShadow
+    uint pass;             // kPassMain, kPassShadow or kPassCapture
     uint padding0;
     uint padding1;
     uint padding2;
+    mat4 captureViewProj;  // kPassCapture: the impostor cell's orthographic view
 };
 
 #ifdef __cplusplus

@@ -21,7 +21,7 @@ void main()
     if (dot(n, toEye) < 0.0)
         n = -n;
     vec3 sun = frame.sunDirection.xyz;
-    float visibility = sunVisibility(inWorld, n);
+    float visibility = sunVisibilityFast(inWorld, n);
     // Wrapped diffuse for the side facing the sun, translucency for light coming through the blade.
     float diffuse = max(dot(n, sun) * 0.6 + 0.4, 0.0);
     float translucency = pow(max(dot(-toEye, sun), 0.0), 3.0) * 0.6;

@@ -52,12 +52,13 @@ void main()
         xAxis = dot(side, side) > 1e-8 ? normalize(side) : normalize(cross(stalk, blade));
         normal = normalize(mix(blade, toEye, 0.5));
     }
-    float s = size * scale;
+    float s = size * scale * inst.params.x;
     world += (xAxis * corner.x + yAxis * corner.y) * s;
 
     outWorld = world;
     outNormal = normal;
     outUv = vec2(corner.x + 0.5, 1.0 - corner.y);
     outColor = color;
-    gl_Position = (shadow ? frame.lightViewProj : frame.viewProj) * vec4(world, 1.0);
+    mat4 viewProj = shadow ? frame.lightViewProj : draw.pass == kPassCapture ? draw.captureViewProj : frame.viewProj;
+    gl_Position = viewProj * vec4(world, 1.0);
 }

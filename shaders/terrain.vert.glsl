@@ -8,9 +8,27 @@ layout(location = 2) in vec2 inUv;
 
 layout(location = 0) out vec3 outWorld;
 layout(location = 1) out vec3 outNormal;
+layout(location = 2) out vec3 outAlbedo;
+
+float hash(vec2 p)
+{
+    return fract(sin(dot(p, vec2(127.1, 311.7))) * 43758.5453);
+}
+
+float noise(vec2 p)
+{
+    vec2 i = floor(p), f = fract(p);
+    vec2 u = f * f * (3.0 - 2.0 * f);
+    return mix(mix(hash(i), hash(i + vec2(1, 0)), u.x), mix(hash(i + vec2(0, 1)), hash(i + vec2(1, 1)), u.x), u.y);
+}
 
 void main()
 {
+    // Grass and soil patches at two scales, per vertex (the grid is finer than the patches).
+    float patches = noise(inPosition.xz * 0.08) * 0.6 + noise(inPosition.xz * 0.45) * 0.4;
+    vec3 grass = mix(vec3(0.07, 0.12, 0.03), vec3(0.15, 0.19, 0.05), patches);
+    vec3 soil = vec3(0.17, 0.13, 0.08);
+    outAlbedo = mix(grass, soil, smoothstep(0.62, 0.8, noise(inPosition.xz * 0.05 + 7.0)));
     outWorld = inPosition;
     outNormal = normalize(inNormal.xyz);
     gl_Position = frame.viewProj * vec4(inPosition, 1.0);

@@ -27,6 +27,8 @@ Renders SCENE headless (no window needed; Mesa's lavapipe works) into an opaque 
   --frames N          render N frames and save the last (default 1); frames advance by --time-step
   --time-step DT      seconds per frame (default 1/60); time never comes from the clock
   --device D          lavapipe, a device index or a name substring (default: the best GPU)
+  --lod N             draw every tree at one level of detail: 0 full, 1 reduced, 2 impostor
+                      (default: chosen per tree from its size on screen)
   --validate          run under the Khronos validation layer; validation errors make it fail
   --json              print {"device", "frame_ms", "draw_calls", "triangles", "validation_errors", ...}
 )";
@@ -47,6 +49,7 @@ struct RenderSetup {
     std::string device;
     bool validate = false;
     bool shadows = true;
+    int forcedLod = -1; // --lod: draw every tree at this level (0 full, 1 reduced, 2 impostor)
 };
 
 double percentile(std::vector<double> v, double q)
@@ -103,6 +106,7 @@ int openSession(const RenderSetup& setup, RenderSession& s)
     engine::Lighting lighting = sceneLighting(s.grown);
     lighting.shadows = setup.shadows;
     s.renderer->setLighting(lighting);
+    s.renderer->forceLod(setup.forcedLod);
     s.target = std::make_unique<engine::OffscreenTarget>(s.device, setup.width, setup.height);
     return 0;
 }
@@ -115,6 +119,7 @@ bool parseSetup(CliArgs& args, RenderSetup& setup)
     setup.device = args.value("device").value_or("");
     setup.validate = args.flag("validate");
     setup.shadows = !args.flag("no-shadows");
+    setup.forcedLod = int(args.integer("lod", -1, 0, 2));
     return args.ok();
 }
 
@@ -122,7 +127,7 @@ bool parseSetup(CliArgs& args, RenderSetup& setup)
 
 int runRender(int argc, char** argv)
 {
-    CliArgs args(argc, argv, {"o", "output", "width", "height", "camera", "frames", "time-step", "device"},
+    CliArgs args(argc, argv, {"o", "output", "width", "height", "camera", "frames", "time-step", "device", "lod"},
                  {"validate", "no-shadows", "json", "help"});
     if (args.flag("help")) {
         std::fputs(kRenderUsage, stdout);
@@ -203,7 +208,7 @@ int runRender(int argc, char** argv)
 
 int runBenchRender(int argc, char** argv)
 {
-    CliArgs args(argc, argv, {"scene", "frames", "width", "height", "camera", "device"},
+    CliArgs args(argc, argv, {"scene", "frames", "width", "height", "camera", "device", "lod"},
                  {"validate", "no-shadows", "json", "help"});
     if (args.flag("help")) {
         std::fputs(kBenchRenderUsage, stdout);
@@ -246,6 +251,10 @@ int runBenchRender(int argc, char** argv)
         out["fps"] = 1000.0 / median;
         out["triangles"] = stats.triangles;
         out["draw_calls"] = stats.drawCalls;
+        const engine::LodStats& lod = s.renderer->lodStats();
+        out["lod"] = {{"instances", {lod.instances[0], lod.instances[1], lod.instances[2]}},
+                      {"triangles", {lod.triangles[0], lod.triangles[1], lod.triangles[2]}},
+                      {"culled", lod.culled}};
         out["first_frame_ms"] = firstMs;
         out["first_frame_renders_shadows"] = first.shadowRendered;
         out["trees"] = s.grown.trees.size();
@@ -255,6 +264,11 @@ int runBenchRender(int argc, char** argv)
                     setup.height, s.device.name.c_str(), frames);
         std::printf("  %.2f ms per frame (p95 %.2f ms, %.1f fps), %llu triangles, %u draw calls per frame\n", median,
                     percentile(frameMs, 0.95), 1000.0 / median, (unsigned long long)stats.triangles, stats.drawCalls);
+        const engine::LodStats& lod = s.renderer->lodStats();
+        std::printf("  level of detail: %u full (%llu triangles), %u reduced (%llu), %u impostors (%llu), %u culled\n",
+                    lod.instances[0], (unsigned long long)lod.triangles[0], lod.instances[1],
+                    (unsigned long long)lod.triangles[1], lod.instances[2], (unsigned long long)lod.triangles[2],
+                    lod.culled);
         std::printf("  first frame (with the shadow map) %.2f ms\n", firstMs);
     }
     return 0;

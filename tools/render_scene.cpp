@@ -54,7 +54,10 @@ void uploadScene(const GrownScene& grown, engine::Renderer& renderer)
 
     renderer.setInstances(sceneInstances(grown));
 
-    TerrainMesh terrain = makeTerrainMesh(grown.scene);
+    // 2 m cells: the terrain's features are tens of metres, and lavapipe pays per triangle.
+    TerrainMeshOptions terrainOptions;
+    terrainOptions.cellSize = 2.0f;
+    TerrainMesh terrain = makeTerrainMesh(grown.scene, terrainOptions);
     std::vector<engine::MeshVertex> vertices(terrain.positions.size());
     for (size_t i = 0; i < vertices.size(); ++i)
         vertices[i] = terrainVertex(terrain.positions[i], terrain.normals[i]);

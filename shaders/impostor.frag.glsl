@@ -1,0 +1,18 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+
+layout(set = 0, binding = kBindingImpostors) uniform sampler2D impostorAtlas;
+
+layout(location = 0) in vec3 inWorld;
+layout(location = 1) in vec2 inUv;
+layout(location = 0) out vec4 outColor;
+
+void main()
+{
+    vec4 c = textureLod(impostorAtlas, inUv, 0.0);
+    if (c.a < 0.5)
+        discard;
+    // The capture is already lit and tone-mapped; only the fog is the viewer's.
+    outColor = vec4(applyFog(c.rgb, inWorld), 1.0);
+}

@@ -1,0 +1,35 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+
+// Far trees as impostors: one card per tree, turned about the vertical toward the camera, showing the
+// tree's cell of the impostor atlas (a capture of its reduced mesh, lit by the sun).
+layout(std430, set = 0, binding = kBindingInstances) readonly buffer Instances { TreeInstance instances[]; };
+layout(std430, set = 0, binding = kBindingMeshes) readonly buffer Meshes { MeshInfo meshes[]; };
+
+layout(location = 0) out vec3 outWorld;
+layout(location = 1) out vec2 outUv;
+
+const vec2 kCorners[6] = vec2[](vec2(0, 0), vec2(1, 0), vec2(1, 1), vec2(0, 0), vec2(1, 1), vec2(0, 1));
+
+void main()
+{
+    TreeInstance inst = instances[gl_InstanceIndex];
+    MeshInfo mesh = meshes[uint(inst.params.y)];
+    vec2 corner = kCorners[gl_VertexIndex % 6];
+    float scale = inst.positionScale.w;
+    vec3 lo = mesh.boundsMin.xyz, hi = mesh.boundsMax.xyz;
+    float halfWidth = 0.5 * max(hi.x - lo.x, hi.z - lo.z) * scale;
+    vec3 centre = rotateByQuaternion(inst.rotation, vec3(0.5 * (lo.x + hi.x), lo.y, 0.5 * (lo.z + hi.z)) * scale) +
+                  inst.positionScale.xyz;
+    vec3 toEye = frame.cameraPosition.xyz - centre;
+    vec3 right = normalize(cross(vec3(0, 1, 0), vec3(toEye.x, 0, toEye.z) + vec3(1e-5, 0, 0)));
+    vec3 world = centre + right * ((corner.x - 0.5) * 2.0 * halfWidth) + vec3(0, corner.y * (hi.y - lo.y) * scale, 0);
+
+    float cell = mesh.boundsMin.w;
+    float perRow = frame.atlasParams.x, rows = frame.atlasParams.y;
+    vec2 cellOrigin = vec2(mod(cell, perRow), floor(cell / perRow));
+    outUv = (cellOrigin + vec2(corner.x, 1.0 - corner.y)) / vec2(perRow, rows);
+    outWorld = world;
+    gl_Position = frame.viewProj * vec4(world, 1.0);
+}
