@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_subdirectory(growth)
 add_subdirectory(scene)
+add_subdirectory(edit)
 add_subdirectory(cli)
 add_subdirectory(bench)
 add_subdirectory(export)

@@ -16,6 +16,8 @@ add_library(sylva_app STATIC
   cmd_validate.cpp
   cmd_render.cpp
   cmd_export.cpp
+  cmd_replay.cpp
+  cmd_bench_forest.cpp
   view_camera.cpp
   cmd_view.cpp
 )

@@ -18,7 +18,14 @@ namespace sylva {
 
 namespace {
 
-const char* kBenchUsage = R"(usage: sylva bench grow [--scene S] [--species NAME] [--trees N] [--threads N] [--runs R] [--json]
+const char* kBenchUsage = R"(usage: sylva bench grow|forest|edit|render [options] [--json]
+
+  grow      growth and meshing speed of one species (below)
+  forest    a cold build of a scattered forest (--trees N, --threads N)
+  edit      from a volume edit to the regrown mesh, median and 95th percentile
+  render    frame times of a scene (sylva bench render --help)
+
+usage: sylva bench grow [--scene S] [--species NAME] [--trees N] [--threads N] [--runs R] [--json]
 
 Grows N distinct trees of one species (default: the first species of scenes/forest.json) R times
 after a warm-up run and reports steady-state trees per second, milliseconds per tree (median and
@@ -192,11 +199,15 @@ int runBench(int argc, char** argv)
         return benchGrow(argc - 1, argv + 1);
     if (argc >= 2 && std::string(argv[1]) == "render")
         return runBenchRender(argc - 1, argv + 1);
+    if (argc >= 2 && std::string(argv[1]) == "forest")
+        return runBenchForest(argc - 1, argv + 1);
+    if (argc >= 2 && std::string(argv[1]) == "edit")
+        return runBenchEdit(argc - 1, argv + 1);
     if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
         std::fputs(kBenchUsage, stdout);
         return 0;
     }
-    std::fprintf(stderr, "sylva bench: expected a benchmark name: grow or render\n\n%s", kBenchUsage);
+    std::fprintf(stderr, "sylva bench: expected a benchmark name: grow, forest, edit or render\n\n%s", kBenchUsage);
     return 2;
 }
 

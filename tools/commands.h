@@ -11,5 +11,8 @@ int runRender(int argc, char** argv);
 int runView(int argc, char** argv);
 int runBenchRender(int argc, char** argv);
 int runExport(int argc, char** argv);
+int runReplay(int argc, char** argv);
+int runBenchForest(int argc, char** argv);
+int runBenchEdit(int argc, char** argv);
 
 } // namespace sylva

@@ -23,7 +23,8 @@ commands:
   grow SCENE            grow a scene's trees in parallel and report each one
   render SCENE -o PNG   render a scene headless into a PNG
   export SCENE -o GLB   export trees or a forest to glTF 2.0 (.glb or .gltf)
-  bench grow|render     measure growth and meshing speed, or frame times
+  replay SCENE SCRIPT   apply a script of edit commands headlessly (-o OUT.json saves the result)
+  bench NAME            measure speed: grow, forest, edit or render
 
 With no command, sylva opens the default forest (scenes/forest.json) in a window, or, when there is
 no display, renders it headless into sylva-forest.png and prints where it went.
@@ -75,6 +76,8 @@ int main(int argc, char** argv)
             return sylva::runRender(argc - 1, argv + 1);
         if (command == "export")
             return sylva::runExport(argc - 1, argv + 1);
+        if (command == "replay")
+            return sylva::runReplay(argc - 1, argv + 1);
         std::fprintf(stderr, "sylva: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return 2;
     } catch (const engine::VulkanError& e) {

@@ -1,5 +1,5 @@
 # sylva_scene: the scene format (load, validate, save), terrain, scatter and expansion into growth specs.
-# nlohmann-json stays private and inside json_strict.cpp, scene_load.cpp and scene_save.cpp.
+# nlohmann-json stays private and inside json_strict.cpp, scene_load.cpp, scene_save.cpp and command_json.cpp.
 add_library(sylva_scene STATIC
   scene.cpp
   json_strict.cpp
@@ -9,6 +9,9 @@ add_library(sylva_scene STATIC
   terrain.cpp
   scatter.cpp
   expand.cpp
+  edit_command.cpp
+  edit_history.cpp
+  command_json.cpp
 )
 target_link_libraries(sylva_scene
   PUBLIC sylva_growth

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace scene {
 namespace {
@@ -16,10 +17,12 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr uint64_t kVolumeSalt = 0x5bec1e5;     // a species tree's volume stream
 constexpr uint64_t kInstanceSalt = 0x1457a1ce;  // a variant tree's variant, rotation and scale
 constexpr uint64_t kSpeciesPickSalt = 0x5be5;   // a scatter's species choices
+constexpr uint64_t kExplicitKeySalt = 0xe7b11c17; // an explicit tree's template key
 
 float rad(double degrees) { return float(degrees * (kPi / 180.0)); }
 
 glm::vec3 v3(const Vec3& v) { return {float(v[0]), float(v[1]), float(v[2])}; }
+Vec3 d3(glm::vec3 v) { return {double(v.x), double(v.y), double(v.z)}; }
 
 float draw(growth::Pcg32& rng, const Range& r)
 {
@@ -35,23 +38,178 @@ struct Instance {
     uint64_t templateSeed = 0;
 };
 
-// A species tree: unique (its own seed) or one of the species' K shared templates.
-Instance instanceOf(const Scene& scene, const Species& species, uint64_t seed, std::optional<double> rotation)
+// A species tree: unique (its own seed) or one of the species' K shared templates. A given rotation or
+// scale replaces the random one.
+Instance instanceOf(const Scene& scene, const Species& species, uint64_t seed, std::optional<double> rotation,
+                    std::optional<double> scale)
 {
     Instance in;
     if (species.variants <= 0) {
         in.rotation = rotation ? rad(*rotation) : 0.0f;
+        in.scale = scale ? float(*scale) : 1.0f;
         in.templateSeed = seed;
         return in;
     }
     growth::Pcg32 rng(growth::hash64(seed, kInstanceSalt));
     in.variant = rng.uniformInt(0, species.variants - 1);
     float randomRotation = rng.uniform(0.0f, float(2.0 * kPi));
-    in.scale = rng.uniform(0.85f, 1.15f);
+    float randomScale = rng.uniform(0.85f, 1.15f);
     in.rotation = rotation ? rad(*rotation) : randomRotation;
+    in.scale = scale ? float(*scale) : randomScale;
     in.templateSeed = growth::hash64(growth::hash64(scene.seed, nameHash(species.name)), uint64_t(in.variant));
     return in;
 }
+
+// Degrees that rad() turns back into exactly `radians`.
+double degreesOf(float radians)
+{
+    double d = double(radians) * (180.0 / kPi);
+    for (int i = 0; i < 8 && rad(d) != radians; ++i)
+        d = std::nextafter(d, rad(d) < radians ? 1e9 : -1e9);
+    return d;
+}
+
+// A scatter's placement and species choices, made for all its trees (excluded ones too).
+struct ScatterPlan {
+    std::vector<Vec2> points;
+    std::vector<const Species*> species; // per point
+    bool ok = false;
+};
+
+ScatterPlan planScatter(const Scene& scene, size_t i, const std::string& fileName, std::vector<LoadError>& errors)
+{
+    ScatterPlan plan;
+    const Scatter& sc = scene.scatter[i];
+    const std::string ptr = "/scatter/" + std::to_string(i);
+    const uint64_t seed = scatterSeed(scene, i);
+    PoissonOptions options;
+    options.center = sc.area ? sc.area->center : Vec2{0, 0};
+    options.size = sc.area ? sc.area->size : scene.terrain.size;
+    options.minDistance = sc.minDistance;
+    options.count = sc.count;
+    options.seed = seed;
+    plan.points = poissonDisk(options);
+    if (int(plan.points.size()) < sc.count) {
+        errors.push_back({fileName, ptr, "placed only " + std::to_string(plan.points.size()) + " of " +
+                                             std::to_string(sc.count) +
+                                             " trees: lower count or minDistance, or enlarge the area"});
+        return plan;
+    }
+    std::vector<const Species*> species;
+    double total = 0;
+    for (const SpeciesWeight& w : sc.species) {
+        species.push_back(findSpecies(scene, w.species));
+        total += w.weight;
+    }
+    if (species.empty() || std::find(species.begin(), species.end(), nullptr) != species.end()) {
+        errors.push_back({fileName, ptr + "/species", "names a species this scene does not have"});
+        return plan;
+    }
+    growth::Pcg32 pick(growth::hash64(seed, kSpeciesPickSalt));
+    plan.species.reserve(plan.points.size());
+    for (size_t k = 0; k < plan.points.size(); ++k) {
+        double u = double(pick.next()) * (1.0 / 4294967296.0) * total;
+        size_t s = 0;
+        while (s + 1 < species.size() && u >= sc.species[s].weight) {
+            u -= sc.species[s].weight;
+            ++s;
+        }
+        plan.species.push_back(species[s]);
+    }
+    plan.ok = true;
+    return plan;
+}
+
+bool excluded(const Scatter& sc, uint32_t id) { return std::binary_search(sc.exclude.begin(), sc.exclude.end(), id); }
+
+bool inScatter(const Scatter& sc, uint32_t id)
+{
+    return sc.count > 0 && id >= sc.firstId && uint64_t(id) < uint64_t(sc.firstId) + uint64_t(sc.count);
+}
+
+class Expander {
+public:
+    Expander(const Scene& scene, const std::string& fileName, std::vector<LoadError>& errors)
+        : scene_(scene), file_(fileName), errors_(errors), groundSeed_(terrainSeed(scene)), light_(v3(scene.light.direction))
+    {
+    }
+
+    std::optional<ExpandedTree> explicitTree(size_t i)
+    {
+        const Tree& tree = scene_.trees[i];
+        const std::string ptr = "/trees/" + std::to_string(i);
+        ExpandedTree t;
+        t.id = tree.id;
+        place(t, tree.position);
+        const uint64_t seed = treeSeed(scene_, tree);
+        const Species* sp = tree.species ? findSpecies(scene_, *tree.species) : nullptr;
+        if (!tree.volumes.empty()) {
+            t.species = tree.species.value_or("");
+            t.rotation = tree.rotation ? rad(*tree.rotation) : 0.0f;
+            t.scale = tree.scale ? float(*tree.scale) : 1.0f;
+            // Never shared: another tree with this seed may hold other volumes (an edited variant tree
+            // keeps its template's seed).
+            t.templateKey = growth::hash64(growth::hash64(seed, kExplicitKeySalt), tree.id);
+            t.spec.seed = seed;
+            t.spec.volumes = toGrowthVolumes(tree.volumes);
+        } else if (sp) {
+            fromSpecies(t, *sp, seed, tree.rotation, tree.scale);
+        } else {
+            errors_.push_back({file_, ptr, "needs a species or volumes"});
+            return std::nullopt;
+        }
+        if (!check(t, ptr))
+            return std::nullopt;
+        return t;
+    }
+
+    std::optional<ExpandedTree> scatteredTree(size_t i, const ScatterPlan& plan, size_t k)
+    {
+        ExpandedTree t;
+        t.id = uint32_t(scene_.scatter[i].firstId + k);
+        place(t, plan.points[k]);
+        fromSpecies(t, *plan.species[k], growth::hash64(scene_.seed, t.id), std::nullopt, std::nullopt);
+        if (!check(t, "/scatter/" + std::to_string(i)))
+            return std::nullopt;
+        return t;
+    }
+
+private:
+    void place(ExpandedTree& t, const Vec2& xz)
+    {
+        t.position = {xz[0], double(terrainHeight(scene_.terrain, groundSeed_, float(xz[0]), float(xz[1]))), xz[1]};
+        t.spec.lightDirection = light_;
+        t.spec.branchBudget = scene_.branchBudget;
+    }
+
+    void fromSpecies(ExpandedTree& t, const Species& sp, uint64_t seed, std::optional<double> rotation,
+                     std::optional<double> scale)
+    {
+        Instance in = instanceOf(scene_, sp, seed, rotation, scale);
+        t.species = sp.name;
+        t.rotation = in.rotation;
+        t.scale = in.scale;
+        t.variant = in.variant;
+        t.templateKey = in.templateSeed;
+        t.spec.seed = in.templateSeed;
+        t.spec.volumes = speciesVolumes(sp, in.templateSeed);
+    }
+
+    bool check(const ExpandedTree& t, const std::string& ptr)
+    {
+        if (const char* problem = growth::validateSpec(t.spec)) {
+            errors_.push_back({file_, ptr, "tree " + std::to_string(t.id) + " cannot grow: " + problem});
+            return false;
+        }
+        return true;
+    }
+
+    const Scene& scene_;
+    const std::string& file_;
+    std::vector<LoadError>& errors_;
+    uint64_t groundSeed_;
+    glm::vec3 light_;
+};
 
 } // namespace
 
@@ -123,12 +281,12 @@ std::vector<growth::Volume> toGrowthVolumes(const std::vector<Volume>& volumes)
     return out;
 }
 
-std::vector<growth::Volume> speciesVolumes(const Species& species, uint64_t seed)
+std::vector<Volume> speciesTreeVolumes(const Species& species, uint64_t seed)
 {
     growth::Pcg32 rng(growth::hash64(seed, kVolumeSalt));
     int levels = rng.uniformInt(species.stackCount.min, species.stackCount.max);
     levels = std::clamp(levels, 1, int(species.volumes.size()));
-    std::vector<growth::Volume> out;
+    std::vector<Volume> out;
     out.reserve(size_t(levels));
     glm::vec3 base(0.0f);
     for (int k = 0; k < levels; ++k) {
@@ -142,116 +300,140 @@ std::vector<growth::Volume> speciesVolumes(const Species& species, uint64_t seed
         float phototropism = draw(rng, t.params.phototropism);
         glm::vec3 dir(std::sin(tilt) * std::cos(azimuth), std::cos(tilt), std::sin(tilt) * std::sin(azimuth));
         glm::vec3 top = base + height * dir;
-        growth::Volume v = growth::makeVolume(base, top, wb, wt, toVolumeParams(t.params, gravitropism, phototropism));
-        if (k > 0) {
-            v.parent = k - 1;
-            growth::stackOn(v, out.back());
-        }
-        out.push_back(v);
+        // Every value is a float widened to double, so toGrowthVolumes() narrows it back exactly.
+        Volume v;
+        v.parent = k - 1;
+        v.shape = Frustum{d3(base), d3(top), double(wb), double(wt)};
+        v.params = t.params;
+        v.params.gravitropism = {double(gravitropism), double(gravitropism)};
+        v.params.phototropism = {double(phototropism), double(phototropism)};
+        out.push_back(std::move(v));
         base = top;
     }
     return out;
 }
 
+std::vector<growth::Volume> speciesVolumes(const Species& species, uint64_t seed)
+{
+    return toGrowthVolumes(speciesTreeVolumes(species, seed));
+}
+
 ExpandResult expandScene(const Scene& scene, const std::string& fileName)
 {
     ExpandResult result;
-    const uint64_t groundSeed = terrainSeed(scene);
-    const glm::vec3 light = v3(scene.light.direction);
-
-    auto place = [&](ExpandedTree& t, const Vec2& xz) {
-        t.position = {xz[0], double(terrainHeight(scene.terrain, groundSeed, float(xz[0]), float(xz[1]))), xz[1]};
-        t.spec.lightDirection = light;
-        t.spec.branchBudget = scene.branchBudget;
-    };
-    auto fromSpecies = [&](ExpandedTree& t, const Species& sp, uint64_t seed, std::optional<double> rotation) {
-        Instance in = instanceOf(scene, sp, seed, rotation);
-        t.species = sp.name;
-        t.rotation = in.rotation;
-        t.scale = in.scale;
-        t.variant = in.variant;
-        t.templateKey = in.templateSeed;
-        t.spec.seed = in.templateSeed;
-        t.spec.volumes = speciesVolumes(sp, in.templateSeed);
-    };
-    auto check = [&](const ExpandedTree& t, const std::string& ptr) {
-        if (const char* problem = growth::validateSpec(t.spec))
-            result.errors.push_back({fileName, ptr, "tree " + std::to_string(t.id) + " cannot grow: " + problem});
-    };
-
-    for (size_t i = 0; i < scene.trees.size(); ++i) {
-        const Tree& tree = scene.trees[i];
-        ExpandedTree t;
-        t.id = tree.id;
-        place(t, tree.position);
-        const uint64_t seed = treeSeed(scene, tree);
-        const Species* sp = tree.species ? findSpecies(scene, *tree.species) : nullptr;
-        if (!tree.volumes.empty()) {
-            t.species = tree.species.value_or("");
-            t.rotation = tree.rotation ? rad(*tree.rotation) : 0.0f;
-            t.templateKey = seed;
-            t.spec.seed = seed;
-            t.spec.volumes = toGrowthVolumes(tree.volumes);
-        } else if (sp) {
-            fromSpecies(t, *sp, seed, tree.rotation);
-        } else {
-            result.errors.push_back({fileName, "/trees/" + std::to_string(i), "needs a species or volumes"});
-            continue;
-        }
-        check(t, "/trees/" + std::to_string(i));
-        result.trees.push_back(std::move(t));
-    }
-
+    Expander expander(scene, fileName, result.errors);
+    for (size_t i = 0; i < scene.trees.size(); ++i)
+        if (std::optional<ExpandedTree> t = expander.explicitTree(i))
+            result.trees.push_back(std::move(*t));
     for (size_t i = 0; i < scene.scatter.size(); ++i) {
+        ScatterPlan plan = planScatter(scene, i, fileName, result.errors);
+        if (!plan.ok)
+            continue;
         const Scatter& sc = scene.scatter[i];
-        const std::string ptr = "/scatter/" + std::to_string(i);
-        const uint64_t seed = scatterSeed(scene, i);
-        PoissonOptions options;
-        options.center = sc.area ? sc.area->center : Vec2{0, 0};
-        options.size = sc.area ? sc.area->size : scene.terrain.size;
-        options.minDistance = sc.minDistance;
-        options.count = sc.count;
-        options.seed = seed;
-        std::vector<Vec2> points = poissonDisk(options);
-        if (int(points.size()) < sc.count) {
-            result.errors.push_back({fileName, ptr, "placed only " + std::to_string(points.size()) + " of " +
-                                                        std::to_string(sc.count) +
-                                                        " trees: lower count or minDistance, or enlarge the area"});
-            continue;
-        }
-        std::vector<const Species*> species;
-        double total = 0;
-        for (const SpeciesWeight& w : sc.species) {
-            species.push_back(findSpecies(scene, w.species));
-            total += w.weight;
-        }
-        if (species.empty() || std::find(species.begin(), species.end(), nullptr) != species.end()) {
-            result.errors.push_back({fileName, ptr + "/species", "names a species this scene does not have"});
-            continue;
-        }
-        growth::Pcg32 pick(growth::hash64(seed, kSpeciesPickSalt));
-        for (size_t k = 0; k < points.size(); ++k) {
-            double u = double(pick.next()) * (1.0 / 4294967296.0) * total;
-            size_t s = 0;
-            while (s + 1 < species.size() && u >= sc.species[s].weight) {
-                u -= sc.species[s].weight;
-                ++s;
-            }
-            ExpandedTree t;
-            t.id = uint32_t(sc.firstId + k);
-            place(t, points[k]);
-            fromSpecies(t, *species[s], growth::hash64(scene.seed, t.id), std::nullopt);
-            check(t, ptr);
-            result.trees.push_back(std::move(t));
+        for (size_t k = 0; k < plan.points.size(); ++k) {
+            if (excluded(sc, uint32_t(sc.firstId + k)))
+                continue;
+            if (std::optional<ExpandedTree> t = expander.scatteredTree(i, plan, k))
+                result.trees.push_back(std::move(*t));
         }
     }
-
     if (!result.errors.empty()) {
         result.trees.clear();
         return result;
     }
     std::sort(result.trees.begin(), result.trees.end(),
               [](const ExpandedTree& a, const ExpandedTree& b) { return a.id < b.id; });
+    return result;
+}
+
+ExpandResult expandTree(const Scene& scene, uint32_t id, const std::string& fileName)
+{
+    ExpandResult result;
+    Expander expander(scene, fileName, result.errors);
+    for (size_t i = 0; i < scene.trees.size(); ++i) {
+        if (scene.trees[i].id != id)
+            continue;
+        if (std::optional<ExpandedTree> t = expander.explicitTree(i))
+            result.trees.push_back(std::move(*t));
+        return result;
+    }
+    for (size_t i = 0; i < scene.scatter.size(); ++i) {
+        const Scatter& sc = scene.scatter[i];
+        if (!inScatter(sc, id) || excluded(sc, id))
+            continue;
+        ScatterPlan plan = planScatter(scene, i, fileName, result.errors);
+        if (!plan.ok)
+            return result;
+        if (std::optional<ExpandedTree> t = expander.scatteredTree(i, plan, id - sc.firstId))
+            result.trees.push_back(std::move(*t));
+        return result;
+    }
+    result.errors.push_back({fileName, "", "no tree with id " + std::to_string(id)});
+    return result;
+}
+
+bool hasTree(const Scene& scene, uint32_t id)
+{
+    for (const Tree& t : scene.trees)
+        if (t.id == id)
+            return true;
+    for (const Scatter& sc : scene.scatter)
+        if (inScatter(sc, id) && !excluded(sc, id))
+            return true;
+    return false;
+}
+
+UniqueTreeResult uniqueTree(const Scene& scene, uint32_t id, const std::string& fileName)
+{
+    UniqueTreeResult result;
+    const Tree* tree = nullptr;
+    for (size_t i = 0; i < scene.trees.size() && !tree; ++i)
+        if (scene.trees[i].id == id) {
+            tree = &scene.trees[i];
+            result.treeIndex = int(i);
+        }
+    if (tree && !tree->volumes.empty()) {
+        result.tree = *tree;
+        return result;
+    }
+    const Species* species = nullptr;
+    uint64_t seed = 0;
+    Tree out;
+    if (tree) {
+        out = *tree;
+        species = tree->species ? findSpecies(scene, *tree->species) : nullptr;
+        seed = treeSeed(scene, *tree);
+    } else {
+        for (size_t i = 0; i < scene.scatter.size() && !species; ++i) {
+            const Scatter& sc = scene.scatter[i];
+            if (!inScatter(sc, id) || excluded(sc, id))
+                continue;
+            ScatterPlan plan = planScatter(scene, i, fileName, result.errors);
+            if (!plan.ok)
+                return result;
+            species = plan.species[id - sc.firstId];
+            out.id = id;
+            out.position = plan.points[id - sc.firstId];
+            out.species = species->name;
+            seed = growth::hash64(scene.seed, id);
+            result.scatter = int(i);
+        }
+    }
+    if (!species) {
+        result.errors.push_back({fileName, "", "no tree with id " + std::to_string(id)});
+        return result;
+    }
+    Instance in = instanceOf(scene, *species, seed, out.rotation, out.scale);
+    if (in.templateSeed != growth::hash64(scene.seed, id))
+        out.seed = in.templateSeed;
+    if (in.variant >= 0) {
+        if (!out.rotation)
+            out.rotation = degreesOf(in.rotation);
+        if (!out.scale)
+            out.scale = double(in.scale);
+    }
+    out.volumes = speciesTreeVolumes(*species, in.templateSeed);
+    result.tree = std::move(out);
     return result;
 }
 

@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,28 @@ struct ExpandResult {
 // `fileName` names the scene in errors.
 ExpandResult expandScene(const Scene& scene, const std::string& fileName = {});
 
+// The tree `id` alone, without expanding the others: trees holds exactly the element expandScene()
+// gives for that id, or errors says why not (no such tree: "no tree with id N"; a scatter that cannot
+// place its trees, as expandScene() reports it). A scattered tree costs one placement of its scatter.
+ExpandResult expandTree(const Scene& scene, uint32_t id, const std::string& fileName = {});
+
+// True when the Document has a tree `id`: an explicit one, or a scattered one not excluded.
+bool hasTree(const Scene& scene, uint32_t id);
+
+struct UniqueTreeResult {
+    std::optional<Tree> tree;      // unset exactly when errors is not empty
+    int treeIndex = -1;            // the explicit tree it is (or replaces) in scene.trees, or -1
+    int scatter = -1;              // the scatter that placed it, for a scattered tree; else -1
+    std::vector<LoadError> errors;
+};
+
+// Tree `id` as an explicit tree with its own volumes: itself when it has volumes; else the volumes
+// expansion gives it (its species' drawn levels as generated frusta with fixed tropisms), its position,
+// and a seed, rotation and scale only where they differ from what an explicit tree defaults to, so
+// that expanding the result gives the same spec, position, rotation and scale. What editing a
+// scattered or species tree first does (edit_command.h).
+UniqueTreeResult uniqueTree(const Scene& scene, uint32_t id, const std::string& fileName = {});
+
 // Degrees to radians and the tropisms given; the other parameters as they are.
 growth::VolumeParams toVolumeParams(const GrowthParams& params, double gravitropism, double phototropism);
 
@@ -47,6 +70,10 @@ growth::VolumeParams toVolumeParams(const GrowthParams& params);
 // volumeFromLines), kind, parent and attach set, stacked volumes aligned on their parents (stackOn)
 // in index order. Requires volumes the loader accepted.
 std::vector<growth::Volume> toGrowthVolumes(const std::vector<Volume>& volumes);
+
+// speciesVolumes() as Document volumes (floats widened to double, so toGrowthVolumes() of them is
+// bit-identical to speciesVolumes()): generated frusta, level k > 0 stacked on k - 1, tropisms fixed.
+std::vector<Volume> speciesTreeVolumes(const Species& species, uint64_t seed);
 
 // A species tree's volumes drawn from Pcg32(hash64(seed, 0x5bec1e5)): the stack count, then per level
 // height, bottom width, top width, tilt, lean azimuth, gravitropism and phototropism, in that order.

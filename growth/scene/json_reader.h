@@ -34,7 +34,13 @@ struct Bounds {
     }
     std::string text() const
     {
-        return (loOpen ? "(" : "[") + num(lo) + ", " + num(hi) + (hiOpen ? ")" : "]");
+        // Appended piece by piece: GCC 12 warns (-Wrestrict) on "(" + std::string&& when inlined.
+        std::string s(loOpen ? "(" : "[");
+        s += num(lo);
+        s += ", ";
+        s += num(hi);
+        s += hiOpen ? ")" : "]";
+        return s;
     }
 };
 

@@ -138,10 +138,11 @@ struct Species {
 };
 
 struct Tree {
-    uint32_t id = 0;                    // unique across explicit and scattered trees
+    uint32_t id = 0;                    // unique across explicit trees and the scattered trees not excluded
     Vec2 position = {0, 0};             // world [x, z] metres, on the terrain; y comes from the terrain
     std::optional<uint64_t> seed;       // default hash64(scene seed, id)
     std::optional<double> rotation;     // degrees about +Y, [-360, 360]
+    std::optional<double> scale;        // uniform instance scale, (0, 100]; default 1 (variants: random)
     std::optional<std::string> species; // a species name; required when volumes is empty
     std::vector<Volume> volumes;        // 0..64; non-empty: this tree's own volumes, overriding the species
     bool operator==(const Tree&) const = default;
@@ -167,6 +168,10 @@ struct Scatter {
     std::optional<Area> area;            // default: the whole terrain; must lie on the terrain
     double minDistance = 1;              // metres between trunks, (0, 1000]
     std::vector<SpeciesWeight> species;  // non-empty, sorted by name, names unique
+    // Ids of this scatter (firstId .. firstId + count - 1) that it does not grow, strictly increasing:
+    // deleted trees, or trees an explicit tree of the same id replaces (an edited scattered tree).
+    // Placement and species choices are made for them all the same, so no other tree moves.
+    std::vector<uint32_t> exclude;
     bool operator==(const Scatter&) const = default;
 };
 

@@ -2,8 +2,11 @@
 
 #include "expand.h"
 #include "json_reader.h"
+#include "scene_json.h"
 #include "terrain.h"
+#include "tree_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -230,6 +233,270 @@ bool readHeader(Reader& r, const Json& root, std::string_view format)
     });
 }
 
+} // namespace
+
+namespace detail {
+
+const std::initializer_list<std::string_view>& growthKeys() { return kGrowthKeys; }
+
+void TreeReader::readParams(const Json& obj, const std::string& ptr, GrowthParams& g)
+{
+    readGrowth(r_, obj, ptr, false, budget_, g);
+}
+
+bool TreeReader::readVolume(const Json& j, const std::string& ptr, Volume& v)
+{
+    if (!r_.object(j, ptr, {"name", "kind", "parent", "cb", "ct", "wb", "wt", "lines", "attach"}, kGrowthKeys))
+        return false;
+    r_.field(j, ptr, "name", false, [&](const Json& x, const std::string& p) {
+        std::string n;
+        if (!r_.string(x, p, n))
+            return false;
+        v.name = n;
+        return true;
+    });
+    r_.field(j, ptr, "kind", false, [&](const Json& x, const std::string& p) {
+        std::string k;
+        if (!r_.string(x, p, k))
+            return false;
+        if (k == "stacked")
+            v.kind = VolumeKind::Stacked;
+        else if (k == "independent")
+            v.kind = VolumeKind::Independent;
+        else {
+            r_.error(p, "expected \"stacked\" or \"independent\", got \"" + k + "\"");
+            return false;
+        }
+        return true;
+    });
+    r_.field(j, ptr, "parent", false, [&](const Json& x, const std::string& p) {
+        int64_t parent = 0;
+        if (!r_.integer(x, p, std::numeric_limits<int64_t>::min(), std::numeric_limits<int64_t>::max(), parent))
+            return false;
+        if (parent < 0 || parent > int64_t(kMaxTreeVolumes)) {
+            r_.error(p, "dangling parent " + std::to_string(parent) + ": no volume has that index");
+            return false;
+        }
+        v.parent = int(parent);
+        return true;
+    });
+    bool generated = j.contains("cb") || j.contains("ct") || j.contains("wb") || j.contains("wt");
+    bool drawn = j.contains("lines");
+    if (generated && drawn) {
+        r_.error(ptr, "give either cb, ct, wb, wt or lines, not both");
+    } else if (!generated && !drawn) {
+        r_.error(ptr, "needs a shape: cb, ct, wb, wt (generated) or lines (drawn)");
+    } else if (generated) {
+        Frustum f;
+        bool cb = r_.field(j, ptr, "cb", true, [&](const Json& x, const std::string& p) { return r_.vec(x, p, kLocal, f.cb); });
+        bool ct = r_.field(j, ptr, "ct", true, [&](const Json& x, const std::string& p) { return r_.vec(x, p, kLocal, f.ct); });
+        r_.field(j, ptr, "wb", true, [&](const Json& x, const std::string& p) { return r_.number(x, p, kWidth, f.wb); });
+        r_.field(j, ptr, "wt", true, [&](const Json& x, const std::string& p) { return r_.number(x, p, kWidth, f.wt); });
+        if (cb && ct && f.cb == f.ct)
+            r_.error(key(ptr, "ct"), "must differ from cb");
+        v.shape = f;
+    } else {
+        Lines l;
+        readLines(j["lines"], key(ptr, "lines"), l);
+        v.shape = l;
+    }
+    r_.field(j, ptr, "attach", false, [&](const Json& x, const std::string& p) {
+        Vec3 a{};
+        if (!r_.vec(x, p, kLocal, a))
+            return false;
+        v.attach = a;
+        return true;
+    });
+    readGrowth(r_, j, ptr, false, budget_, v.params);
+    return true;
+}
+
+void TreeReader::readLines(const Json& j, const std::string& ptr, Lines& l)
+{
+    if (!r_.object(j, ptr, {"bottom", "top", "planeNormal"}))
+        return;
+    auto segment = [&](const char* name, std::array<Vec3, 2>& out) {
+        return r_.field(j, ptr, name, true, [&](const Json& x, const std::string& p) {
+            if (!x.is_array() || x.size() != 2) {
+                if (x.is_array())
+                    r_.error(p, "expected 2 end points [[x,y,z],[x,y,z]], got " + std::to_string(x.size()));
+                else
+                    r_.wrongType(x, p, "2 end points [[x,y,z],[x,y,z]]");
+                return false;
+            }
+            bool a = r_.vec(x[0], idx(p, 0), kLocal, out[0]);
+            return r_.vec(x[1], idx(p, 1), kLocal, out[1]) && a;
+        });
+    };
+    bool bottom = segment("bottom", l.bottom);
+    bool top = segment("top", l.top);
+    bool normal = r_.field(j, ptr, "planeNormal", true, [&](const Json& x, const std::string& p) {
+        Vec3 n{};
+        if (!r_.vec(x, p, kWorld, n))
+            return false;
+        double len = length(n);
+        if (!(len > 1e-12) || std::abs(n[1]) > 1e-6 * len) {
+            r_.error(p, "must be a horizontal (y = 0), non-zero vector: the drawing plane is vertical");
+            return false;
+        }
+        normalizeKeepingUnit(n);
+        l.planeNormal = n;
+        return true;
+    });
+    if (!bottom || !top)
+        return;
+    Vec3 mb = midpoint(l.bottom);
+    Vec3 mt = midpoint(l.top);
+    Vec3 axis = {mt[0] - mb[0], mt[1] - mb[1], mt[2] - mb[2]};
+    double h = length(axis);
+    if (!(h > 1e-9)) {
+        r_.error(ptr, "the bottom and top lines need distinct midpoints");
+        return;
+    }
+    if (normal) {
+        const Vec3& n = l.planeNormal;
+        Vec3 c = {axis[1] * n[2] - axis[2] * n[1], axis[2] * n[0] - axis[0] * n[2], axis[0] * n[1] - axis[1] * n[0]};
+        if (length(c) < 0.1 * h)
+            r_.error(key(ptr, "planeNormal"), "nearly parallel to the volume's axis: draw the lines on the plane");
+    }
+}
+
+// Kinds, parents and attach points of one tree's volumes (DESIGN.md section 2).
+void TreeReader::checkVolumeGraph(const std::vector<Volume>& vs, const std::vector<bool>& readOk, const std::string& ptr)
+{
+    const int n = int(vs.size());
+    std::vector<int> stackedChild(vs.size(), -1);
+    for (int i = 0; i < n; ++i) {
+        if (!readOk[size_t(i)])
+            continue;
+        const Volume& v = vs[size_t(i)];
+        std::string vp = idx(ptr, size_t(i));
+        if (v.kind == VolumeKind::Independent && !v.attach)
+            r_.error(key(vp, "attach"), "required for an independent volume");
+        if (v.kind == VolumeKind::Stacked && v.attach)
+            r_.error(key(vp, "attach"), "only independent volumes have an attach point");
+        if (i == 0) {
+            if (v.kind != VolumeKind::Stacked)
+                r_.error(key(vp, "kind"), "volume 0 is the tree's root: it must be stacked");
+            if (v.parent >= 0)
+                r_.error(key(vp, "parent"), "volume 0 is the tree's root: it has no parent");
+            continue;
+        }
+        if (v.parent < 0) {
+            r_.error(key(vp, "parent"), "required: the index of an earlier volume");
+            continue;
+        }
+        if (v.parent >= n) {
+            r_.error(key(vp, "parent"), "dangling parent " + std::to_string(v.parent) + ": this tree has " +
+                                            std::to_string(n) + " volumes");
+            continue;
+        }
+        // Follow the chain; coming back to i is a cycle.
+        std::string chain = std::to_string(i);
+        bool cyclic = false;
+        for (int cur = v.parent, steps = 0; cur >= 0 && cur < n && steps <= n; cur = vs[size_t(cur)].parent, ++steps) {
+            chain += " -> " + std::to_string(cur);
+            if (cur == i) {
+                cyclic = true;
+                break;
+            }
+        }
+        if (cyclic) {
+            r_.error(key(vp, "parent"), "cyclic parent chain " + chain);
+            continue;
+        }
+        if (v.parent > i) {
+            r_.error(key(vp, "parent"), "parent " + std::to_string(v.parent) + " must come earlier than volume " +
+                                            std::to_string(i) + " (parents are listed before their children)");
+            continue;
+        }
+        if (v.kind != VolumeKind::Stacked)
+            continue;
+        int& child = stackedChild[size_t(v.parent)];
+        if (child >= 0) {
+            r_.error(key(vp, "parent"), "volume " + std::to_string(v.parent) + " already has a stacked child (volume " +
+                                            std::to_string(child) + "); stack this one on it or make it independent");
+            continue;
+        }
+        child = i;
+        if (readOk[size_t(v.parent)] && topCentre(v) == topCentre(vs[size_t(v.parent)]))
+            r_.error(vp, "its top centre coincides with the top of volume " + std::to_string(v.parent) +
+                             ", which it is stacked on");
+    }
+}
+
+bool TreeReader::readTree(const Json& j, const std::string& ptr, Tree& t, bool& idOk)
+{
+    if (!r_.object(j, ptr, {"id", "position", "seed", "rotation", "scale", "species", "volumes"}))
+        return false;
+    idOk = r_.field(j, ptr, "id", true, [&](const Json& v, const std::string& p) { return r_.u32(v, p, t.id); });
+    r_.field(j, ptr, "position", true, [&](const Json& v, const std::string& p) {
+        if (!r_.vec(v, p, kWorld, t.position))
+            return false;
+        if (!onTerrain(terrain_, t.position[0], t.position[1])) {
+            r_.error(p, "(" + num(t.position[0]) + ", " + num(t.position[1]) + ") is off the " +
+                            num(terrain_.size[0]) + " x " + num(terrain_.size[1]) + " m terrain");
+            return false;
+        }
+        return true;
+    });
+    r_.field(j, ptr, "seed", false, [&](const Json& v, const std::string& p) {
+        uint64_t s = 0;
+        if (!r_.u64(v, p, s))
+            return false;
+        t.seed = s;
+        return true;
+    });
+    r_.field(j, ptr, "rotation", false, [&](const Json& v, const std::string& p) {
+        double a = 0;
+        if (!r_.number(v, p, {-360, 360}, a))
+            return false;
+        t.rotation = a;
+        return true;
+    });
+    r_.field(j, ptr, "scale", false, [&](const Json& v, const std::string& p) {
+        double a = 0;
+        if (!r_.number(v, p, {0, 100, true}, a))
+            return false;
+        t.scale = a;
+        return true;
+    });
+    r_.field(j, ptr, "species", false, [&](const Json& v, const std::string& p) {
+        std::string s;
+        if (!r_.string(v, p, s))
+            return false;
+        if (!species_.count(s)) {
+            r_.error(p, "unknown species \"" + s + "\"");
+            return false;
+        }
+        t.species = s;
+        return true;
+    });
+    r_.field(j, ptr, "volumes", false, [&](const Json& v, const std::string& p) {
+        if (!v.is_array()) {
+            r_.wrongType(v, p, "an array of volumes");
+            return false;
+        }
+        if (v.empty() || v.size() > kMaxTreeVolumes) {
+            r_.error(p, "a tree has 1 to 64 volumes, got " + std::to_string(v.size()));
+            return false;
+        }
+        t.volumes.resize(v.size());
+        std::vector<bool> ok(v.size());
+        for (size_t i = 0; i < v.size(); ++i)
+            ok[i] = readVolume(v[i], idx(p, i), t.volumes[i]);
+        checkVolumeGraph(t.volumes, ok, p);
+        return true;
+    });
+    if (!j.contains("volumes") && !j.contains("species"))
+        r_.error(ptr, "needs a species or volumes");
+    return true;
+}
+
+} // namespace detail
+
+namespace {
+
 class SceneReader {
 public:
     SceneReader(std::string file, std::vector<LoadError>& errors)
@@ -390,246 +657,12 @@ private:
         return errors_.size() == before;
     }
 
-    bool readVolume(const Json& j, const std::string& ptr, Volume& v)
-    {
-        if (!r_.object(j, ptr, {"name", "kind", "parent", "cb", "ct", "wb", "wt", "lines", "attach"}, kGrowthKeys))
-            return false;
-        r_.field(j, ptr, "name", false, [&](const Json& x, const std::string& p) {
-            std::string n;
-            if (!r_.string(x, p, n))
-                return false;
-            v.name = n;
-            return true;
-        });
-        r_.field(j, ptr, "kind", false, [&](const Json& x, const std::string& p) {
-            std::string k;
-            if (!r_.string(x, p, k))
-                return false;
-            if (k == "stacked")
-                v.kind = VolumeKind::Stacked;
-            else if (k == "independent")
-                v.kind = VolumeKind::Independent;
-            else {
-                r_.error(p, "expected \"stacked\" or \"independent\", got \"" + k + "\"");
-                return false;
-            }
-            return true;
-        });
-        r_.field(j, ptr, "parent", false, [&](const Json& x, const std::string& p) {
-            int64_t parent = 0;
-            if (!r_.integer(x, p, std::numeric_limits<int64_t>::min(), std::numeric_limits<int64_t>::max(), parent))
-                return false;
-            if (parent < 0 || parent > int64_t(kMaxTreeVolumes)) {
-                r_.error(p, "dangling parent " + std::to_string(parent) + ": no volume has that index");
-                return false;
-            }
-            v.parent = int(parent);
-            return true;
-        });
-        bool generated = j.contains("cb") || j.contains("ct") || j.contains("wb") || j.contains("wt");
-        bool drawn = j.contains("lines");
-        if (generated && drawn) {
-            r_.error(ptr, "give either cb, ct, wb, wt or lines, not both");
-        } else if (!generated && !drawn) {
-            r_.error(ptr, "needs a shape: cb, ct, wb, wt (generated) or lines (drawn)");
-        } else if (generated) {
-            Frustum f;
-            bool cb = r_.field(j, ptr, "cb", true, [&](const Json& x, const std::string& p) { return r_.vec(x, p, kLocal, f.cb); });
-            bool ct = r_.field(j, ptr, "ct", true, [&](const Json& x, const std::string& p) { return r_.vec(x, p, kLocal, f.ct); });
-            r_.field(j, ptr, "wb", true, [&](const Json& x, const std::string& p) { return r_.number(x, p, kWidth, f.wb); });
-            r_.field(j, ptr, "wt", true, [&](const Json& x, const std::string& p) { return r_.number(x, p, kWidth, f.wt); });
-            if (cb && ct && f.cb == f.ct)
-                r_.error(key(ptr, "ct"), "must differ from cb");
-            v.shape = f;
-        } else {
-            Lines l;
-            readLines(j["lines"], key(ptr, "lines"), l);
-            v.shape = l;
-        }
-        r_.field(j, ptr, "attach", false, [&](const Json& x, const std::string& p) {
-            Vec3 a{};
-            if (!r_.vec(x, p, kLocal, a))
-                return false;
-            v.attach = a;
-            return true;
-        });
-        readGrowth(r_, j, ptr, false, scene_.branchBudget, v.params);
-        return true;
-    }
-
-    void readLines(const Json& j, const std::string& ptr, Lines& l)
-    {
-        if (!r_.object(j, ptr, {"bottom", "top", "planeNormal"}))
-            return;
-        auto segment = [&](const char* name, std::array<Vec3, 2>& out) {
-            return r_.field(j, ptr, name, true, [&](const Json& x, const std::string& p) {
-                if (!x.is_array() || x.size() != 2) {
-                    if (x.is_array())
-                        r_.error(p, "expected 2 end points [[x,y,z],[x,y,z]], got " + std::to_string(x.size()));
-                    else
-                        r_.wrongType(x, p, "2 end points [[x,y,z],[x,y,z]]");
-                    return false;
-                }
-                bool a = r_.vec(x[0], idx(p, 0), kLocal, out[0]);
-                return r_.vec(x[1], idx(p, 1), kLocal, out[1]) && a;
-            });
-        };
-        bool bottom = segment("bottom", l.bottom);
-        bool top = segment("top", l.top);
-        bool normal = r_.field(j, ptr, "planeNormal", true, [&](const Json& x, const std::string& p) {
-            Vec3 n{};
-            if (!r_.vec(x, p, kWorld, n))
-                return false;
-            double len = length(n);
-            if (!(len > 1e-12) || std::abs(n[1]) > 1e-6 * len) {
-                r_.error(p, "must be a horizontal (y = 0), non-zero vector: the drawing plane is vertical");
-                return false;
-            }
-            normalizeKeepingUnit(n);
-            l.planeNormal = n;
-            return true;
-        });
-        if (!bottom || !top)
-            return;
-        Vec3 mb = midpoint(l.bottom);
-        Vec3 mt = midpoint(l.top);
-        Vec3 axis = {mt[0] - mb[0], mt[1] - mb[1], mt[2] - mb[2]};
-        double h = length(axis);
-        if (!(h > 1e-9)) {
-            r_.error(ptr, "the bottom and top lines need distinct midpoints");
-            return;
-        }
-        if (normal) {
-            const Vec3& n = l.planeNormal;
-            Vec3 c = {axis[1] * n[2] - axis[2] * n[1], axis[2] * n[0] - axis[0] * n[2], axis[0] * n[1] - axis[1] * n[0]};
-            if (length(c) < 0.1 * h)
-                r_.error(key(ptr, "planeNormal"), "nearly parallel to the volume's axis: draw the lines on the plane");
-        }
-    }
-
-    // Kinds, parents and attach points of one tree's volumes (DESIGN.md section 2).
-    void checkVolumeGraph(const std::vector<Volume>& vs, const std::vector<bool>& readOk, const std::string& ptr)
-    {
-        const int n = int(vs.size());
-        std::vector<int> stackedChild(vs.size(), -1);
-        for (int i = 0; i < n; ++i) {
-            if (!readOk[size_t(i)])
-                continue;
-            const Volume& v = vs[size_t(i)];
-            std::string vp = idx(ptr, size_t(i));
-            if (v.kind == VolumeKind::Independent && !v.attach)
-                r_.error(key(vp, "attach"), "required for an independent volume");
-            if (v.kind == VolumeKind::Stacked && v.attach)
-                r_.error(key(vp, "attach"), "only independent volumes have an attach point");
-            if (i == 0) {
-                if (v.kind != VolumeKind::Stacked)
-                    r_.error(key(vp, "kind"), "volume 0 is the tree's root: it must be stacked");
-                if (v.parent >= 0)
-                    r_.error(key(vp, "parent"), "volume 0 is the tree's root: it has no parent");
-                continue;
-            }
-            if (v.parent < 0) {
-                r_.error(key(vp, "parent"), "required: the index of an earlier volume");
-                continue;
-            }
-            if (v.parent >= n) {
-                r_.error(key(vp, "parent"), "dangling parent " + std::to_string(v.parent) + ": this tree has " +
-                                                std::to_string(n) + " volumes");
-                continue;
-            }
-            // Follow the chain; coming back to i is a cycle.
-            std::string chain = std::to_string(i);
-            bool cyclic = false;
-            for (int cur = v.parent, steps = 0; cur >= 0 && cur < n && steps <= n; cur = vs[size_t(cur)].parent, ++steps) {
-                chain += " -> " + std::to_string(cur);
-                if (cur == i) {
-                    cyclic = true;
-                    break;
-                }
-            }
-            if (cyclic) {
-                r_.error(key(vp, "parent"), "cyclic parent chain " + chain);
-                continue;
-            }
-            if (v.parent > i) {
-                r_.error(key(vp, "parent"), "parent " + std::to_string(v.parent) + " must come earlier than volume " +
-                                                std::to_string(i) + " (parents are listed before their children)");
-                continue;
-            }
-            if (v.kind != VolumeKind::Stacked)
-                continue;
-            int& child = stackedChild[size_t(v.parent)];
-            if (child >= 0) {
-                r_.error(key(vp, "parent"), "volume " + std::to_string(v.parent) + " already has a stacked child (volume " +
-                                                std::to_string(child) + "); stack this one on it or make it independent");
-                continue;
-            }
-            child = i;
-            if (readOk[size_t(v.parent)] && topCentre(v) == topCentre(vs[size_t(v.parent)]))
-                r_.error(vp, "its top centre coincides with the top of volume " + std::to_string(v.parent) +
-                                 ", which it is stacked on");
-        }
-    }
-
     void readTree(const Json& j, const std::string& ptr)
     {
-        if (!r_.object(j, ptr, {"id", "position", "seed", "rotation", "species", "volumes"}))
-            return;
         Tree t;
-        bool idOk = r_.field(j, ptr, "id", true, [&](const Json& v, const std::string& p) { return r_.u32(v, p, t.id); });
-        r_.field(j, ptr, "position", true, [&](const Json& v, const std::string& p) {
-            if (!r_.vec(v, p, kWorld, t.position))
-                return false;
-            if (!onTerrain(scene_.terrain, t.position[0], t.position[1])) {
-                r_.error(p, "(" + num(t.position[0]) + ", " + num(t.position[1]) + ") is off the " +
-                                num(scene_.terrain.size[0]) + " x " + num(scene_.terrain.size[1]) + " m terrain");
-                return false;
-            }
-            return true;
-        });
-        r_.field(j, ptr, "seed", false, [&](const Json& v, const std::string& p) {
-            uint64_t s = 0;
-            if (!r_.u64(v, p, s))
-                return false;
-            t.seed = s;
-            return true;
-        });
-        r_.field(j, ptr, "rotation", false, [&](const Json& v, const std::string& p) {
-            double a = 0;
-            if (!r_.number(v, p, {-360, 360}, a))
-                return false;
-            t.rotation = a;
-            return true;
-        });
-        r_.field(j, ptr, "species", false, [&](const Json& v, const std::string& p) {
-            std::string s;
-            if (!r_.string(v, p, s))
-                return false;
-            if (!declaredSpecies_.count(s)) {
-                r_.error(p, "unknown species \"" + s + "\"");
-                return false;
-            }
-            t.species = s;
-            return true;
-        });
-        r_.field(j, ptr, "volumes", false, [&](const Json& v, const std::string& p) {
-            if (!v.is_array()) {
-                r_.wrongType(v, p, "an array of volumes");
-                return false;
-            }
-            if (v.empty() || v.size() > kMaxTreeVolumes) {
-                r_.error(p, "a tree has 1 to 64 volumes, got " + std::to_string(v.size()));
-                return false;
-            }
-            t.volumes.resize(v.size());
-            std::vector<bool> ok(v.size());
-            for (size_t i = 0; i < v.size(); ++i)
-                ok[i] = readVolume(v[i], idx(p, i), t.volumes[i]);
-            checkVolumeGraph(t.volumes, ok, p);
-            return true;
-        });
-        if (!j.contains("volumes") && !j.contains("species"))
-            r_.error(ptr, "needs a species or volumes");
+        bool idOk = false;
+        if (!detail::TreeReader(r_, scene_.branchBudget, scene_.terrain, declaredSpecies_).readTree(j, ptr, t, idOk))
+            return;
         if (idOk)
             explicitIds_.push_back({t.id, ptr});
         scene_.trees.push_back(std::move(t));
@@ -637,7 +670,7 @@ private:
 
     void readScatter(const Json& j, const std::string& ptr)
     {
-        if (!r_.object(j, ptr, {"count", "seed", "firstId", "area", "minDistance", "species"}))
+        if (!r_.object(j, ptr, {"count", "seed", "firstId", "area", "minDistance", "species", "exclude"}))
             return;
         Scatter s;
         bool countOk = r_.field(j, ptr, "count", true, [&](const Json& v, const std::string& p) { return r_.integer(v, p, 0, 1000000, s.count); });
@@ -704,8 +737,32 @@ private:
                                                 num(size[0]) + " x " + num(size[1]) + " m (at most " +
                                                 std::to_string(int64_t(most)) + ")");
         }
+        r_.field(j, ptr, "exclude", false, [&](const Json& v, const std::string& p) {
+            if (!v.is_array()) {
+                r_.wrongType(v, p, "an array of tree ids");
+                return false;
+            }
+            for (size_t i = 0; i < v.size(); ++i) {
+                uint32_t id = 0;
+                if (!r_.u32(v[i], idx(p, i), id))
+                    continue;
+                if (countOk && firstOk && (id < s.firstId || uint64_t(id) >= uint64_t(s.firstId) + uint64_t(s.count))) {
+                    r_.error(idx(p, i), "tree id " + std::to_string(id) + " is not one of this scatter's ids " +
+                                            std::to_string(s.firstId) + ".." +
+                                            std::to_string(uint64_t(s.firstId) + uint64_t(s.count) - 1));
+                    continue;
+                }
+                if (!s.exclude.empty() && id <= s.exclude.back()) {
+                    r_.error(idx(p, i), "ids must be listed in increasing order without repeats, got " +
+                                            std::to_string(id) + " after " + std::to_string(s.exclude.back()));
+                    continue;
+                }
+                s.exclude.push_back(id);
+            }
+            return true;
+        });
         if (countOk && firstOk && s.count > 0)
-            scatterIds_.push_back({s.firstId, uint64_t(s.firstId) + uint64_t(s.count) - 1, ptr});
+            scatterIds_.push_back({s.firstId, uint64_t(s.firstId) + uint64_t(s.count) - 1, ptr, s.exclude});
         scene_.scatter.push_back(std::move(s));
     }
 
@@ -719,9 +776,10 @@ private:
                 continue;
             }
             for (const ScatterIds& s : scatterIds_)
-                if (id >= s.first && id <= s.last)
+                if (id >= s.first && id <= s.last && !std::binary_search(s.exclude.begin(), s.exclude.end(), id))
                     r_.error(key(ptr, "id"), "tree id " + std::to_string(id) + " is also given to a tree of " + s.ptr +
-                                                 " (ids " + std::to_string(s.first) + ".." + std::to_string(s.last) + ")");
+                                                 " (ids " + std::to_string(s.first) + ".." + std::to_string(s.last) +
+                                                 "; list it in the scatter's \"exclude\" to replace that tree)");
         }
         for (size_t b = 0; b < scatterIds_.size(); ++b)
             for (size_t a = 0; a < b; ++a) {
@@ -738,6 +796,7 @@ private:
         uint64_t first;
         uint64_t last;
         std::string ptr;
+        std::vector<uint32_t> exclude; // sorted
     };
 
     Reader r_;
@@ -828,6 +887,25 @@ SpeciesLoadResult loadSpeciesFile(const std::filesystem::path& path)
         return r;
     }
     return parseSpeciesFile(*text, path.string());
+}
+
+TreeCheck checkTree(const Scene& scene, const Tree& tree, const std::string& fileName, const std::string& pointer)
+{
+    TreeCheck check;
+    try {
+        std::set<std::string> species;
+        for (const Species& sp : scene.species)
+            species.insert(sp.name);
+        Reader r(fileName, check.errors);
+        Tree t;
+        bool idOk = false;
+        detail::TreeReader(r, scene.branchBudget, scene.terrain, species).readTree(detail::treeJson(tree), pointer, t, idOk);
+        if (check.errors.empty())
+            check.tree = std::move(t);
+    } catch (const std::exception& e) {
+        check.errors.push_back({fileName, pointer, std::string("internal error while checking: ") + e.what()});
+    }
+    return check;
 }
 
 FileCheck checkFile(const std::filesystem::path& path)

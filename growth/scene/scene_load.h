@@ -39,6 +39,17 @@ struct SpeciesLoadResult {
 SpeciesLoadResult loadSpeciesFile(const std::filesystem::path& path);
 SpeciesLoadResult parseSpeciesFile(std::string_view text, std::string fileName);
 
+struct TreeCheck {
+    std::optional<Tree> tree;      // set exactly when errors is empty: the tree as loading it back gives
+    std::vector<LoadError> errors; // located at `pointer` inside `fileName`
+};
+
+// Checks one tree as the loader checks a tree of `scene` (ranges, shapes, the volume graph, its species
+// and position against the scene's species, terrain and branch budget), by writing it as the saver
+// would and reading it back. Not checked: whether its id is unique. What edit commands use, so an edited
+// Document always saves and loads back equal. Thread-safe.
+TreeCheck checkTree(const Scene& scene, const Tree& tree, const std::string& fileName, const std::string& pointer);
+
 // What `sylva validate` does for one file: loads it as a scene or a species preset (by its "format"),
 // expands a scene (expand.h) to catch what only expansion finds, and summarises it in one line.
 struct FileCheck {

@@ -1,5 +1,7 @@
 #include "scene_save.h"
 
+#include "scene_json.h"
+
 #include <nlohmann/json.hpp>
 
 namespace scene {
@@ -134,6 +136,28 @@ Json volume(const Volume& v)
     return o;
 }
 
+Json tree(const Tree& t)
+{
+    Json j = Json::object();
+    j["id"] = t.id;
+    j["position"] = vec(t.position);
+    if (t.seed)
+        j["seed"] = *t.seed;
+    if (t.rotation)
+        j["rotation"] = *t.rotation;
+    if (t.scale)
+        j["scale"] = *t.scale;
+    if (t.species)
+        j["species"] = *t.species;
+    if (!t.volumes.empty()) {
+        Json vs = Json::array();
+        for (const Volume& v : t.volumes)
+            vs.push_back(volume(v));
+        j["volumes"] = std::move(vs);
+    }
+    return j;
+}
+
 Json toJson(const Scene& s)
 {
     Json o = Json::object();
@@ -167,24 +191,8 @@ Json toJson(const Scene& s)
     }
     if (!s.trees.empty()) {
         Json ts = Json::array();
-        for (const Tree& t : s.trees) {
-            Json j = Json::object();
-            j["id"] = t.id;
-            j["position"] = vec(t.position);
-            if (t.seed)
-                j["seed"] = *t.seed;
-            if (t.rotation)
-                j["rotation"] = *t.rotation;
-            if (t.species)
-                j["species"] = *t.species;
-            if (!t.volumes.empty()) {
-                Json vs = Json::array();
-                for (const Volume& v : t.volumes)
-                    vs.push_back(volume(v));
-                j["volumes"] = std::move(vs);
-            }
-            ts.push_back(std::move(j));
-        }
+        for (const Tree& t : s.trees)
+            ts.push_back(tree(t));
         o["trees"] = std::move(ts);
     }
     if (!s.scatter.empty()) {
@@ -202,6 +210,12 @@ Json toJson(const Scene& s)
             for (const SpeciesWeight& x : sc.species)
                 w[x.species] = x.weight;
             j["species"] = std::move(w);
+            if (!sc.exclude.empty()) {
+                Json ex = Json::array();
+                for (uint32_t id : sc.exclude)
+                    ex.push_back(id);
+                j["exclude"] = std::move(ex);
+            }
             ss.push_back(std::move(j));
         }
         o["scatter"] = std::move(ss);
@@ -280,6 +294,14 @@ std::string text(const Json& j)
 }
 
 } // namespace
+
+namespace detail {
+
+nlohmann::json treeJson(const Tree& t) { return nlohmann::json(tree(t)); }
+
+nlohmann::json volumeJson(const Volume& v) { return nlohmann::json(volume(v)); }
+
+} // namespace detail
 
 std::string serializeScene(const Scene& scene) { return text(toJson(scene)); }
 

@@ -72,5 +72,31 @@ expect bench-grow-keys jq -e 'has("trees_per_second") and has("median_ms") and h
   has("triangles_per_second") and has("meshing_triangles_per_second") and has("first_tree_ms") and
   .trees_per_second > 0' "$tmp/out"
 
+# replay: an edit script applied headlessly; the printed hash is the one `sylva grow --json` gives the
+# written scene, the input is never overwritten without --in-place, script errors name file and pointer.
+check replay-help 0 "$sylva" replay --help
+check replay-json 0 "$sylva" replay scenes/paper/fig3_two_line.json scenes/scripts/resize_and_branch.json \
+  -o "$tmp/edited.json" --json
+expect replay-json-keys jq -e '(.commands == 4) and (.trees | length == 1) and (.trees[0].id == 0) and
+  (.trees[0].hash | type == "string") and (.file | type == "string")' "$tmp/out"
+jq -c '[.trees[] | [.id, .hash]]' "$tmp/out" >"$tmp/replay-hash"
+"$sylva" grow "$tmp/edited.json" --json | jq -c '[.trees[] | [.id, .hash]]' >"$tmp/edited-hash"
+expect replay-hash-is-grow-hash cmp -s "$tmp/replay-hash" "$tmp/edited-hash"
+"$sylva" grow scenes/paper/fig3_two_line.json --json | jq -c '[.trees[] | [.id, .hash]]' >"$tmp/orig-hash"
+expect replay-changed-the-tree test "$(cat "$tmp/orig-hash")" != "$(cat "$tmp/edited-hash")"
+check replay-edited-validates 0 "$sylva" validate "$tmp/edited.json"
+expect replay-edited-has-three-volumes jq -e '.trees[0].volumes | length == 3' "$tmp/edited.json"
+cp scenes/paper/fig3_two_line.json "$tmp/inplace.json"
+check replay-refuses-input 2 "$sylva" replay "$tmp/inplace.json" scenes/scripts/resize_and_branch.json -o "$tmp/inplace.json"
+expect replay-input-untouched cmp -s scenes/paper/fig3_two_line.json "$tmp/inplace.json"
+check replay-in-place 0 "$sylva" replay "$tmp/inplace.json" scenes/scripts/resize_and_branch.json -o "$tmp/inplace.json" --in-place
+expect replay-in-place-wrote cmp -s "$tmp/edited.json" "$tmp/inplace.json"
+printf '{"format": "sylva-script", "version": 1, "commands": [{"op": "undo"}, {"op": "deleteTree", "tree": -4}]}' >"$tmp/bad-script.json"
+check replay-bad-script 2 "$sylva" replay scenes/paper/fig3_two_line.json "$tmp/bad-script.json"
+expect replay-bad-script-pointer grep -q "^$tmp/bad-script.json: /commands/1/tree: " "$tmp/err"
+printf '{"format": "sylva-script", "version": 1, "commands": [{"op": "moveVolume", "tree": 0, "volume": 7, "delta": [1, 0, 0]}]}' >"$tmp/bad-index.json"
+check replay-bad-index 2 "$sylva" replay scenes/paper/fig3_two_line.json "$tmp/bad-index.json"
+expect replay-bad-index-pointer grep -q "^$tmp/bad-index.json: /commands/0/volume: tree 0 has no volume 7" "$tmp/err"
+
 echo "cli: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]

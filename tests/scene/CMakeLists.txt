@@ -13,6 +13,8 @@ gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)
 
 if(TARGET sylva)
   file(GLOB_RECURSE SYLVA_SHIPPED_SCENES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scenes/*.json")
+  # scenes/scripts holds edit scripts (sylva replay), checked by tests/edit and tests/cli.
+  list(FILTER SYLVA_SHIPPED_SCENES EXCLUDE REGEX "/scenes/scripts/")
   # Every shipped scene and species preset passes `sylva validate`.
   add_test(NAME scene.validate_shipped COMMAND $<TARGET_FILE:sylva> validate ${SYLVA_SHIPPED_SCENES})
   # A bad file gives exit code 2 ...

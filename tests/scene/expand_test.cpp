@@ -206,7 +206,9 @@ TEST(Expand, TreeSeedsAndExplicitRotation)
     scene::ExpandResult r = scene::expandScene(s);
     ASSERT_EQ(r.trees.size(), 2u);
     EXPECT_EQ(r.trees[0].spec.seed, growth::hash64(3, 1));
-    EXPECT_EQ(r.trees[0].templateKey, growth::hash64(3, 1));
+    // Explicit trees never share a grown template, even with equal seeds.
+    EXPECT_NE(r.trees[0].templateKey, r.trees[0].spec.seed);
+    EXPECT_NE(r.trees[0].templateKey, r.trees[1].templateKey);
     EXPECT_NEAR(r.trees[0].rotation, 1.5707963f, 1e-6f);
     EXPECT_EQ(r.trees[1].spec.seed, 77u);
     EXPECT_EQ(r.trees[1].variant, -1);

@@ -23,8 +23,11 @@ std::vector<std::filesystem::path> shippedFiles(const std::filesystem::path& roo
 {
     std::vector<std::filesystem::path> files;
     for (const auto& entry : std::filesystem::recursive_directory_iterator(root))
-        if (entry.is_regular_file() && entry.path().extension() == ".json")
-            files.push_back(std::filesystem::relative(entry.path(), root));
+        if (entry.is_regular_file() && entry.path().extension() == ".json") {
+            std::filesystem::path rel = std::filesystem::relative(entry.path(), root);
+            if (*rel.begin() != "scripts") // edit scripts, not scenes: tests/edit checks them
+                files.push_back(rel);
+        }
     std::sort(files.begin(), files.end());
     return files;
 }

@@ -1,0 +1,334 @@
+#include "edit_command.h"
+
+#include "expand.h"
+#include "scene_load.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace scene {
+namespace {
+
+template <class... F>
+struct Overloaded : F... {
+    using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+void add(Vec3& p, const Vec3& d)
+{
+    for (int i = 0; i < 3; ++i)
+        p[size_t(i)] += d[size_t(i)];
+}
+
+void setParams(GrowthParams& g, const GrowthParams& from, uint32_t fields)
+{
+    auto has = [&](ParamField f) { return (fields & uint32_t(f)) != 0; };
+    if (has(ParamField::FirstBuds))
+        g.firstBuds = from.firstBuds;
+    if (has(ParamField::SecondBuds))
+        g.secondBuds = from.secondBuds;
+    if (has(ParamField::BranchAngleBottom))
+        g.branchAngle.bottom = from.branchAngle.bottom;
+    if (has(ParamField::BranchAngleTop))
+        g.branchAngle.top = from.branchAngle.top;
+    if (has(ParamField::BranchAngleJitter))
+        g.branchAngle.jitter = from.branchAngle.jitter;
+    if (has(ParamField::Phyllotaxis))
+        g.phyllotaxis = from.phyllotaxis;
+    if (has(ParamField::AzimuthJitter))
+        g.azimuthJitter = from.azimuthJitter;
+    if (has(ParamField::CrownStart))
+        g.crownStart = from.crownStart;
+    if (has(ParamField::Gravitropism))
+        g.gravitropism = from.gravitropism;
+    if (has(ParamField::Phototropism))
+        g.phototropism = from.phototropism;
+    if (has(ParamField::LengthRatio))
+        g.lengthRatio = from.lengthRatio;
+    if (has(ParamField::MaxLevel))
+        g.maxLevel = from.maxLevel;
+    if (has(ParamField::ForceSlope))
+        g.forces.slope = from.forces.slope;
+    if (has(ParamField::ForceTilt))
+        g.forces.tilt = from.forces.tilt;
+    if (has(ParamField::ForceOffset))
+        g.forces.offset = from.forces.offset;
+    if (has(ParamField::ForceInclination))
+        g.forces.inclination = from.forces.inclination;
+    if (has(ParamField::ForceA0))
+        g.forces.a0 = from.forces.a0;
+    if (has(ParamField::ForceA1))
+        g.forces.a1 = from.forces.a1;
+    if (has(ParamField::LeavesPerBranch))
+        g.leaves.perBranch = from.leaves.perBranch;
+    if (has(ParamField::LeavesSize))
+        g.leaves.size = from.leaves.size;
+    if (has(ParamField::LeavesColor))
+        g.leaves.color = from.leaves.color;
+    if (has(ParamField::LeavesColorJitter))
+        g.leaves.colorJitter = from.leaves.colorJitter;
+}
+
+class Applier {
+public:
+    Applier(Scene& scene, const ApplyOptions& options) : scene_(scene), options_(options) {}
+
+    ApplyResult run(const Command& command)
+    {
+        result_.touched = {commandTree(command)};
+        result_.ok = std::visit(Overloaded{
+                                    [&](const SetVolume& c) { return setVolume(c); },
+                                    [&](const MoveVolume& c) { return moveVolume(c); },
+                                    [&](const SetVolumeParams& c) { return setVolumeParams(c); },
+                                    [&](const AddVolume& c) { return addVolume(c); },
+                                    [&](const DeleteVolume& c) { return deleteVolume(c); },
+                                    [&](const SetTreeSeed& c) { return setTreeSeed(c); },
+                                    [&](const AddTree& c) { return addTree(c); },
+                                    [&](const DeleteTree& c) { return deleteTree(c); },
+                                },
+                                command);
+        if (!result_.ok)
+            result_.revert.steps.clear();
+        return std::move(result_);
+    }
+
+private:
+    // The tree being edited, made unique, and where it goes back.
+    struct Editing {
+        Tree tree;
+        int treeIndex = -1; // its slot in scene.trees, or -1 when it is a scattered tree
+        int scatter = -1;   // the scatter to exclude it from when it is one
+    };
+
+    bool fail(const std::string& field, std::string reason)
+    {
+        result_.error = {options_.file, options_.pointer + field, std::move(reason)};
+        return false;
+    }
+
+    std::optional<Editing> begin(uint32_t id)
+    {
+        UniqueTreeResult u = uniqueTree(scene_, id);
+        if (!u.tree) {
+            fail("/tree", u.errors.empty() ? "no tree with id " + std::to_string(id) : u.errors[0].reason);
+            return std::nullopt;
+        }
+        return Editing{std::move(*u.tree), u.treeIndex, u.scatter};
+    }
+
+    bool volumeIndex(const Tree& t, int volume)
+    {
+        if (volume >= 0 && size_t(volume) < t.volumes.size())
+            return true;
+        return fail("/volume", "tree " + std::to_string(t.id) + " has no volume " + std::to_string(volume) + " (it has " +
+                                   std::to_string(t.volumes.size()) + ")");
+    }
+
+    // Checks the edited tree with the loader's rules and puts it into the Document.
+    bool commit(Editing& e)
+    {
+        size_t slot = e.treeIndex >= 0 ? size_t(e.treeIndex) : scene_.trees.size();
+        TreeCheck check = checkTree(scene_, e.tree, options_.file, "/trees/" + std::to_string(slot));
+        if (!check.tree) {
+            std::string reason = "tree " + std::to_string(e.tree.id) + " would be invalid: " + check.errors[0].pointer +
+                                 ": " + check.errors[0].reason;
+            if (check.errors.size() > 1)
+                reason += " (and " + std::to_string(check.errors.size() - 1) + " more)";
+            return fail("", reason);
+        }
+        if (e.treeIndex >= 0) {
+            result_.revert.steps.push_back({Revert::Step::Kind::RestoreTree, slot, std::move(scene_.trees[slot]), {}});
+            scene_.trees[slot] = std::move(*check.tree);
+            return true;
+        }
+        if (e.scatter >= 0)
+            exclude(size_t(e.scatter), e.tree.id);
+        scene_.trees.push_back(std::move(*check.tree));
+        result_.revert.steps.push_back({Revert::Step::Kind::RemoveTree, slot, {}, {}});
+        return true;
+    }
+
+    void exclude(size_t scatter, uint32_t id)
+    {
+        std::vector<uint32_t>& ex = scene_.scatter[scatter].exclude;
+        result_.revert.steps.push_back({Revert::Step::Kind::RestoreExclude, scatter, {}, ex});
+        ex.insert(std::lower_bound(ex.begin(), ex.end(), id), id);
+    }
+
+    bool setVolume(const SetVolume& c)
+    {
+        std::optional<Editing> e = begin(c.tree);
+        if (!e || !volumeIndex(e->tree, c.volume))
+            return false;
+        e->tree.volumes[size_t(c.volume)].shape = c.shape;
+        return commit(*e);
+    }
+
+    bool moveVolume(const MoveVolume& c)
+    {
+        std::optional<Editing> e = begin(c.tree);
+        if (!e || !volumeIndex(e->tree, c.volume))
+            return false;
+        Volume& v = e->tree.volumes[size_t(c.volume)];
+        if (auto* f = std::get_if<Frustum>(&v.shape)) {
+            add(f->cb, c.delta);
+            add(f->ct, c.delta);
+        } else {
+            Lines& l = std::get<Lines>(v.shape);
+            for (Vec3& p : l.bottom)
+                add(p, c.delta);
+            for (Vec3& p : l.top)
+                add(p, c.delta);
+        }
+        if (v.attach)
+            add(*v.attach, c.delta);
+        return commit(*e);
+    }
+
+    bool setVolumeParams(const SetVolumeParams& c)
+    {
+        if (c.fields == 0 || (c.fields & ~kAllParamFields) != 0)
+            return fail("/params", "names no growth parameter to set");
+        const bool tropisms = (c.fields & (ParamField::Gravitropism | ParamField::Phototropism)) != 0;
+        if (tropisms && (c.params.gravitropism.min != c.params.gravitropism.max ||
+                         c.params.phototropism.min != c.params.phototropism.max))
+            return fail("/params", "a volume's tropisms are single values, not ranges");
+        std::optional<Editing> e = begin(c.tree);
+        if (!e || !volumeIndex(e->tree, c.volume))
+            return false;
+        setParams(e->tree.volumes[size_t(c.volume)].params, c.params, c.fields);
+        return commit(*e);
+    }
+
+    bool addVolume(const AddVolume& c)
+    {
+        std::optional<Editing> e = begin(c.tree);
+        if (!e)
+            return false;
+        e->tree.volumes.push_back(c.volume);
+        return commit(*e);
+    }
+
+    bool deleteVolume(const DeleteVolume& c)
+    {
+        std::optional<Editing> e = begin(c.tree);
+        if (!e || !volumeIndex(e->tree, c.volume))
+            return false;
+        if (c.volume == 0)
+            return fail("/volume", "volume 0 is the root of tree " + std::to_string(c.tree) + ": delete the tree instead");
+        std::vector<Volume>& vs = e->tree.volumes;
+        // Parents come before children, so one pass marks the whole subtree.
+        std::vector<int> newIndex(vs.size(), -1);
+        std::vector<bool> gone(vs.size(), false);
+        std::vector<Volume> kept;
+        for (size_t i = 0; i < vs.size(); ++i) {
+            gone[i] = int(i) == c.volume || (vs[i].parent >= 0 && gone[size_t(vs[i].parent)]);
+            if (gone[i])
+                continue;
+            newIndex[i] = int(kept.size());
+            kept.push_back(vs[i]);
+            if (kept.back().parent >= 0)
+                kept.back().parent = newIndex[size_t(vs[i].parent)];
+        }
+        vs = std::move(kept);
+        return commit(*e);
+    }
+
+    bool setTreeSeed(const SetTreeSeed& c)
+    {
+        std::optional<Editing> e = begin(c.tree);
+        if (!e)
+            return false;
+        e->tree.seed = c.seed;
+        return commit(*e);
+    }
+
+    bool addTree(const AddTree& c)
+    {
+        if (hasTree(scene_, c.tree.id))
+            return fail("/tree/id", "tree id " + std::to_string(c.tree.id) + " is taken");
+        Editing e{c.tree, -1, -1};
+        return commit(e);
+    }
+
+    bool deleteTree(const DeleteTree& c)
+    {
+        for (size_t i = 0; i < scene_.trees.size(); ++i) {
+            if (scene_.trees[i].id != c.tree)
+                continue;
+            result_.revert.steps.push_back({Revert::Step::Kind::InsertTree, i, std::move(scene_.trees[i]), {}});
+            scene_.trees.erase(scene_.trees.begin() + std::ptrdiff_t(i));
+            return true;
+        }
+        if (!hasTree(scene_, c.tree))
+            return fail("/tree", "no tree with id " + std::to_string(c.tree));
+        for (size_t i = 0; i < scene_.scatter.size(); ++i) {
+            const Scatter& sc = scene_.scatter[i];
+            if (sc.count > 0 && c.tree >= sc.firstId && uint64_t(c.tree) < uint64_t(sc.firstId) + uint64_t(sc.count)) {
+                exclude(i, c.tree);
+                return true;
+            }
+        }
+        return fail("/tree", "no tree with id " + std::to_string(c.tree));
+    }
+
+    Scene& scene_;
+    const ApplyOptions& options_;
+    ApplyResult result_;
+};
+
+} // namespace
+
+const char* commandName(const Command& command)
+{
+    return std::visit(Overloaded{
+                          [](const SetVolume&) { return "setVolume"; },
+                          [](const MoveVolume&) { return "moveVolume"; },
+                          [](const SetVolumeParams&) { return "setVolumeParams"; },
+                          [](const AddVolume&) { return "addVolume"; },
+                          [](const DeleteVolume&) { return "deleteVolume"; },
+                          [](const SetTreeSeed&) { return "setTreeSeed"; },
+                          [](const AddTree&) { return "addTree"; },
+                          [](const DeleteTree&) { return "deleteTree"; },
+                      },
+                      command);
+}
+
+uint32_t commandTree(const Command& command)
+{
+    return std::visit(Overloaded{
+                          [](const AddTree& c) { return c.tree.id; },
+                          [](const auto& c) { return c.tree; },
+                      },
+                      command);
+}
+
+ApplyResult applyCommand(Scene& scene, const Command& command, const ApplyOptions& options)
+{
+    return Applier(scene, options).run(command);
+}
+
+void revert(Scene& scene, const Revert& r)
+{
+    for (auto it = r.steps.rbegin(); it != r.steps.rend(); ++it) {
+        const Revert::Step& s = *it;
+        switch (s.kind) {
+        case Revert::Step::Kind::RestoreTree:
+            scene.trees[s.index] = s.tree;
+            break;
+        case Revert::Step::Kind::RemoveTree:
+            scene.trees.erase(scene.trees.begin() + std::ptrdiff_t(s.index));
+            break;
+        case Revert::Step::Kind::InsertTree:
+            scene.trees.insert(scene.trees.begin() + std::ptrdiff_t(s.index), s.tree);
+            break;
+        case Revert::Step::Kind::RestoreExclude:
+            scene.scatter[s.index].exclude = s.exclude;
+            break;
+        }
+    }
+}
+
+} // namespace scene

@@ -1,0 +1,161 @@
+// Edit commands on the scene Document (DESIGN.md section 1): every change the window or a replay
+// script makes is one of these values, applied through applyCommand() and undone with its Revert.
+//
+// Commands name trees by id and volumes by their index in the tree's list. Editing a tree that has no
+// volumes of its own (a scattered tree, or an explicit tree given only a species) first makes it
+// unique: it becomes an explicit tree holding exactly the volumes expansion gave it (uniqueTree() in
+// expand.h; a scattered one is listed in its scatter's "exclude"), so the edit changes that tree alone
+// and every other tree grows as before. To add a command: a struct below, a member of Command, a case
+// in applyCommand() (edit_command.cpp) and in the JSON reader and writer (command_json.cpp).
+#pragma once
+
+#include "load_error.h"
+#include "scene.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace scene {
+
+// A volume's new shape, in either form (tree-local metres); its kind, parent, attach point and growth
+// parameters stay.
+struct SetVolume {
+    uint32_t tree = 0;
+    int volume = 0;
+    std::variant<Frustum, Lines> shape;
+    bool operator==(const SetVolume&) const = default;
+};
+
+// Translates a volume (centres or drawn end points, and an independent volume's attach point) by delta
+// metres. Only this volume moves: a volume stacked on it still starts at its top (stacking aligns it)
+// and keeps its own top; an independent child keeps its attach point.
+struct MoveVolume {
+    uint32_t tree = 0;
+    int volume = 0;
+    Vec3 delta = {0, 0, 0};
+    bool operator==(const MoveVolume&) const = default;
+};
+
+// Which growth parameters SetVolumeParams sets: one bit per leaf field of GrowthParams.
+enum class ParamField : uint32_t {
+    FirstBuds = 1u << 0,
+    SecondBuds = 1u << 1,
+    BranchAngleBottom = 1u << 2,
+    BranchAngleTop = 1u << 3,
+    BranchAngleJitter = 1u << 4,
+    Phyllotaxis = 1u << 5,
+    AzimuthJitter = 1u << 6,
+    CrownStart = 1u << 7,
+    Gravitropism = 1u << 8,
+    Phototropism = 1u << 9,
+    LengthRatio = 1u << 10,
+    MaxLevel = 1u << 11,
+    ForceSlope = 1u << 12,
+    ForceTilt = 1u << 13,
+    ForceOffset = 1u << 14,
+    ForceInclination = 1u << 15,
+    ForceA0 = 1u << 16,
+    ForceA1 = 1u << 17,
+    LeavesPerBranch = 1u << 18,
+    LeavesSize = 1u << 19,
+    LeavesColor = 1u << 20,
+    LeavesColorJitter = 1u << 21,
+};
+inline constexpr uint32_t kAllParamFields = (1u << 22) - 1;
+
+constexpr uint32_t operator|(ParamField a, ParamField b) { return uint32_t(a) | uint32_t(b); }
+constexpr uint32_t operator|(uint32_t a, ParamField b) { return a | uint32_t(b); }
+
+// Sets the fields of `params` named in `fields` (ParamField bits) on one volume; the others stay.
+// Tropisms are fixed values in a volume: give min == max.
+struct SetVolumeParams {
+    uint32_t tree = 0;
+    int volume = 0;
+    GrowthParams params;
+    uint32_t fields = 0; // ParamField bits, non-zero
+    bool operator==(const SetVolumeParams&) const = default;
+};
+
+// Appends a volume to a tree (it gets index volumes.size()): stacked on `parent` (which must not have a
+// stacked child yet) or independent, growing from `parent`'s trunk at `attach`.
+struct AddVolume {
+    uint32_t tree = 0;
+    Volume volume;
+    bool operator==(const AddVolume&) const = default;
+};
+
+// Deletes a volume and, with it, every volume that depends on it (its stacked and independent children,
+// their children, ...): a volume cannot lose its parent. Later volumes move down to close the gaps and
+// parents are renumbered. The root (volume 0) cannot be deleted: delete the tree instead.
+struct DeleteVolume {
+    uint32_t tree = 0;
+    int volume = 0;
+    bool operator==(const DeleteVolume&) const = default;
+};
+
+// Gives a tree its own seed (growth randomness; a made-unique tree keeps its volumes).
+struct SetTreeSeed {
+    uint32_t tree = 0;
+    uint64_t seed = 0;
+    bool operator==(const SetTreeSeed&) const = default;
+};
+
+// Appends an explicit tree; its id must be free (no explicit tree, no scattered tree not excluded).
+struct AddTree {
+    Tree tree;
+    bool operator==(const AddTree&) const = default;
+};
+
+// Removes a tree: an explicit tree leaves the list, a scattered one joins its scatter's "exclude".
+struct DeleteTree {
+    uint32_t tree = 0;
+    bool operator==(const DeleteTree&) const = default;
+};
+
+using Command = std::variant<SetVolume, MoveVolume, SetVolumeParams, AddVolume, DeleteVolume, SetTreeSeed, AddTree,
+                             DeleteTree>;
+
+// The command's name in scripts ("setVolume", ...).
+const char* commandName(const Command& command);
+
+// The id of the tree a command edits (every command edits exactly one).
+uint32_t commandTree(const Command& command);
+
+// What applyCommand() changed, as the steps that put it back (applied in reverse order by revert()).
+struct Revert {
+    struct Step {
+        enum class Kind : uint8_t { RestoreTree, RemoveTree, InsertTree, RestoreExclude } kind;
+        size_t index = 0;               // into scene.trees, or scene.scatter for RestoreExclude
+        Tree tree;                      // RestoreTree, InsertTree: the tree as it was
+        std::vector<uint32_t> exclude;  // RestoreExclude: the list as it was
+    };
+    std::vector<Step> steps;
+};
+
+struct ApplyResult {
+    bool ok = false;
+    std::vector<uint32_t> touched; // ids of the trees to regrow (or to drop: a deleted tree)
+    Revert revert;                 // puts the Document back as it was before
+    LoadError error;               // when !ok: file and pointer as given by the caller, and the reason
+};
+
+struct ApplyOptions {
+    std::string file;    // names the command's source in errors (e.g. a script file)
+    std::string pointer; // the command's JSON pointer there, e.g. "/commands/3"
+};
+
+// The one function that changes a Document. Checks the command against the Document (ids, indices,
+// and the edited tree with the loader's own rules, checkTree() in scene_load.h: a NaN width, a negative
+// count, a dangling parent are errors) and on any error leaves `scene` unchanged. On success the
+// edited tree is exactly what saving and loading it back gives. Requires a Document the loader
+// accepted (or one built to the same rules).
+ApplyResult applyCommand(Scene& scene, const Command& command, const ApplyOptions& options = {});
+
+// Undoes one applyCommand() on the Document it returned (or one equal to it): the Document is then
+// equal to the one before.
+void revert(Scene& scene, const Revert& revert);
+
+} // namespace scene

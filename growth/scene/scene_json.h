@@ -1,0 +1,16 @@
+// Private to sylva_scene: pieces of a Document as the JSON the saver writes, for code that checks them
+// with the loader's own readers (checkTree, command_json.cpp).
+#pragma once
+
+#include "scene.h"
+
+#include <nlohmann/json.hpp>
+
+namespace scene::detail {
+
+// Exactly what serializeScene() writes for one tree or one volume (non-finite numbers stay numbers, so
+// the reader reports them as out of range).
+nlohmann::json treeJson(const Tree& tree);
+nlohmann::json volumeJson(const Volume& volume);
+
+} // namespace scene::detail
