@@ -245,9 +245,14 @@ Renderer::~Renderer()
     for (Buffer* b : {&barkVertices_, &barkIndices_, &leafCards_, &meshInfos_, &shadowInstances_, &shadowBarkCommands_,
                       &shadowLeafCommands_, &captureUniforms_, &captureInstance_, &terrainVertices_, &terrainIndices_})
         destroyBuffer(device_, *b);
-    for (SlotBuffers& s : slots_)
+    for (SlotBuffers& s : slots_) {
         for (Buffer* b : {&s.uniforms, &s.instances, &s.barkCommands, &s.leafCommands, &s.lines})
             destroyBuffer(device_, *b);
+        for (Buffer& b : s.retired)
+            destroyBuffer(device_, b);
+    }
+    for (PendingUpload& p : pendingUploads_)
+        destroyBuffer(device_, p.staging);
     for (GpuImage* i : {&leafTexture_, &barkTexture_, &shadowMap_, &impostorAtlas_})
         destroyImage(device_, *i);
     for (VkSampler s : {textureSampler_, shadowSampler_, atlasSampler_})
@@ -466,9 +471,18 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
 
     for (Buffer* b : {&barkVertices_, &barkIndices_, &leafCards_, &meshInfos_})
         destroyBuffer(device_, *b);
-    barkVertices_ = makeArena(device_, vertices.size(), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    barkIndices_ = makeArena(device_, indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    leafCards_ = makeArena(device_, leaves.size() * sizeof(LeafCard), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    for (PendingUpload& p : pendingUploads_)
+        destroyBuffer(device_, p.staging);
+    pendingUploads_.clear();
+    // Headroom for regrown trees (updateTreeMesh): a quarter more, and at least a few big trees' worth.
+    auto headroom = [](size_t bytes) { return bytes + bytes / 4 + (8u << 20); };
+    barkVertices_ = makeArena(device_, headroom(vertices.size()), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    barkIndices_ = makeArena(device_, headroom(indices.size() * sizeof(uint32_t)), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    leafCards_ = makeArena(device_, headroom(leaves.size() * sizeof(LeafCard)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    vertexUsed_ = vertexCount;
+    indexUsed_ = indexCount;
+    leafUsed_ = leafCount;
+    shadowsStale_ = false;
     meshInfos_ = makeArena(device_, infos.size() * sizeof(shader::MeshInfo), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     uploadBuffer(device_, barkVertices_, 0, vertices.data(), vertices.size());
     uploadBuffer(device_, barkIndices_, 0, indices.data(), indices.size() * sizeof(uint32_t));
@@ -587,6 +601,16 @@ void Renderer::setInstances(std::span<const TreeInstanceDesc> instances)
         instanceOrder_[i] = i;
     std::stable_sort(instanceOrder_.begin(), instanceOrder_.end(),
                      [&](uint32_t a, uint32_t b) { return instanceDescs_[a].mesh < instanceDescs_[b].mesh; });
+    updateInstanceBounds();
+    for (uint32_t slot = 0; slot < slots_.size(); ++slot)
+        writeDescriptors(slot, slots_[slot].uniforms, slots_[slot].instances);
+    buildShadowDraws();
+    updateSceneBounds();
+    shadowDirty_ = true;
+}
+
+void Renderer::updateInstanceBounds()
+{
     instanceSpheres_.resize(instanceDescs_.size());
     instanceHeights_.resize(instanceDescs_.size());
     for (size_t i = 0; i < instanceDescs_.size(); ++i) {
@@ -597,11 +621,93 @@ void Renderer::setInstances(std::span<const TreeInstanceDesc> instances)
         instanceSpheres_[i] = glm::vec4(centre, 0.5f * glm::length(r.boundsMax - r.boundsMin) * d.scale);
         instanceHeights_[i] = (r.boundsMax.y - r.boundsMin.y) * d.scale;
     }
-    for (uint32_t slot = 0; slot < slots_.size(); ++slot)
-        writeDescriptors(slot, slots_[slot].uniforms, slots_[slot].instances);
+}
+
+bool Renderer::updateTreeMesh(uint32_t mesh, const TreeMeshDesc& d, std::span<const uint32_t> lod1Indices)
+{
+    if (mesh >= meshes_.size())
+        throw std::invalid_argument("updateTreeMesh: no mesh " + std::to_string(mesh));
+    const size_t indexCount = d.indices.size() + lod1Indices.size();
+    if ((vertexUsed_ + d.vertices.size()) * sizeof(MeshVertex) > barkVertices_.size ||
+        (indexUsed_ + indexCount) * sizeof(uint32_t) > barkIndices_.size ||
+        (leafUsed_ + d.leaves.size()) * sizeof(LeafCard) > leafCards_.size)
+        return false;
+
+    auto stage = [&](VkBuffer destination, VkDeviceSize offset, const void* data, size_t bytes) {
+        if (bytes == 0)
+            return;
+        PendingUpload p{createBuffer(device_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload), destination,
+                        offset};
+        std::memcpy(p.staging.mapped, data, bytes);
+        pendingUploads_.push_back(p);
+    };
+    MeshRange& r = meshes_[mesh];
+    r.vertexOffset = int32_t(vertexUsed_);
+    r.firstIndex[0] = uint32_t(indexUsed_);
+    r.indexCount[0] = uint32_t(d.indices.size());
+    r.firstIndex[1] = uint32_t(indexUsed_ + d.indices.size());
+    r.indexCount[1] = uint32_t(lod1Indices.size());
+    r.firstLeaf = uint32_t(leafUsed_);
+    r.leafCount[0] = uint32_t(d.leaves.size());
+    r.leafCount[1] = uint32_t((d.leaves.size() + kLod1LeafDivisor - 1) / kLod1LeafDivisor);
+    r.boundsMin = d.boundsMin;
+    r.boundsMax = d.boundsMax;
+
+    stage(barkVertices_.buffer, vertexUsed_ * sizeof(MeshVertex), d.vertices.data(), d.vertices.size_bytes());
+    std::vector<uint32_t> indices(indexCount);
+    std::copy(d.indices.begin(), d.indices.end(), indices.begin());
+    std::copy(lod1Indices.begin(), lod1Indices.end(), indices.begin() + std::ptrdiff_t(d.indices.size()));
+    stage(barkIndices_.buffer, indexUsed_ * sizeof(uint32_t), indices.data(), indices.size() * sizeof(uint32_t));
+    std::vector<LeafCard> leaves(d.leaves.size());
+    spreadLeaves(d.leaves, leaves.data());
+    stage(leafCards_.buffer, leafUsed_ * sizeof(LeafCard), leaves.data(), leaves.size() * sizeof(LeafCard));
+    shader::MeshInfo info{glm::vec4(r.boundsMin, float(r.impostorCell)), glm::vec4(r.boundsMax, 0)};
+    stage(meshInfos_.buffer, mesh * sizeof(shader::MeshInfo), &info, sizeof(info));
+    vertexUsed_ += d.vertices.size();
+    indexUsed_ += indexCount;
+    leafUsed_ += d.leaves.size();
+    updateInstanceBounds();
+    shadowsStale_ = true;
+    return true;
+}
+
+bool Renderer::refreshShadowsAndImpostors()
+{
+    if (!shadowsStale_)
+        return false;
+    VK_CHECK(vkDeviceWaitIdle(device_.device));
     buildShadowDraws();
     updateSceneBounds();
+    captureImpostors();
     shadowDirty_ = true;
+    shadowsStale_ = false;
+    return true;
+}
+
+void Renderer::recordUploads(VkCommandBuffer cmd, uint32_t slot)
+{
+    SlotBuffers& sb = slots_[slot];
+    for (Buffer& b : sb.retired) // this slot's previous frame has finished (record()'s contract)
+        destroyBuffer(device_, b);
+    sb.retired.clear();
+    if (pendingUploads_.empty())
+        return;
+    for (PendingUpload& p : pendingUploads_) {
+        VkBufferCopy region{0, p.offset, p.staging.size};
+        vkCmdCopyBuffer(cmd, p.staging.buffer, p.destination, 1, &region);
+        sb.retired.push_back(p.staging);
+    }
+    pendingUploads_.clear();
+    VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    barrier.srcStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
+    barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    barrier.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT;
+    barrier.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT |
+                            VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.memoryBarrierCount = 1;
+    dep.pMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cmd, &dep);
 }
 
 void Renderer::buildShadowDraws()
@@ -890,6 +996,7 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
     FrameStats stats;
     SlotBuffers& sb = slots_[slot];
     const float aspect = float(target.width) / float(std::max(target.height, 1u));
+    recordUploads(cmd, slot);
     cullAndSelect(camera, aspect, target.height, slot);
 
     // The shadow pass, when due, sets the light matrix; the uniforms written below (before submission)

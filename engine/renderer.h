@@ -71,6 +71,18 @@ public:
     // Replaces every tree mesh (the arenas are rebuilt) and invalidates the instances' mesh indices.
     void setTreeMeshes(std::span<const TreeMeshDesc> meshes);
     void setInstances(std::span<const TreeInstanceDesc> instances);
+
+    // Replaces mesh `mesh` between frames without waiting for the GPU (a tree regrown after an edit):
+    // the new geometry goes into free arena space and is uploaded by the next record(); the old range
+    // stays unused until the next setTreeMeshes(). `lod1Indices` is its level-1 bark (simplifyBark in
+    // lod.h), computed by the caller, off the frame thread. The shadow map and the mesh's impostor are
+    // refreshed by refreshShadowsAndImpostors(). Returns false when the arenas are full: the caller
+    // then rebuilds with setTreeMeshes().
+    bool updateTreeMesh(uint32_t mesh, const TreeMeshDesc& desc, std::span<const uint32_t> lod1Indices);
+    // Re-renders the shadow map and the impostors after updateTreeMesh() calls (waits for the GPU: call
+    // it once edits settle). Returns whether anything was stale.
+    bool refreshShadowsAndImpostors();
+    bool shadowsStale() const { return shadowsStale_; }
     void setTerrain(const TerrainDesc& terrain);
     void setLighting(const Lighting& lighting);
     // Overlay lines for frame slot `slot` (pairs of vertices; drawn on top of the scene, depth-tested).
@@ -101,6 +113,12 @@ private:
     struct SlotBuffers {
         Buffer uniforms, instances, barkCommands, leafCommands, lines;
         uint32_t lineCount = 0;
+        std::vector<Buffer> retired; // staging buffers of uploads this slot's last frame recorded
+    };
+    struct PendingUpload {
+        Buffer staging;
+        VkBuffer destination;
+        VkDeviceSize offset;
     };
 
     void createPipelines();
@@ -108,6 +126,8 @@ private:
     void updateSceneBounds();
     void buildShadowDraws();
     void captureImpostors();
+    void recordUploads(VkCommandBuffer cmd, uint32_t slot);
+    void updateInstanceBounds();
     void renderShadowMap(VkCommandBuffer cmd);
     void cullAndSelect(const Camera& camera, float aspect, uint32_t viewportHeight, uint32_t slot);
     void drawTrees(VkCommandBuffer cmd, VkBuffer barkCommands, uint32_t barkCount, VkBuffer leafCommands,
@@ -132,6 +152,9 @@ private:
     uint32_t atlasPerRow_ = 1, atlasRows_ = 1;
 
     Buffer barkVertices_, barkIndices_, leafCards_, meshInfos_;
+    size_t vertexUsed_ = 0, indexUsed_ = 0, leafUsed_ = 0; // elements; capacities are the buffers' sizes
+    std::vector<PendingUpload> pendingUploads_;
+    bool shadowsStale_ = false;
     std::vector<MeshRange> meshes_;
     std::vector<TreeInstanceDesc> instanceDescs_;
     std::vector<uint32_t> instanceOrder_;   // instance indices sorted by mesh
