@@ -19,6 +19,9 @@ add_library(sylva_app STATIC
   cmd_replay.cpp
   cmd_bench_forest.cpp
   view_camera.cpp
+  view_edit_panel.cpp
+  volume_edits.cpp
+  live_forest.cpp
   cmd_view.cpp
 )
 target_include_directories(sylva_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,6 +5,8 @@
 #include "commands.h"
 #include "render_scene.h"
 #include "view_camera.h"
+#include "view_edit_panel.h"
+#include "live_forest.h"
 
 #include "engine/textures/texture_gen.h"
 #include "engine/vk/vk_check.h"
@@ -31,7 +33,10 @@ Opens SCENE (default scenes/forest.json) in a window and flies through it.
   right drag    look around                           wheel   flying speed
   left click    select a tree                         F       frame the selection
   H             hide / show the UI and overlays       P       screenshot into --screenshot-dir (default .)
+  [ ]           narrow / widen the selected volume's top     , .   ... its bottom     Tab   next volume
+  Ctrl+Z Ctrl+Y undo / redo                           Ctrl+S  save the scene (atomically) to --save
   Esc           quit (the camera pose is printed as JSON)
+  --save PATH   where Ctrl+S saves (default: SCENE itself)
 )";
 
 uint32_t rgba(float r, float g, float b, float a)
@@ -70,22 +75,35 @@ void appendFrustum(const growth::Volume& v, const scene::ExpandedTree& tree, uin
     }
 }
 
-struct KeyEdges {
-    bool down[GLFW_KEY_LAST + 1] = {};
-    bool pressed(GLFWwindow* w, int key)
+// The keyboard, sampled once per frame: with GLFW's sticky keys a tap between two polls reads as
+// pressed exactly once, so every key is read through here and nowhere else.
+class Keys {
+public:
+    void sample(GLFWwindow* w)
     {
-        bool now = glfwGetKey(w, key) == GLFW_PRESS;
-        bool edge = now && !down[key];
-        down[key] = now;
-        return edge;
+        for (int key : kKeys) {
+            previous_[key] = down_[key];
+            down_[key] = glfwGetKey(w, key) == GLFW_PRESS;
+        }
     }
+    bool held(int key) const { return down_[key]; }
+    bool pressed(int key) const { return down_[key] && !previous_[key]; }
+
+private:
+    static constexpr int kKeys[] = {GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S, GLFW_KEY_D, GLFW_KEY_Q, GLFW_KEY_E,
+                                    GLFW_KEY_H, GLFW_KEY_F, GLFW_KEY_P, GLFW_KEY_Z, GLFW_KEY_Y, GLFW_KEY_ESCAPE,
+                                    GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL, GLFW_KEY_LEFT_BRACKET,
+                                    GLFW_KEY_RIGHT_BRACKET, GLFW_KEY_COMMA, GLFW_KEY_PERIOD, GLFW_KEY_TAB};
+    bool down_[GLFW_KEY_LAST + 1] = {};
+    bool previous_[GLFW_KEY_LAST + 1] = {};
 };
 
 } // namespace
 
 int runView(int argc, char** argv)
 {
-    CliArgs args(argc, argv, {"device", "camera", "width", "height", "screenshot-dir"}, {"validate", "hide-ui", "help"});
+    CliArgs args(argc, argv, {"device", "camera", "width", "height", "screenshot-dir", "save"},
+                 {"validate", "hide-ui", "help"});
     if (args.flag("help")) {
         std::fputs(kViewUsage, stdout);
         return 0;
@@ -99,6 +117,9 @@ int runView(int argc, char** argv)
     }
     std::string path = args.positional().empty() ? findDataFile("scenes/forest.json") : args.positional()[0];
     std::string screenshotDir = args.value("screenshot-dir").value_or(".");
+    std::string savePath = args.value("save").value_or(path);
+    std::string saved;
+    uint64_t swaps = 0;
 
     GrownScene grown;
     std::vector<std::string> errors;
@@ -131,9 +152,11 @@ int runView(int argc, char** argv)
         rendererOptions.framesInFlight = window.framesInFlight();
         engine::Renderer renderer(window.device(), rendererOptions);
         uploadScene(grown, renderer);
+        LiveForest live(grown, renderer);
+        EditUiState editUi;
 
         bool showUi = !args.flag("hide-ui");
-        KeyEdges keys;
+        Keys keys;
         bool leftWasDown = false;
         double lastX = 0, lastY = 0;
         int screenshots = 0;
@@ -156,21 +179,42 @@ int runView(int argc, char** argv)
 
             // Fly-through controls.
             glm::vec3 move(0);
+            keys.sample(w);
+            bool screenshot = false;
             if (!io.WantCaptureKeyboard) {
-                move.z += glfwGetKey(w, GLFW_KEY_W) == GLFW_PRESS ? 1.0f : 0.0f;
-                move.z -= glfwGetKey(w, GLFW_KEY_S) == GLFW_PRESS ? 1.0f : 0.0f;
-                move.x += glfwGetKey(w, GLFW_KEY_D) == GLFW_PRESS ? 1.0f : 0.0f;
-                move.x -= glfwGetKey(w, GLFW_KEY_A) == GLFW_PRESS ? 1.0f : 0.0f;
-                move.y += glfwGetKey(w, GLFW_KEY_E) == GLFW_PRESS ? 1.0f : 0.0f;
-                move.y -= glfwGetKey(w, GLFW_KEY_Q) == GLFW_PRESS ? 1.0f : 0.0f;
-                if (keys.pressed(w, GLFW_KEY_H))
+                bool ctrl = keys.held(GLFW_KEY_LEFT_CONTROL) || keys.held(GLFW_KEY_RIGHT_CONTROL);
+                if (!ctrl) {
+                    move.z += keys.held(GLFW_KEY_W) ? 1.0f : 0.0f;
+                    move.z -= keys.held(GLFW_KEY_S) ? 1.0f : 0.0f;
+                    move.x += keys.held(GLFW_KEY_D) ? 1.0f : 0.0f;
+                    move.x -= keys.held(GLFW_KEY_A) ? 1.0f : 0.0f;
+                    move.y += keys.held(GLFW_KEY_E) ? 1.0f : 0.0f;
+                    move.y -= keys.held(GLFW_KEY_Q) ? 1.0f : 0.0f;
+                }
+                if (keys.pressed(GLFW_KEY_H))
                     showUi = !showUi;
-                if (keys.pressed(w, GLFW_KEY_F) && selected)
+                if (keys.pressed(GLFW_KEY_F) && selected)
                     camera.frame(treeBounds(grown, *selected));
-                if (keys.pressed(w, GLFW_KEY_ESCAPE))
+                if (keys.pressed(GLFW_KEY_ESCAPE))
                     window.requestClose();
+                screenshot = keys.pressed(GLFW_KEY_P);
+                if (keys.pressed(GLFW_KEY_Z) && ctrl)
+                    editUi.status = live.undo();
+                if (keys.pressed(GLFW_KEY_Y) && ctrl)
+                    editUi.status = live.redo();
+                if (keys.pressed(GLFW_KEY_S) && ctrl) {
+                    std::string error = live.save(savePath);
+                    editUi.status = error.empty() ? "saved " + savePath : error;
+                    if (error.empty())
+                        saved = savePath;
+                    else
+                        std::fprintf(stderr, "save failed: %s\n", error.c_str());
+                }
+                for (int key : {GLFW_KEY_LEFT_BRACKET, GLFW_KEY_RIGHT_BRACKET, GLFW_KEY_COMMA, GLFW_KEY_PERIOD,
+                                GLFW_KEY_TAB})
+                    if (keys.pressed(key) && selected)
+                        applyKeyEdit(live, grown, *selected, key, editUi);
             }
-            bool screenshot = !io.WantCaptureKeyboard && keys.pressed(w, GLFW_KEY_P);
             camera.fly(move, dt);
             double x = 0, y = 0;
             glfwGetCursorPos(w, &x, &y);
@@ -192,19 +236,27 @@ int runView(int argc, char** argv)
             lastX = x;
             lastY = y;
 
-            // Overlays: the selected tree's volumes as wire frusta.
+            // Regrown trees replace their old meshes between frames; the renderer never waits for them.
+            if (live.update(glfwGetTime()) > 0 && selected)
+                uploadInstances(grown, renderer, selected);
+
+            // Overlays: the selected tree's volumes as wire frusta, the edited one brighter.
             std::vector<engine::LineVertex> lines;
             if (selected) {
                 const scene::ExpandedTree& t = grown.trees[*selected];
                 for (size_t v = 0; v < t.spec.volumes.size(); ++v)
-                    appendFrustum(t.spec.volumes[v], t, v == 0 ? rgba(1, 0.3f, 0.2f, 0.9f) : rgba(1, 0.8f, 0.2f, 0.9f), lines);
+                    appendFrustum(t.spec.volumes[v], t,
+                                  int(v) == editUi.volume ? rgba(1, 0.9f, 0.2f, 1.0f) : rgba(0.9f, 0.3f, 0.2f, 0.7f), lines);
             }
             renderer.setLines(frame.slot, lines);
             renderer.setOverlaysVisible(showUi);
 
             window.beginUi();
-            if (showUi)
+            if (showUi) {
                 drawPanel(grown, window.device(), stats, frameMs, camera, selected);
+                if (selected)
+                    drawEditPanel(live, grown, *selected, savePath, editUi);
+            }
             stats = renderer.record(frame.cmd, frame.target, camera.camera(), frame.slot);
             std::vector<uint8_t> pixels;
             window.endFrame(frame, showUi, screenshot ? &pixels : nullptr);
@@ -218,6 +270,7 @@ int runView(int argc, char** argv)
             }
             ++frames;
         }
+        swaps = live.swaps();
     }
     validationErrors = engine::validationErrorCount();
 
@@ -229,6 +282,8 @@ int runView(int argc, char** argv)
                      {"pitch", camera.pitch()}};
     out["frames"] = frames;
     out["selected"] = selected ? nlohmann::ordered_json(grown.trees[*selected].id) : nlohmann::ordered_json();
+    out["regrown"] = swaps;
+    out["saved"] = saved.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(saved);
     out["validation_errors"] = validationErrors;
     std::printf("%s\n", out.dump().c_str());
     if (windowOptions.device.validation && validationErrors > 0)

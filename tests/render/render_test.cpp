@@ -1,7 +1,9 @@
 // Render tests: scenes rendered on lavapipe under the validation layer, compared with golden PNGs.
 // Zero validation errors are required, during the renders and at device teardown.
 #include "image_compare.h"
+#include "live_forest.h"
 #include "render_scene.h"
+#include "volume_edits.h"
 
 #include "engine/headless.h"
 #include "engine/vk/device.h"
@@ -9,7 +11,9 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 #include <filesystem>
 #include <memory>
 
@@ -138,6 +142,52 @@ TEST(Render, ShadowsDarkenTheGroundUnderTrees)
         return sum;
     };
     EXPECT_LT(luminance(shadowed), luminance(lit) * 0.97);
+}
+
+TEST(Render, ARegrowingTreeKeepsItsOldMeshUntilOneSwap)
+{
+    // An artificially slow regrowth job: frames keep coming with the old tree, then the new mesh is
+    // swapped in once, between frames.
+    GrownScene grown;
+    std::vector<std::string> errors;
+    GrowSceneOptions options;
+    options.progress = false;
+    ASSERT_TRUE(growScene(sourcePath("scenes/paper/fig3_two_line.json"), options, grown, errors));
+    engine::RendererOptions rendererOptions;
+    rendererOptions.framesInFlight = 1;
+    engine::Renderer renderer(gVulkan->device, rendererOptions);
+    uploadScene(grown, renderer);
+    engine::OffscreenTarget target(gVulkan->device, 320, 180);
+    engine::Camera camera = *sceneCamera(grown, "");
+    target.renderFrame(renderer, camera, true);
+    const std::vector<uint8_t> original = target.pixels();
+
+    LiveForest live(grown, renderer);
+    live.setJobDelayForTesting(0.4);
+    std::optional<scene::Tree> tree = documentTree(live.document(), 0);
+    ASSERT_TRUE(tree);
+    scene::Frustum f = frustumOf(tree->volumes[0]);
+    ASSERT_EQ(live.apply(reshapeVolume(0, 0, tree->volumes[0], f.wb, f.wt * 1.5, f.ct)), "");
+
+    auto start = std::chrono::steady_clock::now();
+    int framesWhileRegrowing = 0, swaps = 0;
+    bool oldMeshShown = true;
+    while (std::chrono::steady_clock::now() - start < std::chrono::seconds(10)) {
+        double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        swaps += live.update(now, 1e9); // no shadow refresh here: the test compares the tree alone
+        target.renderFrame(renderer, camera, true);
+        if (swaps == 0) {
+            ++framesWhileRegrowing;
+            oldMeshShown = oldMeshShown && target.pixels() == original;
+        } else if (live.pending() == 0) {
+            break;
+        }
+    }
+    EXPECT_GE(framesWhileRegrowing, 3) << "the frame loop must not wait for the job";
+    EXPECT_TRUE(oldMeshShown) << "frames during regrowth show the old tree";
+    EXPECT_EQ(swaps, 1);
+    EXPECT_EQ(live.swaps(), 1u);
+    EXPECT_NE(target.pixels(), original) << "after the swap the wider tree is drawn";
 }
 
 } // namespace

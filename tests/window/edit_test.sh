@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Usage: edit_test.sh SYLVA — run from the source root. Live editing in `sylva view` under Xvfb: click
+# the Fig. 3 tree to select it, widen its lower volume's top three times with ], save with Ctrl+S,
+# quit; then check the saved document holds the new width, the tree's hash changed, the screenshot
+# changed where the tree stands, and there were no validation errors.
+set -uo pipefail
+sylva=$(readlink -f "$1")
+for tool in xvfb-run xdotool import compare jq; do
+  command -v "$tool" >/dev/null || { echo "skip: $tool is not installed"; exit 77; }
+done
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cp scenes/paper/fig3_two_line.json "$tmp/scene.json"
+export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva
+
+xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
+  set -u
+  tmp=$SYLVA_TEST_TMP
+  "$SYLVA_BIN" view "$tmp/scene.json" --hide-ui --validate --width 640 --height 360 --save "$tmp/saved.json" \
+      >"$tmp/out.json" 2>"$tmp/err.log" &
+  pid=$!
+  wid=$(xdotool search --sync --name "^Sylva" | head -1)
+  xdotool windowfocus "$wid"
+  sleep 2
+  shot() { import -window root -crop 640x360+0+0 "$tmp/$1.png"; }
+  xdotool mousemove 330 120 sleep 0.3 click 1 sleep 0.5
+  shot before
+  for i in 1 2 3; do xdotool key bracketright; sleep 0.4; done
+  sleep 2.5
+  shot after
+  xdotool key ctrl+s
+  sleep 0.5
+  xdotool key Escape
+  for i in $(seq 1 100); do kill -0 $pid 2>/dev/null || break; sleep 0.2; done
+  if kill -0 $pid 2>/dev/null; then echo "sylva view did not exit on Esc"; kill $pid; exit 1; fi
+  wait $pid
+  echo $? >"$tmp/rc"
+'
+passes=0
+failures=0
+expect() {
+  local name=$1; shift
+  if "$@" >/dev/null 2>&1; then passes=$((passes + 1)); else echo "FAIL $name"; failures=$((failures + 1)); fi
+}
+top_width() { # length of volume 0's top line
+  jq '.trees[0].volumes[0].lines.top | ((.[1][0] - .[0][0]) * (.[1][0] - .[0][0]) + (.[1][1] - .[0][1]) * (.[1][1] - .[0][1]) + (.[1][2] - .[0][2]) * (.[1][2] - .[0][2])) | sqrt' "$1"
+}
+expect exit-code test "$(cat "$tmp/rc" 2>/dev/null)" = 0
+expect selected jq -e '.selected == 0' "$tmp/out.json"
+expect regrown jq -e '.regrown >= 1' "$tmp/out.json"
+expect saved jq -e '.saved | type == "string"' "$tmp/out.json"
+expect no-validation-errors jq -e '.validation_errors == 0' "$tmp/out.json"
+expect saved-file-validates "$sylva" validate "$tmp/saved.json"
+old=$(top_width "$tmp/scene.json"); new=$(top_width "$tmp/saved.json" 2>/dev/null || echo 0)
+expect width-widened-by-1.331 awk -v a="$old" -v b="$new" 'BEGIN { r = b / a; exit !(r > 1.32 && r < 1.34) }'
+h0=$("$sylva" grow "$tmp/scene.json" --json | jq -r '.trees[0].hash')
+h1=$("$sylva" grow "$tmp/saved.json" --json 2>/dev/null | jq -r '.trees[0].hash')
+expect hash-changed test "$h0" != "$h1"
+# The crown around the edited volume's top (the middle band of the image) changed.
+changed=$(compare -metric AE -extract 640x160+0+60 "$tmp/before.png" "$tmp/after.png" null: 2>&1)
+expect screenshot-changed-where-the-tree-stands test "${changed%%.*}" -gt 500
+if [ "$failures" -ne 0 ]; then
+  echo "stderr:"; sed 's/^/  | /' "$tmp/err.log" | tail -20; echo "stdout:"; cat "$tmp/out.json"
+  echo "widths: $old -> $new; hashes $h0 -> $h1; changed pixels $changed"
+  mkdir -p "${SYLVA_TEST_KEEP:-/tmp}/sylva-edit-test" && cp "$tmp"/*.png "${SYLVA_TEST_KEEP:-/tmp}/sylva-edit-test/"
+fi
+echo "edit: $passes passed, $failures failed"
+[ "$failures" -eq 0 ]
