@@ -49,6 +49,8 @@ constexpr float kLod1BarkError = 0.02f;
 constexpr uint32_t kLod1LeafDivisor = 4;
 constexpr float kLod1LeafScale = 2.0f;
 constexpr uint32_t kMaxAtlasSide = 8192;
+// Radius of the shadow map's region in a scene larger than it (metres): 2048 texels over 300 m.
+constexpr float kShadowRadius = 150.0f;
 
 template <size_t N>
 std::span<const uint32_t> spirv(const uint32_t (&code)[N])
@@ -242,11 +244,12 @@ Renderer::~Renderer()
     for (VkPipeline p : {barkPipeline_, barkShadowPipeline_, leafPipeline_, leafShadowPipeline_, barkCapturePipeline_,
                          leafCapturePipeline_, terrainPipeline_, skyPipeline_, linePipeline_, impostorPipeline_})
         vkDestroyPipeline(dev, p, nullptr);
-    for (Buffer* b : {&barkVertices_, &barkIndices_, &leafCards_, &meshInfos_, &shadowInstances_, &shadowBarkCommands_,
-                      &shadowLeafCommands_, &captureUniforms_, &captureInstance_, &terrainVertices_, &terrainIndices_})
+    for (Buffer* b : {&barkVertices_, &barkIndices_, &leafCards_, &meshInfos_, &captureUniforms_, &captureInstance_,
+                      &terrainVertices_, &terrainIndices_})
         destroyBuffer(device_, *b);
     for (SlotBuffers& s : slots_) {
-        for (Buffer* b : {&s.uniforms, &s.instances, &s.barkCommands, &s.leafCommands, &s.lines})
+        for (Buffer* b : {&s.uniforms, &s.instances, &s.barkCommands, &s.leafCommands, &s.lines, &s.shadowInstances,
+                          &s.shadowBarkCommands, &s.shadowLeafCommands})
             destroyBuffer(device_, *b);
         for (Buffer& b : s.retired)
             destroyBuffer(device_, b);
@@ -604,7 +607,6 @@ void Renderer::setInstances(std::span<const TreeInstanceDesc> instances)
     updateInstanceBounds();
     for (uint32_t slot = 0; slot < slots_.size(); ++slot)
         writeDescriptors(slot, slots_[slot].uniforms, slots_[slot].instances);
-    buildShadowDraws();
     updateSceneBounds();
     shadowDirty_ = true;
 }
@@ -676,7 +678,6 @@ bool Renderer::refreshShadowsAndImpostors()
     if (!shadowsStale_)
         return false;
     VK_CHECK(vkDeviceWaitIdle(device_.device));
-    buildShadowDraws();
     updateSceneBounds();
     captureImpostors();
     shadowDirty_ = true;
@@ -710,38 +711,50 @@ void Renderer::recordUploads(VkCommandBuffer cmd, uint32_t slot)
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-void Renderer::buildShadowDraws()
+void Renderer::buildShadowDraws(uint32_t slot)
 {
-    // Every tree at level 1, grouped by mesh.
-    std::vector<shader::TreeInstance> gpu(instanceOrder_.size());
+    // Every tree whose bounds reach the shadow region, at level 1, grouped by mesh, into this slot's
+    // host-visible buffers (the slot's previous frame has finished).
+    std::vector<shader::TreeInstance> gpu;
     std::vector<VkDrawIndexedIndirectCommand> bark;
     std::vector<VkDrawIndirectCommand> leaves;
-    for (uint32_t i = 0; i < instanceOrder_.size();) {
-        uint32_t mesh = instanceDescs_[instanceOrder_[i]].mesh;
-        uint32_t first = i;
-        for (; i < instanceOrder_.size() && instanceDescs_[instanceOrder_[i]].mesh == mesh; ++i) {
-            const TreeInstanceDesc& d = instanceDescs_[instanceOrder_[i]];
-            gpu[i] = {glm::vec4(d.position, d.scale), d.rotation, glm::vec4(d.barkColor, 0),
-                      glm::vec4(kLod1LeafScale, float(mesh), 0, 0)};
+    for (size_t o = 0; o < instanceOrder_.size();) {
+        uint32_t mesh = instanceDescs_[instanceOrder_[o]].mesh;
+        uint32_t first = uint32_t(gpu.size());
+        for (; o < instanceOrder_.size() && instanceDescs_[instanceOrder_[o]].mesh == mesh; ++o) {
+            uint32_t i = instanceOrder_[o];
+            const glm::vec4& sphere = instanceSpheres_[i];
+            if (glm::length(glm::vec3(sphere) - shadowCentre_) > shadowRadius_ + sphere.w)
+                continue;
+            const TreeInstanceDesc& d = instanceDescs_[i];
+            gpu.push_back({glm::vec4(d.position, d.scale), d.rotation, glm::vec4(d.barkColor, 0),
+                           glm::vec4(kLod1LeafScale, float(mesh), 0, 0)});
         }
+        uint32_t count = uint32_t(gpu.size()) - first;
+        if (count == 0)
+            continue;
         const MeshRange& r = meshes_[mesh];
         if (r.indexCount[1] > 0)
-            bark.push_back({r.indexCount[1], i - first, r.firstIndex[1], r.vertexOffset, first});
+            bark.push_back({r.indexCount[1], count, r.firstIndex[1], r.vertexOffset, first});
         if (r.leafCount[1] > 0)
-            leaves.push_back({6 * r.leafCount[1], i - first, 6 * r.firstLeaf, first});
+            leaves.push_back({6 * r.leafCount[1], count, 6 * r.firstLeaf, first});
     }
-    for (Buffer* b : {&shadowInstances_, &shadowBarkCommands_, &shadowLeafCommands_})
-        destroyBuffer(device_, *b);
-    shadowInstances_ = makeArena(device_, gpu.size() * sizeof(gpu[0]), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-    shadowBarkCommands_ = makeArena(device_, bark.size() * sizeof(bark[0]), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-    shadowLeafCommands_ = makeArena(device_, leaves.size() * sizeof(leaves[0]), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-    uploadBuffer(device_, shadowInstances_, 0, gpu.data(), gpu.size() * sizeof(gpu[0]));
-    uploadBuffer(device_, shadowBarkCommands_, 0, bark.data(), bark.size() * sizeof(bark[0]));
-    uploadBuffer(device_, shadowLeafCommands_, 0, leaves.data(), leaves.size() * sizeof(leaves[0]));
-    shadowBarkCount_ = uint32_t(bark.size());
-    shadowLeafCount_ = uint32_t(leaves.size());
-    for (uint32_t slot = 0; slot < slots_.size(); ++slot)
-        writeDescriptors(options_.framesInFlight + slot, slots_[slot].uniforms, shadowInstances_);
+    SlotBuffers& sb = slots_[slot];
+    bool replaced = ensureHostBuffer(device_, sb.shadowInstances, std::max<size_t>(gpu.size(), 1) * sizeof(gpu[0]),
+                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    ensureHostBuffer(device_, sb.shadowBarkCommands, std::max<size_t>(bark.size(), 1) * sizeof(VkDrawIndexedIndirectCommand),
+                     VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    ensureHostBuffer(device_, sb.shadowLeafCommands, std::max<size_t>(leaves.size(), 1) * sizeof(VkDrawIndirectCommand),
+                     VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    std::memcpy(sb.shadowInstances.mapped, gpu.data(), gpu.size() * sizeof(gpu[0]));
+    std::memcpy(sb.shadowBarkCommands.mapped, bark.data(), bark.size() * sizeof(VkDrawIndexedIndirectCommand));
+    std::memcpy(sb.shadowLeafCommands.mapped, leaves.data(), leaves.size() * sizeof(VkDrawIndirectCommand));
+    sb.shadowBarkCount = uint32_t(bark.size());
+    sb.shadowLeafCount = uint32_t(leaves.size());
+    if (replaced || !sb.shadowSetWritten) {
+        writeDescriptors(options_.framesInFlight + slot, sb.uniforms, sb.shadowInstances);
+        sb.shadowSetWritten = true;
+    }
 }
 
 void Renderer::setTerrain(const TerrainDesc& terrain)
@@ -921,11 +934,12 @@ void Renderer::drawTrees(VkCommandBuffer cmd, VkBuffer barkCommands, uint32_t ba
     }
 }
 
-void Renderer::renderShadowMap(VkCommandBuffer cmd)
+void Renderer::renderShadowMap(VkCommandBuffer cmd, uint32_t slot)
 {
-    // An orthographic sun camera around the scene's bounding sphere.
-    glm::vec3 centre = 0.5f * (sceneMin_ + sceneMax_);
-    float radius = std::max(0.5f * glm::length(sceneMax_ - sceneMin_), 1.0f);
+    // An orthographic sun camera around the shadow region.
+    const SlotBuffers& sb = slots_[slot];
+    glm::vec3 centre = shadowCentre_;
+    float radius = std::max(shadowRadius_, 1.0f);
     glm::vec3 sun = lighting_.sunDirection;
     glm::vec3 up = std::fabs(sun.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
     glm::mat4 view = glm::lookAt(centre + sun * radius * 2.0f, centre, up);
@@ -957,8 +971,8 @@ void Renderer::renderShadowMap(VkCommandBuffer cmd)
         vkCmdSetViewport(cmd, 0, 1, &vp);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
         vkCmdSetDepthBias(cmd, 1.5f, 0.0f, 2.0f);
-        drawTrees(cmd, shadowBarkCommands_.buffer, shadowBarkCount_, shadowLeafCommands_.buffer, shadowLeafCount_,
-                  shader::kPassShadow);
+        drawTrees(cmd, sb.shadowBarkCommands.buffer, sb.shadowBarkCount, sb.shadowLeafCommands.buffer,
+                  sb.shadowLeafCount, shader::kPassShadow);
     }
     vkCmdEndRendering(cmd);
 
@@ -1001,12 +1015,34 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
 
     // The shadow pass, when due, sets the light matrix; the uniforms written below (before submission)
     // hold it for every pass of this frame, the shadow set reading the same slot's buffer.
+    // The shadow map covers a region around where the camera looks (the whole scene when it is
+    // small); it is re-rendered when geometry or the sun changed or the camera left the region's core.
+    {
+        glm::vec3 sceneCentre = 0.5f * (sceneMin_ + sceneMax_);
+        float sceneRadius = 0.5f * glm::length(sceneMax_ - sceneMin_);
+        glm::vec3 centre = sceneCentre;
+        float radius = sceneRadius;
+        if (sceneRadius > kShadowRadius) {
+            glm::vec3 ahead = camera.forward;
+            ahead.y = 0;
+            float al = glm::length(ahead);
+            centre = camera.position + (al > 1e-4f ? ahead / al : glm::vec3(0)) * (0.5f * kShadowRadius);
+            radius = kShadowRadius;
+        }
+        if (glm::length(centre - shadowCentre_) > 0.25f * radius || radius != shadowRadius_)
+            shadowDirty_ = true;
+        if (shadowDirty_) {
+            shadowCentre_ = centre;
+            shadowRadius_ = radius;
+        }
+    }
     if (shadowDirty_ || !shadowInitialized_) {
+        buildShadowDraws(slot);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1,
                                 &sets_[options_.framesInFlight + slot], 0, nullptr);
-        renderShadowMap(cmd);
+        renderShadowMap(cmd, slot);
         stats.shadowRendered = true;
-        stats.drawCalls += (shadowBarkCount_ > 0) + (shadowLeafCount_ > 0);
+        stats.drawCalls += (slots_[slot].shadowBarkCount > 0) + (slots_[slot].shadowLeafCount > 0);
     }
     shader::FrameUniforms u = frameUniforms(camera, aspect);
     std::memcpy(sb.uniforms.mapped, &u, sizeof(u));

@@ -9,7 +9,8 @@
 // culling: level 0 is the full mesh; level 1 a meshoptimizer-simplified bark and a third of the
 // leaves, grown to keep the crown's cover; far trees are impostors, one card showing the tree's
 // capture in an atlas. Each tree is drawn at exactly one level, so there are no holes. The shadow map
-// (level 1 for every tree) is re-rendered only when geometry or the sun changed.
+// (level 1 for the trees of a region around the view, the whole scene when it is small) is
+// re-rendered only when geometry or the sun changed, or the camera left the region's core.
 //
 // Thread safety: one thread. Content setters wait for the GPU to go idle (they replace buffers a
 // frame in flight may read); record() never waits.
@@ -114,6 +115,9 @@ private:
         Buffer uniforms, instances, barkCommands, leafCommands, lines;
         uint32_t lineCount = 0;
         std::vector<Buffer> retired; // staging buffers of uploads this slot's last frame recorded
+        Buffer shadowInstances, shadowBarkCommands, shadowLeafCommands; // the shadow pass's draws
+        uint32_t shadowBarkCount = 0, shadowLeafCount = 0;
+        bool shadowSetWritten = false;
     };
     struct PendingUpload {
         Buffer staging;
@@ -124,11 +128,11 @@ private:
     void createPipelines();
     void writeDescriptors(uint32_t set, const Buffer& uniforms, const Buffer& instances);
     void updateSceneBounds();
-    void buildShadowDraws();
+    void buildShadowDraws(uint32_t slot);
     void captureImpostors();
     void recordUploads(VkCommandBuffer cmd, uint32_t slot);
     void updateInstanceBounds();
-    void renderShadowMap(VkCommandBuffer cmd);
+    void renderShadowMap(VkCommandBuffer cmd, uint32_t slot);
     void cullAndSelect(const Camera& camera, float aspect, uint32_t viewportHeight, uint32_t slot);
     void drawTrees(VkCommandBuffer cmd, VkBuffer barkCommands, uint32_t barkCount, VkBuffer leafCommands,
                    uint32_t leafCount, uint32_t pass);
@@ -161,9 +165,10 @@ private:
     std::vector<glm::vec4> instanceSpheres_; // world bounding spheres (xyz centre, w radius)
     std::vector<float> instanceHeights_;    // world height of each instance's tree
 
-    // The shadow pass draws every tree at level 1 from these static buffers.
-    Buffer shadowInstances_, shadowBarkCommands_, shadowLeafCommands_, captureUniforms_, captureInstance_;
-    uint32_t shadowBarkCount_ = 0, shadowLeafCount_ = 0;
+    // The shadow pass draws the trees of its region at level 1 (per-slot buffers); captures use these.
+    Buffer captureUniforms_, captureInstance_;
+    glm::vec3 shadowCentre_{0};
+    float shadowRadius_ = 0;
 
     // Per frame slot: what culling and level selection chose.
     std::vector<SlotBuffers> slots_;

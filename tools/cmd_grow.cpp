@@ -54,13 +54,19 @@ int runGrow(int argc, char** argv)
         return 2;
     }
     const std::vector<scene::ExpandedTree>& trees = grown.trees;
+    // Statistics and hashes per grown result: trees sharing a template share them.
+    std::vector<growth::TreeStats> stats(grown.results.size());
+    std::vector<uint64_t> hashes(grown.results.size());
+    for (size_t r = 0; r < grown.results.size(); ++r) {
+        stats[r] = growth::statsOf(grown.results[r]);
+        hashes[r] = growth::hashTree(grown.results[r]);
+    }
     std::vector<TreeReport> reports(trees.size());
     for (size_t i = 0; i < trees.size(); ++i) {
-        const growth::TreeResult& r = grown.results[grown.resultOfTree[i]];
         reports[i].id = trees[i].id;
         reports[i].species = trees[i].species;
-        reports[i].stats = growth::statsOf(r);
-        reports[i].hash = growth::hashTree(r);
+        reports[i].stats = stats[grown.resultOfTree[i]];
+        reports[i].hash = hashes[grown.resultOfTree[i]];
         reports[i].milliseconds = 1000.0 * grown.seconds[grown.resultOfTree[i]];
         reports[i].variant = trees[i].variant;
     }

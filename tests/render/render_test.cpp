@@ -46,7 +46,7 @@ VulkanEnvironment* gVulkan = nullptr;
 
 std::string sourcePath(const std::string& relative) { return std::string(SYLVA_SOURCE_DIR) + "/" + relative; }
 
-RgbaImage renderScene(const std::string& scenePath, int threads = 0, bool shadows = true)
+RgbaImage renderScene(const std::string& scenePath, int threads = 0, bool shadows = true, int forcedLod = -1)
 {
     GrownScene grown;
     std::vector<std::string> errors;
@@ -61,6 +61,7 @@ RgbaImage renderScene(const std::string& scenePath, int threads = 0, bool shadow
     engine::Lighting lighting = sceneLighting(grown);
     lighting.shadows = shadows;
     renderer.setLighting(lighting);
+    renderer.forceLod(forcedLod);
     engine::OffscreenTarget target(gVulkan->device, kWidth, kHeight);
     std::optional<engine::Camera> camera = sceneCamera(grown, "");
     EXPECT_TRUE(camera.has_value());
@@ -142,6 +143,27 @@ TEST(Render, ShadowsDarkenTheGroundUnderTrees)
         return sum;
     };
     EXPECT_LT(luminance(shadowed), luminance(lit) * 0.97);
+}
+
+TEST(Render, LevelsOfDetailLeaveNoHoles)
+{
+    // The forest with every tree at full detail, and with levels chosen by distance (reduced meshes
+    // and impostors): where trees stand, the chosen levels must not let the sky show through more.
+    RgbaImage full = renderScene("tests/scenes/render_forest.json", 0, true, 0);
+    RgbaImage lod = renderScene("tests/scenes/render_forest.json", 0, true, -1);
+    RgbaImage impostors = renderScene("tests/scenes/render_forest.json", 0, true, 2);
+    auto skyPixels = [](const RgbaImage& img) {
+        size_t n = 0;
+        for (int y = 0; y < img.height * 2 / 3; ++y)
+            for (int x = 0; x < img.width; ++x) {
+                const uint8_t* p = &img.pixels[(size_t(y) * size_t(img.width) + size_t(x)) * 4];
+                n += p[2] > p[0] + 15 ? 1 : 0; // sky is blue; bark, leaves and ground are not
+            }
+        return double(n) / double(img.width * img.height * 2 / 3);
+    };
+    EXPECT_LT(skyPixels(lod), skyPixels(full) + 0.01);
+    EXPECT_LT(skyPixels(impostors), skyPixels(full) + 0.02);
+    EXPECT_GT(skyPixels(full), 0.2) << "the view must show sky for the test to mean anything";
 }
 
 TEST(Render, ARegrowingTreeKeepsItsOldMeshUntilOneSwap)
