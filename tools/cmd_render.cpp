@@ -1,13 +1,16 @@
 // sylva render: a scene rendered headless into a PNG; sylva bench render: frame times.
 #include "cli_args.h"
 #include "commands.h"
+#include "live_forest.h"
 #include "render_scene.h"
+#include "volume_edits.h"
 
 #include "engine/headless.h"
 #include "engine/textures/texture_gen.h"
 #include "engine/vk/device.h"
 #include "growth/scene/atomic_file.h"
 
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -34,10 +37,12 @@ Renders SCENE headless (no window needed; Mesa's lavapipe works) into an opaque 
 )";
 
 const char* kBenchRenderUsage = R"(usage: sylva bench render [--scene S] [--frames N] [--width W] [--height H]
-                          [--camera NAME] [--device D] [--no-shadows] [--json]
+                          [--camera NAME] [--device D] [--lod N] [--no-shadows] [--edits] [--json]
 
 Renders N frames (default 30, after 3 warm-up frames) of SCENE (default scenes/forest.json) and
-reports the median and 95th-percentile frame time, triangles and draw calls per frame.
+reports the median and 95th-percentile frame time, triangles and draw calls per frame, and how many
+trees each level of detail drew. --edits renders N more frames while the tree nearest the camera is
+edited every frame and regrows in the background, and compares their frame times with the idle ones.
 )";
 
 using Clock = std::chrono::steady_clock;
@@ -209,7 +214,7 @@ int runRender(int argc, char** argv)
 int runBenchRender(int argc, char** argv)
 {
     CliArgs args(argc, argv, {"scene", "frames", "width", "height", "camera", "device", "lod"},
-                 {"validate", "no-shadows", "json", "help"});
+                 {"validate", "no-shadows", "edits", "json", "help"});
     if (args.flag("help")) {
         std::fputs(kBenchRenderUsage, stdout);
         return 0;
@@ -238,9 +243,48 @@ int runBenchRender(int argc, char** argv)
         frameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     }
     double median = percentile(frameMs, 0.5);
+
+    // --edits: the same frames again while the tree nearest the camera is edited every frame (its
+    // lower volume's top widened and narrowed in turn), regrowing in the background: the frame time
+    // must stay close to the idle one, since no frame waits for a regrowth.
+    std::vector<double> editFrameMs;
+    uint64_t editSwaps = 0;
+    if (args.flag("edits")) {
+        size_t nearest = 0;
+        float best = INFINITY;
+        for (size_t i = 0; i < s.grown.trees.size(); ++i) {
+            float d = glm::length(glm::vec3(s.grown.trees[i].position) - s.camera.position);
+            if (d < best) {
+                best = d;
+                nearest = i;
+            }
+        }
+        const uint32_t id = s.grown.trees[nearest].id;
+        LiveForest live(s.grown, *s.renderer);
+        auto start = Clock::now();
+        for (int f = 0; f < frames; ++f) {
+            // As in the window: swap in what finished, draw, then take the frame's edit.
+            t0 = Clock::now();
+            live.update(std::chrono::duration<double>(t0 - start).count(), 1e9); // shadows refresh after edits settle
+            s.target->renderFrame(*s.renderer, s.camera, false);
+            std::optional<scene::Tree> tree = documentTree(live.document(), id);
+            if (tree && !tree->volumes.empty()) {
+                scene::Frustum fr = frustumOf(tree->volumes[0]);
+                live.apply(reshapeVolume(id, 0, tree->volumes[0], fr.wb, fr.wt * (f % 2 ? 1.0 / 1.05 : 1.05), fr.ct));
+            }
+            editFrameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        }
+        editSwaps = live.swaps();
+    }
+
     if (args.flag("json")) {
         nlohmann::ordered_json out;
         out["benchmark"] = "render";
+        if (!editFrameMs.empty()) {
+            out["editing_median_ms"] = percentile(editFrameMs, 0.5);
+            out["editing_p95_ms"] = percentile(editFrameMs, 0.95);
+            out["editing_swaps"] = editSwaps;
+        }
         out["scene"] = setup.scenePath;
         out["device"] = s.device.name;
         out["width"] = setup.width;
@@ -270,6 +314,12 @@ int runBenchRender(int argc, char** argv)
                     (unsigned long long)lod.triangles[1], lod.instances[2], (unsigned long long)lod.triangles[2],
                     lod.culled);
         std::printf("  first frame (with the shadow map) %.2f ms\n", firstMs);
+        if (!editFrameMs.empty())
+            std::printf("  while editing a tree every frame: %.2f ms per frame (p95 %.2f ms, %.0f%% of idle), %llu "
+                        "regrown meshes swapped in\n",
+                        percentile(editFrameMs, 0.5), percentile(editFrameMs, 0.95),
+                        100.0 * percentile(editFrameMs, 0.95) / percentile(frameMs, 0.95),
+                        (unsigned long long)editSwaps);
     }
     return 0;
 }

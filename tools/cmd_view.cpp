@@ -7,6 +7,7 @@
 #include "view_camera.h"
 #include "view_edit_panel.h"
 #include "live_forest.h"
+#include "gltf_export.h"
 
 #include "engine/textures/texture_gen.h"
 #include "engine/vk/vk_check.h"
@@ -18,7 +19,10 @@
 #include <imgui.h>
 #include <nlohmann/json.hpp>
 
+#include <atomic>
+#include <filesystem>
 #include <chrono>
+#include <thread>
 #include <cstdio>
 
 namespace sylva {
@@ -35,6 +39,8 @@ Opens SCENE (default scenes/forest.json) in a window and flies through it.
   H             hide / show the UI and overlays       P       screenshot into --screenshot-dir (default .)
   [ ]           narrow / widen the selected volume's top     , .   ... its bottom     Tab   next volume
   Ctrl+Z Ctrl+Y undo / redo                           Ctrl+S  save the scene (atomically) to --save
+  L             shadows on / off
+  X             export the forest to glTF (--export PATH, default SCENE with .glb), in the background
   Esc           quit (the camera pose is printed as JSON)
   --save PATH   where Ctrl+S saves (default: SCENE itself)
 )";
@@ -93,7 +99,7 @@ private:
     static constexpr int kKeys[] = {GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S, GLFW_KEY_D, GLFW_KEY_Q, GLFW_KEY_E,
                                     GLFW_KEY_H, GLFW_KEY_F, GLFW_KEY_P, GLFW_KEY_Z, GLFW_KEY_Y, GLFW_KEY_ESCAPE,
                                     GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL, GLFW_KEY_LEFT_BRACKET,
-                                    GLFW_KEY_RIGHT_BRACKET, GLFW_KEY_COMMA, GLFW_KEY_PERIOD, GLFW_KEY_TAB};
+                                    GLFW_KEY_RIGHT_BRACKET, GLFW_KEY_COMMA, GLFW_KEY_PERIOD, GLFW_KEY_TAB, GLFW_KEY_X, GLFW_KEY_L};
     bool down_[GLFW_KEY_LAST + 1] = {};
     bool previous_[GLFW_KEY_LAST + 1] = {};
 };
@@ -102,7 +108,7 @@ private:
 
 int runView(int argc, char** argv)
 {
-    CliArgs args(argc, argv, {"device", "camera", "width", "height", "screenshot-dir", "save"},
+    CliArgs args(argc, argv, {"device", "camera", "width", "height", "screenshot-dir", "save", "export"},
                  {"validate", "hide-ui", "help"});
     if (args.flag("help")) {
         std::fputs(kViewUsage, stdout);
@@ -118,7 +124,9 @@ int runView(int argc, char** argv)
     std::string path = args.positional().empty() ? findDataFile("scenes/forest.json") : args.positional()[0];
     std::string screenshotDir = args.value("screenshot-dir").value_or(".");
     std::string savePath = args.value("save").value_or(path);
-    std::string saved;
+    std::string saved, exported;
+    std::string exportPath = args.value("export").value_or(
+        std::filesystem::path(path).replace_extension(".glb").string());
     uint64_t swaps = 0;
 
     GrownScene grown;
@@ -152,8 +160,17 @@ int runView(int argc, char** argv)
         rendererOptions.framesInFlight = window.framesInFlight();
         engine::Renderer renderer(window.device(), rendererOptions);
         uploadScene(grown, renderer);
+        engine::Lighting lighting = sceneLighting(grown);
         LiveForest live(grown, renderer);
         EditUiState editUi;
+        // The export runs on its own thread while edits are frozen, so frames keep coming.
+        struct ExportJob {
+            std::thread thread;
+            std::atomic<size_t> done{0}, total{0};
+            std::atomic<bool> finished{false};
+            std::string message;
+            bool ok = false;
+        } exportJob;
 
         bool showUi = !args.flag("hide-ui");
         Keys keys;
@@ -198,6 +215,30 @@ int runView(int argc, char** argv)
                 if (keys.pressed(GLFW_KEY_ESCAPE))
                     window.requestClose();
                 screenshot = keys.pressed(GLFW_KEY_P);
+                if (keys.pressed(GLFW_KEY_L)) {
+                    lighting.shadows = !lighting.shadows;
+                    renderer.setLighting(lighting);
+                }
+                if (keys.pressed(GLFW_KEY_X) && !exportJob.thread.joinable()) {
+                    live.setFrozen(true);
+                    exportJob.done = 0;
+                    exportJob.total = 1;
+                    exportJob.finished = false;
+                    exportJob.thread = std::thread([&] {
+                        ExportInput input = makeExportInput(grown, nullptr);
+                        ExportOptions options;
+                        options.format = exportPath.ends_with(".gltf") ? GltfFormat::Text : GltfFormat::Binary;
+                        options.progress = [&](size_t done, size_t total) {
+                            exportJob.done = done;
+                            exportJob.total = total;
+                        };
+                        ExportResult r = buildGltf(input, options);
+                        scene::WriteResult written = r.ok ? writeExportFile(exportPath, r.bytes) : scene::WriteResult{false, r.error};
+                        exportJob.ok = written.ok;
+                        exportJob.message = written.ok ? "exported " + exportPath : "export failed: " + written.error;
+                        exportJob.finished = true;
+                    });
+                }
                 if (keys.pressed(GLFW_KEY_Z) && ctrl)
                     editUi.status = live.undo();
                 if (keys.pressed(GLFW_KEY_Y) && ctrl)
@@ -236,6 +277,14 @@ int runView(int argc, char** argv)
             lastX = x;
             lastY = y;
 
+            if (exportJob.thread.joinable() && exportJob.finished) {
+                exportJob.thread.join();
+                live.setFrozen(false);
+                editUi.status = exportJob.message;
+                std::fprintf(stderr, "%s\n", exportJob.message.c_str());
+                if (exportJob.ok)
+                    exported = exportPath;
+            }
             // Regrown trees replace their old meshes between frames; the renderer never waits for them.
             if (live.update(glfwGetTime()) > 0 && selected)
                 uploadInstances(grown, renderer, selected);
@@ -254,6 +303,14 @@ int runView(int argc, char** argv)
             window.beginUi();
             if (showUi) {
                 drawPanel(grown, window.device(), stats, frameMs, camera, selected);
+                if (exportJob.thread.joinable()) {
+                    ImGui::SetNextWindowPos(ImVec2(400, 10), ImGuiCond_FirstUseEver);
+                    ImGui::Begin("Export");
+                    size_t total = std::max<size_t>(exportJob.total, 1);
+                    ImGui::Text("%s", exportPath.c_str());
+                    ImGui::ProgressBar(float(exportJob.done) / float(total));
+                    ImGui::End();
+                }
                 if (selected)
                     drawEditPanel(live, grown, *selected, savePath, editUi);
             }
@@ -270,6 +327,8 @@ int runView(int argc, char** argv)
             }
             ++frames;
         }
+        if (exportJob.thread.joinable())
+            exportJob.thread.join(); // quitting mid-export: finish writing it, never leave half a file
         swaps = live.swaps();
     }
     validationErrors = engine::validationErrorCount();
@@ -284,6 +343,7 @@ int runView(int argc, char** argv)
     out["selected"] = selected ? nlohmann::ordered_json(grown.trees[*selected].id) : nlohmann::ordered_json();
     out["regrown"] = swaps;
     out["saved"] = saved.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(saved);
+    out["exported"] = exported.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(exported);
     out["validation_errors"] = validationErrors;
     std::printf("%s\n", out.dump().c_str());
     if (windowOptions.device.validation && validationErrors > 0)

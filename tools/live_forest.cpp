@@ -7,6 +7,7 @@
 #include "growth/scene/scene_save.h"
 #include "growth/tree_builder.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace sylva {
@@ -20,7 +21,8 @@ constexpr float kLod1BarkError = 0.02f;
 } // namespace
 
 LiveForest::LiveForest(GrownScene& grown, engine::Renderer& renderer)
-    : grown_(grown), renderer_(renderer), versions_(grown.trees.size(), 0), snapshot_(grown.scene)
+    : grown_(grown), renderer_(renderer), versions_(grown.trees.size(), 0), shown_(grown.trees.size(), 0),
+      snapshot_(grown.scene)
 {
     worker_ = std::thread([this] { work(); });
 }
@@ -46,6 +48,8 @@ std::optional<size_t> LiveForest::indexOf(uint32_t id) const
 
 std::string LiveForest::apply(const scene::Command& command, bool replaceLast)
 {
+    if (frozen_)
+        return "exporting: edits wait until the export is written";
     if (replaceLast && lastReplaceable_ && canUndo()) {
         scene::HistoryStep undone = history_.undo(grown_.scene);
         if (!undone.ok)
@@ -61,6 +65,8 @@ std::string LiveForest::apply(const scene::Command& command, bool replaceLast)
 
 std::string LiveForest::undo()
 {
+    if (frozen_)
+        return "exporting: edits wait until the export is written";
     scene::HistoryStep s = history_.undo(grown_.scene);
     lastReplaceable_ = false;
     if (!s.ok)
@@ -71,6 +77,8 @@ std::string LiveForest::undo()
 
 std::string LiveForest::redo()
 {
+    if (frozen_)
+        return "exporting: edits wait until the export is written";
     scene::HistoryStep s = history_.redo(grown_.scene);
     lastReplaceable_ = false;
     if (!s.ok)
@@ -141,17 +149,22 @@ void LiveForest::work()
 
 int LiveForest::update(double now, double settleSeconds)
 {
+    if (frozen_)
+        return 0;
     std::vector<Done> finished;
     {
         std::lock_guard lock(mutex_);
         finished.swap(done_);
     }
+    // Newest first per tree, so one frame swaps each tree at most once.
+    std::stable_sort(finished.begin(), finished.end(), [](const Done& a, const Done& b) { return a.version > b.version; });
     int swapped = 0;
     bool rebuild = false;
     for (Done& d : finished) {
         std::optional<size_t> i = indexOf(d.id);
-        if (!i || d.version != versions_[*i])
-            continue; // an older version: a newer job is on its way
+        if (!i || d.version <= shown_[*i])
+            continue; // older than what is on screen
+        shown_[*i] = d.version;
         size_t result = grown_.resultOfTree[*i];
         bool shared = false;
         for (size_t j = 0; j < grown_.trees.size(); ++j)

@@ -1,8 +1,9 @@
 // The living forest (DESIGN.md sections 1 and 4): the window's document, its edit history, and the
 // background regrowth of edited trees. Edits go through scene commands; each touched tree gets a new
-// version and a regrowth job on a worker thread; a finished job older than its tree's current version
-// is dropped; the frame loop swaps finished meshes into the renderer between frames and never waits
-// for a job.
+// version and a regrowth job on a worker thread; a queued job is superseded by a newer one for the
+// same tree; a finished result is swapped in when it is newer than what is shown (ours: DESIGN.md
+// drops everything older than the current version, which shows nothing while edits arrive every
+// frame) and dropped otherwise; the frame loop swaps between frames and never waits for a job.
 #pragma once
 
 #include "grown_scene.h"
@@ -48,6 +49,10 @@ public:
     // Trees with a regrowth job queued or running.
     size_t pending() const;
     uint64_t swaps() const { return swaps_; }
+    // While frozen (an export reads the grown scene on another thread) edits are refused and finished
+    // regrowth waits; unfreezing swaps it in.
+    void setFrozen(bool frozen) { frozen_ = frozen; }
+    bool frozen() const { return frozen_; }
     // Tests: every regrowth job sleeps this long first (an artificially slow job).
     void setJobDelayForTesting(double seconds) { jobDelay_ = seconds; }
     const scene::Scene& document() const { return grown_.scene; }
@@ -80,13 +85,15 @@ private:
     std::condition_variable wake_;
     std::deque<Job> queue_;
     std::vector<Done> done_;
-    std::vector<uint64_t> versions_; // per grown.trees index
+    std::vector<uint64_t> versions_; // per grown.trees index: the newest version requested
+    std::vector<uint64_t> shown_;    // per grown.trees index: the version on screen
     scene::Scene snapshot_;          // the document the worker expands from (copied under the mutex)
     size_t running_ = 0;
     bool stop_ = false;
     std::thread worker_;
 
     std::atomic<double> jobDelay_{0};
+    bool frozen_ = false;
     double lastSwap_ = -1;
     uint64_t swaps_ = 0;
 };
