@@ -4,6 +4,8 @@ find_package(TinyGLTF 2.7 CONFIG REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+# libstb already holds stb_image's implementation (sylva fit reads photos): only its header is needed.
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(sylva_app STATIC
   cli_args.cpp
   grow_report.cpp
@@ -17,6 +19,9 @@ add_library(sylva_app STATIC
   cmd_render.cpp
   cmd_export.cpp
   cmd_replay.cpp
+  cmd_fit.cpp
+  silhouette.cpp
+  volume_fit.cpp
   cmd_bench_forest.cpp
   view_camera.cpp
   view_edit_panel.cpp
@@ -27,7 +32,7 @@ add_library(sylva_app STATIC
 target_include_directories(sylva_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sylva_app
   PUBLIC sylva_growth sylva_scene sylva_engine sylva_window sylva_textures TBB::tbb
-  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json glfw PkgConfig::IMGUI)
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json glfw PkgConfig::IMGUI PkgConfig::STB)
 target_compile_definitions(sylva_app PRIVATE SYLVA_VERSION="${PROJECT_VERSION}" SYLVA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(sylva main.cpp)

@@ -13,25 +13,53 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <set>
+#include <string>
+#include <vector>
 
 namespace sylva {
 
 namespace {
 
-const char* kReplayUsage = R"(usage: sylva replay SCENE SCRIPT [-o OUT.json [--in-place]] [--json]
+const char* kReplayUsage = R"(usage: sylva replay SCENE SCRIPT [-o OUT.json [--in-place]] [--timings] [--json]
 
 Applies the edit commands of SCRIPT (a sylva-script file: scenes/README.md, Edit scripts) to SCENE, in
 order, with undo and redo, and prints each tree the commands touched: its id and the 64-bit hash of
 the tree as it now grows (the hash `sylva grow --json` prints for it), or that it was deleted.
   -o OUT.json   write the edited scene there (atomically); OUT may be SCENE only with --in-place
   --in-place    allow -o to name SCENE itself
+  --timings     after each command, regrow the trees it touched as the window does and report the
+                growth and modeling time per edit (expand, grow, mesh, leaves; the paper's Table 1):
+                each edit's milliseconds, their median and 95th percentile
   --json        print {"trees": [{"id", "hash", "species", "branches", "leaves", "triangles"} or
-                {"id", "deleted": true}], "commands": N, "file": OUT or null}
+                {"id", "deleted": true}], "commands": N, "file": OUT or null}; with --timings also
+                "edits": [{"command", "trees", "ms"}] and "edit_ms": {"median", "p95"}
 Exit codes: 0 ok, 2 bad input (a bad scene or script, a command that does not apply), 1 a failed write.
 )";
+
+using Clock = std::chrono::steady_clock;
+
+// Linear interpolation between the closest ranks, as `sylva bench` reports percentiles.
+double percentile(std::vector<double> v, double q)
+{
+    if (v.empty())
+        return 0;
+    std::sort(v.begin(), v.end());
+    double pos = q * double(v.size() - 1);
+    size_t i = size_t(pos);
+    double f = pos - double(i);
+    return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+struct EditTiming {
+    std::string command; // "addVolume", "undo", ...
+    size_t trees = 0;    // trees regrown
+    double ms = 0;       // expand + grow + mesh + leaves of those trees
+};
 
 bool sameFile(const std::string& a, const std::string& b)
 {
@@ -45,7 +73,7 @@ bool sameFile(const std::string& a, const std::string& b)
 
 int runReplay(int argc, char** argv)
 {
-    CliArgs args(argc, argv, {"o"}, {"json", "in-place", "help"});
+    CliArgs args(argc, argv, {"o"}, {"json", "in-place", "timings", "help"});
     if (args.flag("help")) {
         std::fputs(kReplayUsage, stdout);
         return 0;
@@ -82,6 +110,11 @@ int runReplay(int argc, char** argv)
         return 2;
     }
 
+    const bool timings = args.flag("timings");
+    std::vector<EditTiming> edits;
+    growth::TreeBuilder builder;
+    growth::TreeResult result;
+
     scene::EditHistory history;
     std::set<uint32_t> touched;
     for (const scene::ScriptStep& step : script.script->steps) {
@@ -106,7 +139,31 @@ int runReplay(int argc, char** argv)
             return 2;
         }
         touched.insert(ids.begin(), ids.end());
+        if (!timings)
+            continue;
+        EditTiming timing;
+        timing.command = step.kind == scene::ScriptStep::Kind::Apply ? scene::commandName(step.command)
+                         : step.kind == scene::ScriptStep::Kind::Undo ? "undo"
+                                                                       : "redo";
+        const Clock::time_point t0 = Clock::now();
+        for (uint32_t id : ids) {
+            if (!scene::hasTree(doc, id))
+                continue;
+            scene::ExpandResult e = scene::expandTree(doc, id, scenePath);
+            if (!e.errors.empty()) {
+                for (const scene::LoadError& err : e.errors)
+                    std::fprintf(stderr, "%s\n", scene::formatError(err).c_str());
+                return 2;
+            }
+            builder.build(e.trees[0].spec, result);
+            ++timing.trees;
+        }
+        timing.ms = 1000.0 * std::chrono::duration<double>(Clock::now() - t0).count();
+        edits.push_back(std::move(timing));
     }
+    std::vector<double> editMs;
+    for (const EditTiming& t : edits)
+        editMs.push_back(t.ms);
 
     if (outPath) {
         scene::WriteResult w = scene::saveScene(doc, *outPath);
@@ -117,8 +174,6 @@ int runReplay(int argc, char** argv)
     }
 
     nlohmann::ordered_json trees = nlohmann::ordered_json::array();
-    growth::TreeBuilder builder;
-    growth::TreeResult result;
     for (uint32_t id : touched) {
         nlohmann::ordered_json t;
         t["id"] = id;
@@ -148,6 +203,13 @@ int runReplay(int argc, char** argv)
         out["trees"] = std::move(trees);
         out["commands"] = script.script->steps.size();
         out["file"] = outPath ? nlohmann::ordered_json(*outPath) : nlohmann::ordered_json(nullptr);
+        if (timings) {
+            nlohmann::ordered_json list = nlohmann::ordered_json::array();
+            for (const EditTiming& t : edits)
+                list.push_back({{"command", t.command}, {"trees", t.trees}, {"ms", t.ms}});
+            out["edits"] = std::move(list);
+            out["edit_ms"] = {{"median", percentile(editMs, 0.5)}, {"p95", percentile(editMs, 0.95)}};
+        }
         std::printf("%s\n", out.dump(2).c_str());
         return 0;
     }
@@ -159,6 +221,13 @@ int runReplay(int argc, char** argv)
         else
             std::printf("  tree %u: hash %s, %zu branches, %zu triangles\n", t["id"].get<uint32_t>(),
                         t["hash"].get<std::string>().c_str(), t["branches"].get<size_t>(), t["triangles"].get<size_t>());
+    }
+    if (timings) {
+        std::printf("growth and modeling per edit (expand, grow, mesh, leaves):\n");
+        for (size_t i = 0; i < edits.size(); ++i)
+            std::printf("  %zu %-16s %8.2f ms\n", i + 1, edits[i].command.c_str(), edits[i].ms);
+        std::printf("  median %.2f ms, p95 %.2f ms over %zu edits\n", percentile(editMs, 0.5), percentile(editMs, 0.95),
+                    edits.size());
     }
     return 0;
 }

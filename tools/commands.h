@@ -12,6 +12,7 @@ int runView(int argc, char** argv);
 int runBenchRender(int argc, char** argv);
 int runExport(int argc, char** argv);
 int runReplay(int argc, char** argv);
+int runFit(int argc, char** argv);
 int runBenchForest(int argc, char** argv);
 int runBenchEdit(int argc, char** argv);
 

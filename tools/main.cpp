@@ -24,6 +24,7 @@ commands:
   render SCENE -o PNG   render a scene headless into a PNG
   export SCENE -o GLB   export trees or a forest to glTF 2.0 (.glb or .gltf)
   replay SCENE SCRIPT   apply a script of edit commands headlessly (-o OUT.json saves the result)
+  fit PHOTO             propose stacked growth volumes from a tree's silhouette (-o SCENE.json)
   bench NAME            measure speed: grow, forest, edit or render
 
 With no command, sylva opens the default forest (scenes/forest.json) in a window, or, when there is
@@ -78,6 +79,8 @@ int main(int argc, char** argv)
             return sylva::runExport(argc - 1, argv + 1);
         if (command == "replay")
             return sylva::runReplay(argc - 1, argv + 1);
+        if (command == "fit")
+            return sylva::runFit(argc - 1, argv + 1);
         std::fprintf(stderr, "sylva: unknown command '%s'\n\n%s", command.c_str(), kUsage);
         return 2;
     } catch (const engine::VulkanError& e) {

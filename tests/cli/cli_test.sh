@@ -98,5 +98,30 @@ printf '{"format": "sylva-script", "version": 1, "commands": [{"op": "moveVolume
 check replay-bad-index 2 "$sylva" replay scenes/paper/fig3_two_line.json "$tmp/bad-index.json"
 expect replay-bad-index-pointer grep -q "^$tmp/bad-index.json: /commands/0/volume: tree 0 has no volume 7" "$tmp/err"
 
+# replay --timings: the paper's Fig. 3 edits from an empty scene give the hand-written scene's hash, and
+# each edit's growth and modeling time.
+check replay-timings 0 "$sylva" replay scenes/scripts/fig3_empty.json scenes/scripts/fig3_edits.json --timings --json
+expect replay-timings-keys jq -e '((.edits | length) == .commands) and (.edits | all(.ms >= 0 and .trees == 1)) and
+  (.edit_ms.median > 0) and (.edit_ms.p95 >= .edit_ms.median)' "$tmp/out"
+jq -c '[.trees[] | [.id, .hash]]' "$tmp/out" >"$tmp/fig3-replayed"
+"$sylva" grow scenes/paper/fig3_two_line.json --json | jq -c '[.trees[] | [.id, .hash]]' >"$tmp/fig3-paper"
+expect replay-fig3-is-the-paper-scene cmp -s "$tmp/fig3-replayed" "$tmp/fig3-paper"
+check replay-timings-text 0 "$sylva" replay scenes/scripts/fig4_empty.json scenes/scripts/fig4_edits.json --timings
+expect replay-timings-text-median grep -Eq '^  median [0-9.]+ ms, p95 [0-9.]+ ms over 5 edits$' "$tmp/out"
+
+# fit: volumes from a silhouette (tests/fit checks the accuracy); here the command's contract.
+check fit-help 0 "$sylva" fit --help
+check fit-json 0 "$sylva" fit tests/golden/fig7_tropisms.png --height 9.5 --volumes 2 -o "$tmp/fit.json" --json
+expect fit-json-keys jq -e '(.volumes | length == 2) and (.mask == "background") and (.fit_error.rms_m >= 0) and
+  (.volumes[1].ct[1] == 9.5) and (.file | type == "string")' "$tmp/out"
+check fit-scene-validates 0 "$sylva" validate "$tmp/fit.json"
+expect fit-scene-stacked jq -e '.trees[0].volumes | length == 2 and .[1].parent == 0' "$tmp/fit.json"
+check fit-missing 2 "$sylva" fit "$tmp/none.png"
+expect fit-missing-names-it grep -q "$tmp/none.png" "$tmp/err"
+echo "not an image" >"$tmp/text.png"
+check fit-not-an-image 2 "$sylva" fit "$tmp/text.png"
+check fit-bad-height 2 "$sylva" fit tests/golden/fig7_tropisms.png --height -1
+check fit-bad-volumes 2 "$sylva" fit tests/golden/fig7_tropisms.png --volumes 0
+
 echo "cli: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]
