@@ -8,6 +8,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(sylva_app STATIC
   cli_args.cpp
+  bench_stats.cpp
   grow_report.cpp
   grown_scene.cpp
   render_scene.cpp

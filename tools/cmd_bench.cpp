@@ -1,5 +1,6 @@
 // sylva bench: speed figures as medians of several runs (these machines are shared and noisy).
 #include "cli_args.h"
+#include "bench_stats.h"
 #include "commands.h"
 
 #include "growth/forest_grower.h"
@@ -34,20 +35,8 @@ after a warm-up run and reports steady-state trees per second, milliseconds per 
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-double percentile(std::vector<double> v, double q)
-{
-    if (v.empty())
-        return 0;
-    std::sort(v.begin(), v.end());
-    double pos = q * double(v.size() - 1);
-    size_t i = size_t(pos);
-    double f = pos - double(i);
-    return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
 
-double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }
 
 int benchGrow(int argc, char** argv)
 {
@@ -129,33 +118,14 @@ int benchGrow(int argc, char** argv)
     }
 
     // The phases alone, on one thread: growth, bark meshing, leaves.
-    growth::TreeBuilder builder;
-    growth::BarkMesh mesh;
-    std::vector<growth::LeafInstance> leaves;
-    std::vector<double> growRuns, meshRuns, leafRuns;
-    for (int run = 0; run < runs; ++run) {
-        auto start = Clock::now();
-        for (const growth::TreeSpec& s : specs) {
-            builder.grower().reset(s);
-            builder.grower().grow();
-        }
-        growRuns.push_back(secondsSince(start));
-        start = Clock::now();
-        for (const growth::TreeResult& r : results)
-            builder.mesher().mesh(r.skeleton, {}, mesh);
-        meshRuns.push_back(secondsSince(start));
-        start = Clock::now();
-        for (size_t i = 0; i < results.size(); ++i)
-            growth::placeLeaves(results[i].skeleton, specs[i], leaves);
-        leafRuns.push_back(secondsSince(start));
-    }
+    PhaseSeconds phases = timePhases(specs, results, runs);
 
     double runMedian = median(runSeconds);
     double treesPerSecond = double(treeCount) / runMedian;
     double trianglesPerSecond = double(triangles) / runMedian;
-    double meshTps = double(barkTriangles) / median(meshRuns);
-    double growMs = 1000.0 * median(growRuns) / treeCount, meshMs = 1000.0 * median(meshRuns) / treeCount,
-           leafMs = 1000.0 * median(leafRuns) / treeCount;
+    double meshTps = double(barkTriangles) / phases.meshing;
+    double growMs = 1000.0 * phases.growth / treeCount, meshMs = 1000.0 * phases.meshing / treeCount,
+           leafMs = 1000.0 * phases.leaves / treeCount;
 
     if (args.flag("json")) {
         nlohmann::ordered_json out;

@@ -1,6 +1,7 @@
 // sylva bench forest and sylva bench edit: the living forest's two speed targets (issue 5): a thousand
 // scattered trees grown and meshed in a fresh process, and one volume edit turned into a regrown mesh.
 #include "cli_args.h"
+#include "bench_stats.h"
 #include "commands.h"
 
 #include "growth/forest_grower.h"
@@ -41,20 +42,8 @@ scattered tree unique.
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-double percentile(std::vector<double> v, double q)
-{
-    if (v.empty())
-        return 0;
-    std::sort(v.begin(), v.end());
-    double pos = q * double(v.size() - 1);
-    size_t i = size_t(pos);
-    double f = pos - double(i);
-    return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
 
-double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }
 
 long minorFaults()
 {
@@ -169,29 +158,10 @@ int runBenchForest(int argc, char** argv)
     }
 
     // The phases alone on one thread over the same trees.
-    growth::TreeBuilder builder;
-    growth::BarkMesh mesh;
-    std::vector<growth::LeafInstance> leafBuffer;
-    std::vector<double> growRuns, meshRuns, leafRuns;
-    for (int run = 0; run < runs; ++run) {
-        auto start = Clock::now();
-        for (const growth::TreeSpec& spec : specs) {
-            builder.grower().reset(spec);
-            builder.grower().grow();
-        }
-        growRuns.push_back(secondsSince(start));
-        start = Clock::now();
-        for (const growth::TreeResult& r : results)
-            builder.mesher().mesh(r.skeleton, {}, mesh);
-        meshRuns.push_back(secondsSince(start));
-        start = Clock::now();
-        for (size_t i = 0; i < results.size(); ++i)
-            growth::placeLeaves(results[i].skeleton, specs[i], leafBuffer);
-        leafRuns.push_back(secondsSince(start));
-    }
+    PhaseSeconds phases = timePhases(specs, results, runs);
 
     const double n = double(specs.size());
-    const double growMs = 1000 * median(growRuns), meshMs = 1000 * median(meshRuns), leafMs = 1000 * median(leafRuns);
+    const double growMs = 1000 * phases.growth, meshMs = 1000 * phases.meshing, leafMs = 1000 * phases.leaves;
     const double oneS = median(one), twoS = median(two);
     if (args.flag("json")) {
         nlohmann::ordered_json out;

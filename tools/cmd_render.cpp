@@ -1,5 +1,6 @@
 // sylva render: a scene rendered headless into a PNG; sylva bench render: frame times.
 #include "cli_args.h"
+#include "bench_stats.h"
 #include "commands.h"
 #include "live_forest.h"
 #include "render_scene.h"
@@ -57,16 +58,6 @@ struct RenderSetup {
     int forcedLod = -1; // --lod: draw every tree at this level (0 full, 1 reduced, 2 impostor)
 };
 
-double percentile(std::vector<double> v, double q)
-{
-    if (v.empty())
-        return 0;
-    std::sort(v.begin(), v.end());
-    double pos = q * double(v.size() - 1);
-    size_t i = size_t(pos);
-    double f = pos - double(i);
-    return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
 
 // Grows the scene and prepares a device, a renderer and an offscreen target. Prints errors itself.
 struct RenderSession {

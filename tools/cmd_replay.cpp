@@ -1,6 +1,7 @@
 // sylva replay: applies an edit script to a scene headlessly, through the same commands and history
 // the window uses (growth/scene/edit_command.h), and reports the trees it touched.
 #include "cli_args.h"
+#include "bench_stats.h"
 #include "commands.h"
 #include "grow_report.h"
 
@@ -43,17 +44,6 @@ Exit codes: 0 ok, 2 bad input (a bad scene or script, a command that does not ap
 
 using Clock = std::chrono::steady_clock;
 
-// Linear interpolation between the closest ranks, as `sylva bench` reports percentiles.
-double percentile(std::vector<double> v, double q)
-{
-    if (v.empty())
-        return 0;
-    std::sort(v.begin(), v.end());
-    double pos = q * double(v.size() - 1);
-    size_t i = size_t(pos);
-    double f = pos - double(i);
-    return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
 
 struct EditTiming {
     std::string command; // "addVolume", "undo", ...
