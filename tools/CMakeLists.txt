@@ -26,6 +26,7 @@ add_library(sylva_app STATIC
   cmd_bench_forest.cpp
   view_camera.cpp
   view_edit_panel.cpp
+  view_volume_tool.cpp
   volume_edits.cpp
   live_forest.cpp
   cmd_view.cpp

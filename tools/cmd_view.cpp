@@ -6,6 +6,8 @@
 #include "render_scene.h"
 #include "view_camera.h"
 #include "view_edit_panel.h"
+#include "view_volume_tool.h"
+#include "volume_edits.h"
 #include "live_forest.h"
 #include "gltf_export.h"
 
@@ -19,6 +21,7 @@
 #include <imgui.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <atomic>
 #include <filesystem>
 #include <chrono>
@@ -39,6 +42,8 @@ Opens SCENE (default scenes/forest.json) in a window and flies through it.
   H             hide / show the UI and overlays       P       screenshot into --screenshot-dir (default .)
   [ ]           narrow / widen the selected volume's top     , .   ... its bottom     Tab   next volume
   Ctrl+Z Ctrl+Y undo / redo                           Ctrl+S  save the scene (atomically) to --save
+  V             volume tool: drag the bottom line, then the top line, of a volume stacked on the
+                selected tree (on the vertical plane through its base, facing you); V again to leave
   L             shadows on / off
   X             export the forest to glTF (--export PATH, default SCENE with .glb), in the background
   Esc           quit (the camera pose is printed as JSON)
@@ -99,7 +104,7 @@ private:
     static constexpr int kKeys[] = {GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S, GLFW_KEY_D, GLFW_KEY_Q, GLFW_KEY_E,
                                     GLFW_KEY_H, GLFW_KEY_F, GLFW_KEY_P, GLFW_KEY_Z, GLFW_KEY_Y, GLFW_KEY_ESCAPE,
                                     GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL, GLFW_KEY_LEFT_BRACKET,
-                                    GLFW_KEY_RIGHT_BRACKET, GLFW_KEY_COMMA, GLFW_KEY_PERIOD, GLFW_KEY_TAB, GLFW_KEY_X, GLFW_KEY_L};
+                                    GLFW_KEY_RIGHT_BRACKET, GLFW_KEY_COMMA, GLFW_KEY_PERIOD, GLFW_KEY_TAB, GLFW_KEY_X, GLFW_KEY_L, GLFW_KEY_V};
     bool down_[GLFW_KEY_LAST + 1] = {};
     bool previous_[GLFW_KEY_LAST + 1] = {};
 };
@@ -125,6 +130,8 @@ int runView(int argc, char** argv)
     std::string screenshotDir = args.value("screenshot-dir").value_or(".");
     std::string savePath = args.value("save").value_or(path);
     std::string saved, exported;
+    int drawnVolumes = 0;
+    std::vector<std::array<float, 3>> lastDrawn;
     std::string exportPath = args.value("export").value_or(
         std::filesystem::path(path).replace_extension(".glb").string());
     uint64_t swaps = 0;
@@ -163,6 +170,7 @@ int runView(int argc, char** argv)
         engine::Lighting lighting = sceneLighting(grown);
         LiveForest live(grown, renderer);
         EditUiState editUi;
+        VolumeTool volumeTool;
         // The export runs on its own thread while edits are frozen, so frames keep coming.
         struct ExportJob {
             std::thread thread;
@@ -215,6 +223,8 @@ int runView(int argc, char** argv)
                 if (keys.pressed(GLFW_KEY_ESCAPE))
                     window.requestClose();
                 screenshot = keys.pressed(GLFW_KEY_P);
+                if (keys.pressed(GLFW_KEY_V) && selected)
+                    volumeTool.setActive(!volumeTool.active());
                 if (keys.pressed(GLFW_KEY_L)) {
                     lighting.shadows = !lighting.shadows;
                     renderer.setLighting(lighting);
@@ -264,7 +274,19 @@ int runView(int argc, char** argv)
             if (!io.WantCaptureMouse && io.MouseWheel != 0)
                 camera.changeSpeed(io.MouseWheel);
             bool leftDown = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-            if (leftDown && !leftWasDown && !io.WantCaptureMouse) {
+            if (volumeTool.active() && selected && !io.WantCaptureMouse) {
+                int winW = 0, winH = 0;
+                glfwGetWindowSize(w, &winW, &winH);
+                if (std::optional<scene::Tree> doc = documentTree(live.document(), grown.trees[*selected].id)) {
+                    std::optional<scene::Command> made = volumeTool.update(leftDown, float(x), float(y), float(winW),
+                                                                          float(winH), camera.camera(), grown,
+                                                                          *selected, *doc);
+                    if (made) {
+                        editUi.status = live.apply(*made);
+                        drawnVolumes++;
+                    }
+                }
+            } else if (leftDown && !leftWasDown && !io.WantCaptureMouse) {
                 int winW = 0, winH = 0;
                 glfwGetWindowSize(w, &winW, &winH);
                 std::optional<uint32_t> hit = pickTree(grown, camera.camera(), float(x), float(y), float(winW), float(winH));
@@ -297,6 +319,8 @@ int runView(int argc, char** argv)
                     appendFrustum(t.spec.volumes[v], t,
                                   int(v) == editUi.volume ? rgba(1, 0.9f, 0.2f, 1.0f) : rgba(0.9f, 0.3f, 0.2f, 0.7f), lines);
             }
+            if (selected)
+                volumeTool.appendOverlay(grown, *selected, lines);
             renderer.setLines(frame.slot, lines);
             renderer.setOverlaysVisible(showUi);
 
@@ -330,6 +354,8 @@ int runView(int argc, char** argv)
         if (exportJob.thread.joinable())
             exportJob.thread.join(); // quitting mid-export: finish writing it, never leave half a file
         swaps = live.swaps();
+        for (const glm::vec3& p : volumeTool.lastDrawn())
+            lastDrawn.push_back({p.x, p.y, p.z});
     }
     validationErrors = engine::validationErrorCount();
 
@@ -342,6 +368,8 @@ int runView(int argc, char** argv)
     out["frames"] = frames;
     out["selected"] = selected ? nlohmann::ordered_json(grown.trees[*selected].id) : nlohmann::ordered_json();
     out["regrown"] = swaps;
+    out["drawn_volumes"] = drawnVolumes;
+    out["last_drawn"] = lastDrawn; // world end points of the last drawn volume: bottom line, top line
     out["saved"] = saved.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(saved);
     out["exported"] = exported.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(exported);
     out["validation_errors"] = validationErrors;

@@ -18,6 +18,7 @@ constexpr float kLookRadiansPerPixel = 0.004f;
 
 glm::vec3 toLocal(const scene::ExpandedTree& t, glm::vec3 p)
 {
+    // Inverse of treeToWorld: translate, rotate by -rotation about +Y, unscale.
     p -= glm::vec3(t.position);
     float c = std::cos(t.rotation), s = std::sin(t.rotation);
     return glm::vec3(c * p.x - s * p.z, p.y, s * p.x + c * p.z) / t.scale;
@@ -68,6 +69,24 @@ std::optional<float> hitSkeleton(const growth::Skeleton& sk, glm::vec3 origin, g
 }
 
 } // namespace
+
+glm::vec3 worldToTree(const scene::ExpandedTree& t, glm::vec3 p) { return toLocal(t, p); }
+
+glm::vec3 treeToWorld(const scene::ExpandedTree& t, glm::vec3 p)
+{
+    p *= t.scale;
+    float c = std::cos(t.rotation), s = std::sin(t.rotation);
+    return glm::vec3(c * p.x + s * p.z, p.y, -s * p.x + c * p.z) + glm::vec3(t.position);
+}
+
+void viewRay(const engine::Camera& camera, float x, float y, float w, float h, glm::vec3& origin, glm::vec3& dir)
+{
+    glm::mat4 inv = glm::inverse(engine::Renderer::viewProjection(camera, w / std::max(h, 1.0f)));
+    glm::vec2 ndc(2.0f * x / w - 1.0f, 2.0f * y / h - 1.0f);
+    glm::vec4 nearPoint = inv * glm::vec4(ndc, 0.0f, 1.0f), farPoint = inv * glm::vec4(ndc, 1.0f, 1.0f);
+    origin = glm::vec3(nearPoint) / nearPoint.w;
+    dir = glm::normalize(glm::vec3(farPoint) / farPoint.w - origin);
+}
 
 FlyCamera::FlyCamera(const engine::Camera& start) : camera_(start)
 {
@@ -126,11 +145,8 @@ Bounds treeBounds(const GrownScene& grown, uint32_t i)
 std::optional<uint32_t> pickTree(const GrownScene& grown, const engine::Camera& camera, float x, float y, float w,
                                  float h)
 {
-    glm::mat4 inv = glm::inverse(engine::Renderer::viewProjection(camera, w / std::max(h, 1.0f)));
-    glm::vec2 ndc(2.0f * x / w - 1.0f, 2.0f * y / h - 1.0f);
-    glm::vec4 nearPoint = inv * glm::vec4(ndc, 0.0f, 1.0f), farPoint = inv * glm::vec4(ndc, 1.0f, 1.0f);
-    glm::vec3 origin = glm::vec3(nearPoint) / nearPoint.w;
-    glm::vec3 dir = glm::normalize(glm::vec3(farPoint) / farPoint.w - origin);
+    glm::vec3 origin, dir;
+    viewRay(camera, x, y, w, h, origin, dir);
 
     std::optional<uint32_t> best;
     float bestT = INFINITY;

@@ -43,6 +43,13 @@ private:
     float speed_ = 6.0f;        // metres per second
 };
 
+// A world point in tree t's local frame (its base at the origin, unrotated, unscaled), and back.
+glm::vec3 worldToTree(const scene::ExpandedTree& t, glm::vec3 p);
+glm::vec3 treeToWorld(const scene::ExpandedTree& t, glm::vec3 p);
+
+// The view ray through window pixel (x, y) of a w x h window: origin and unit direction.
+void viewRay(const engine::Camera& camera, float x, float y, float w, float h, glm::vec3& origin, glm::vec3& dir);
+
 // World-space bounds of tree i (index into grown.trees).
 Bounds treeBounds(const GrownScene& grown, uint32_t tree);
 

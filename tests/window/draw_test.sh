@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# Usage: draw_test.sh SYLVA — run from the source root. The volume tool in `sylva view` under Xvfb:
+# select the Fig. 3 tree, press V, drag a bottom line and a top line with the mouse, save, quit; then
+# check that the saved document holds a third, stacked volume in the drawn form whose end points are
+# where the mouse went (projected back to within a pixel), that the tree's hash changed, and that
+# there were no validation errors.
+set -uo pipefail
+sylva=$(readlink -f "$1")
+for tool in xvfb-run xdotool jq awk; do
+  command -v "$tool" >/dev/null || { echo "skip: $tool is not installed"; exit 77; }
+done
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cp scenes/paper/fig3_two_line.json "$tmp/scene.json"
+export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva
+# The mouse strokes (window pixels): bottom line, then top line, above the tree's crown.
+export B0="240 70" B1="420 64" T0="300 22" T1="380 16"
+
+xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
+  set -u
+  tmp=$SYLVA_TEST_TMP
+  "$SYLVA_BIN" view "$tmp/scene.json" --hide-ui --validate --width 640 --height 360 --save "$tmp/saved.json" \
+      >"$tmp/out.json" 2>"$tmp/err.log" &
+  pid=$!
+  wid=$(xdotool search --sync --name "^Sylva" | head -1)
+  xdotool windowfocus "$wid"
+  sleep 2
+  xdotool mousemove 330 120 sleep 0.3 click 1 sleep 0.5
+  xdotool key v; sleep 0.4
+  stroke() { xdotool mousemove $1 sleep 0.3 mousedown 1 sleep 0.3 mousemove $2 sleep 0.3 mousemove $3 sleep 0.3 mouseup 1 sleep 0.5; }
+  stroke "$B0" "$(echo $B0 $B1 | awk "{print int((\$1+\$3)/2), int((\$2+\$4)/2)}")" "$B1"
+  stroke "$T0" "$(echo $T0 $T1 | awk "{print int((\$1+\$3)/2), int((\$2+\$4)/2)}")" "$T1"
+  sleep 2
+  xdotool key ctrl+s; sleep 0.5
+  xdotool key Escape
+  for i in $(seq 1 100); do kill -0 $pid 2>/dev/null || break; sleep 0.2; done
+  if kill -0 $pid 2>/dev/null; then echo "sylva view did not exit on Esc"; kill $pid; exit 1; fi
+  wait $pid
+  echo $? >"$tmp/rc"
+'
+passes=0
+failures=0
+expect() {
+  local name=$1; shift
+  if "$@" >/dev/null 2>&1; then passes=$((passes + 1)); else echo "FAIL $name"; failures=$((failures + 1)); fi
+}
+expect exit-code test "$(cat "$tmp/rc" 2>/dev/null)" = 0
+expect one-volume-drawn jq -e '.drawn_volumes == 1' "$tmp/out.json"
+expect no-validation-errors jq -e '.validation_errors == 0' "$tmp/out.json"
+expect three-volumes jq -e '.trees[0].volumes | length == 3' "$tmp/saved.json"
+expect stacked-on-the-top jq -e '.trees[0].volumes[2].parent == 1 and (.trees[0].volumes[2].kind // "stacked") == "stacked"' "$tmp/saved.json"
+# The saved end points are the drawn ones (the tree stands at the origin, unrotated).
+expect saved-equals-drawn jq -e --slurpfile o "$tmp/out.json" '
+  [.trees[0].volumes[2].lines.bottom[], .trees[0].volumes[2].lines.top[]] as $s | $o[0].last_drawn as $d |
+  [range(0; 4) | [range(0; 3) as $k | ($s[.][$k] - $d[.][$k]) | fabs] | max] | max < 1e-3' "$tmp/saved.json"
+# Each end point projects back onto the pixel the mouse was at, within 1.5 pixels (the scene's camera:
+# the view did not move).
+cam=$(jq -c '.cameras[0]' "$tmp/scene.json")
+points=$(jq -r '.trees[0].volumes[2].lines | (.bottom + .top)[] | map(tostring) | join(" ")' "$tmp/saved.json")
+expect end-points-where-the-mouse-went awk -v cam="$cam" -v px="$B0 $B1 $T0 $T1" -v pts="$points" '
+  BEGIN {
+    gsub(/[^-0-9.,]/, " ", cam); split(cam, c, /[ ,]+/)
+    n = 0; for (i = 1; i <= length(c); ++i) if (c[i] != "") v[++n] = c[i]
+    px0 = v[1]; py0 = v[2]; pz0 = v[3]; tx = v[4]; ty = v[5]; tz = v[6]; fov = v[7] * 3.14159265358979 / 180
+    fx = tx - px0; fy = ty - py0; fz = tz - pz0; l = sqrt(fx*fx + fy*fy + fz*fz); fx /= l; fy /= l; fz /= l
+    rx = -fz; ry = 0; rz = fx; l = sqrt(rx*rx + rz*rz); rx /= l; rz /= l       # right = forward x up
+    ux = ry*fz - rz*fy; uy = rz*fx - rx*fz; uz = rx*fy - ry*fx               # up = right x forward
+    split(px, m, " "); split(pts, p, "\n")
+    t = sin(fov / 2) / cos(fov / 2); aspect = 640 / 360; worst = 0  # awk has no tan
+    for (k = 1; k <= 4; ++k) {
+      split(p[k], q, " "); dx = q[1] - px0; dy = q[2] - py0; dz = q[3] - pz0
+      xc = dx*rx + dy*ry + dz*rz; yc = dx*ux + dy*uy + dz*uz; zc = dx*fx + dy*fy + dz*fz
+      sx = (xc / (zc * t * aspect) + 1) / 2 * 640; sy = (1 - yc / (zc * t)) / 2 * 360
+      e = sqrt((sx - m[2*k-1])^2 + (sy - m[2*k])^2); if (e > worst) worst = e
+    }
+    print "worst end-point error " worst " px" > "/dev/stderr"
+    exit !(worst <= 1.5)
+  }'
+h0=$("$sylva" grow "$tmp/scene.json" --json | jq -r '.trees[0].hash')
+h1=$("$sylva" grow "$tmp/saved.json" --json 2>/dev/null | jq -r '.trees[0].hash')
+expect hash-changed test "$h0" != "$h1"
+if [ "$failures" -ne 0 ]; then
+  echo "stderr:"; sed 's/^/  | /' "$tmp/err.log" | tail -20; echo "stdout:"; cat "$tmp/out.json"
+  jq -c '.trees[0].volumes[2]' "$tmp/saved.json" 2>/dev/null
+fi
+echo "draw: $passes passed, $failures failed"
+[ "$failures" -eq 0 ]
