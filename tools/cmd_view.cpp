@@ -44,6 +44,8 @@ Opens SCENE (default scenes/forest.json) in a window and flies through it.
   Ctrl+Z Ctrl+Y undo / redo                           Ctrl+S  save the scene (atomically) to --save
   V             volume tool: drag the bottom line, then the top line, of a volume stacked on the
                 selected tree (on the vertical plane through its base, facing you); V again to leave
+  B             independent-branch tool: click the trunk, then drag the two lines of a volume that
+                grows its own sub-trunk from there (Algorithm 2)
   L             shadows on / off
   X             export the forest to glTF (--export PATH, default SCENE with .glb), in the background
   Esc           quit (the camera pose is printed as JSON)
@@ -104,10 +106,38 @@ private:
     static constexpr int kKeys[] = {GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S, GLFW_KEY_D, GLFW_KEY_Q, GLFW_KEY_E,
                                     GLFW_KEY_H, GLFW_KEY_F, GLFW_KEY_P, GLFW_KEY_Z, GLFW_KEY_Y, GLFW_KEY_ESCAPE,
                                     GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL, GLFW_KEY_LEFT_BRACKET,
-                                    GLFW_KEY_RIGHT_BRACKET, GLFW_KEY_COMMA, GLFW_KEY_PERIOD, GLFW_KEY_TAB, GLFW_KEY_X, GLFW_KEY_L, GLFW_KEY_V};
+                                    GLFW_KEY_RIGHT_BRACKET, GLFW_KEY_COMMA, GLFW_KEY_PERIOD, GLFW_KEY_TAB, GLFW_KEY_X, GLFW_KEY_L, GLFW_KEY_V, GLFW_KEY_B};
     bool down_[GLFW_KEY_LAST + 1] = {};
     bool previous_[GLFW_KEY_LAST + 1] = {};
 };
+
+// Fig. 8's bud points: where the trunk put out its first buds (yellow) and where first-level branches
+// put out their second buds (green), as small crosses on the selected tree.
+void appendBudPoints(const GrownScene& grown, size_t tree, std::vector<engine::LineVertex>& out)
+{
+    const scene::ExpandedTree& t = grown.trees[tree];
+    const growth::Skeleton& sk = grown.results[grown.resultOfTree[tree]].skeleton;
+    const uint32_t first = rgba(1, 0.9f, 0.1f, 1), second = rgba(0.2f, 1, 0.3f, 1);
+    for (const growth::Branch& b : sk.branches) {
+        if (b.parent < 0 || b.trunk)
+            continue;
+        const growth::Branch& parent = sk.branches[size_t(b.parent)];
+        if (parent.level > 1)
+            continue;
+        uint32_t color = parent.trunk ? first : second;
+        float size = parent.trunk ? 0.12f : 0.06f;
+        glm::vec3 p = sk.begin(b)->position;
+        for (glm::vec3 axis : {glm::vec3(size, 0, 0), glm::vec3(0, size, 0), glm::vec3(0, 0, size)}) {
+            glm::vec3 a = p - axis, c = p + axis;
+            a *= t.scale;
+            c *= t.scale;
+            float cr = std::cos(t.rotation), sr = std::sin(t.rotation);
+            auto world = [&](glm::vec3 q) { return glm::vec3(cr * q.x + sr * q.z, q.y, -sr * q.x + cr * q.z) + glm::vec3(t.position); };
+            out.push_back({world(a), color});
+            out.push_back({world(c), color});
+        }
+    }
+}
 
 } // namespace
 
@@ -224,7 +254,9 @@ int runView(int argc, char** argv)
                     window.requestClose();
                 screenshot = keys.pressed(GLFW_KEY_P);
                 if (keys.pressed(GLFW_KEY_V) && selected)
-                    volumeTool.setActive(!volumeTool.active());
+                    volumeTool.setActive(!volumeTool.active(), VolumeTool::Mode::Stacked);
+                if (keys.pressed(GLFW_KEY_B) && selected)
+                    volumeTool.setActive(!volumeTool.active(), VolumeTool::Mode::Independent);
                 if (keys.pressed(GLFW_KEY_L)) {
                     lighting.shadows = !lighting.shadows;
                     renderer.setLighting(lighting);
@@ -319,14 +351,23 @@ int runView(int argc, char** argv)
                     appendFrustum(t.spec.volumes[v], t,
                                   int(v) == editUi.volume ? rgba(1, 0.9f, 0.2f, 1.0f) : rgba(0.9f, 0.3f, 0.2f, 0.7f), lines);
             }
-            if (selected)
+            if (selected) {
                 volumeTool.appendOverlay(grown, *selected, lines);
+                appendBudPoints(grown, *selected, lines);
+            }
             renderer.setLines(frame.slot, lines);
             renderer.setOverlaysVisible(showUi);
 
             window.beginUi();
             if (showUi) {
                 drawPanel(grown, window.device(), stats, frameMs, camera, selected);
+                if (volumeTool.active()) {
+                    ImGui::SetNextWindowPos(ImVec2(400, 60), ImGuiCond_Always);
+                    ImGui::Begin("Tool", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoTitleBar);
+                    ImGui::Text("%s (%s again to leave)", volumeTool.prompt(),
+                                volumeTool.mode() == VolumeTool::Mode::Stacked ? "V" : "B");
+                    ImGui::End();
+                }
                 if (exportJob.thread.joinable()) {
                     ImGui::SetNextWindowPos(ImVec2(400, 10), ImGuiCond_FirstUseEver);
                     ImGui::Begin("Export");

@@ -168,6 +168,37 @@ std::optional<uint32_t> pickTree(const GrownScene& grown, const engine::Camera& 
     return best;
 }
 
+std::optional<TrunkHit> pickTrunk(const GrownScene& grown, size_t tree, const engine::Camera& camera, float x, float y,
+                                  float w, float h)
+{
+    glm::vec3 origin, dir;
+    viewRay(camera, x, y, w, h, origin, dir);
+    const scene::ExpandedTree& t = grown.trees[tree];
+    const growth::Skeleton& sk = grown.results[grown.resultOfTree[tree]].skeleton;
+    glm::vec3 o = toLocal(t, origin), d = glm::normalize(toLocalDirection(t, dir));
+    std::optional<TrunkHit> best;
+    float bestGap = INFINITY;
+    for (const growth::Branch& b : sk.branches) {
+        if (!b.trunk)
+            continue;
+        for (const growth::Node* n = sk.begin(b) + 1; n < sk.end(b); ++n) {
+            glm::vec3 p0 = (n - 1)->position, v = n->position - p0, wv = o - p0;
+            float a = glm::dot(d, d), bb = glm::dot(d, v), c = glm::dot(v, v), dd = glm::dot(d, wv), e = glm::dot(v, wv);
+            float denom = a * c - bb * bb;
+            float s = denom > 1e-9f ? std::max((bb * e - c * dd) / denom, 0.0f) : 0.0f;
+            float u = c > 1e-9f ? std::clamp((bb * s + e) / c, 0.0f, 1.0f) : 0.0f;
+            float gap = glm::length((o + s * d) - (p0 + u * v));
+            // Within the bark plus 14 pixels at that distance, the nearest wins.
+            float pixel = 2.0f * std::tan(0.5f * camera.fovY) * s / std::max(h, 1.0f);
+            if (gap < n->radius + 14.0f * pixel && gap < bestGap) {
+                bestGap = gap;
+                best = TrunkHit{p0 + u * v, b.volume};
+            }
+        }
+    }
+    return best;
+}
+
 void uploadInstances(const GrownScene& grown, engine::Renderer& renderer, std::optional<uint32_t> selected)
 {
     std::vector<engine::TreeInstanceDesc> instances = sceneInstances(grown);

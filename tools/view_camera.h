@@ -58,6 +58,16 @@ Bounds treeBounds(const GrownScene& grown, uint32_t tree);
 std::optional<uint32_t> pickTree(const GrownScene& grown, const engine::Camera& camera, float x, float y, float w,
                                  float h);
 
+struct TrunkHit {
+    glm::vec3 point;   // tree-local point on the trunk's axis
+    int volume;        // the volume the trunk grows through there (the stack volume it started in)
+};
+
+// The nearest trunk (the main one or an independent volume's sub-trunk) of tree `tree` under the
+// pixel: where an independent-branch volume attaches (Kim 2013, Algorithm 2).
+std::optional<TrunkHit> pickTrunk(const GrownScene& grown, size_t tree, const engine::Camera& camera, float x, float y,
+                                  float w, float h);
+
 // Uploads the instances again with `selected` highlighted.
 void uploadInstances(const GrownScene& grown, engine::Renderer& renderer, std::optional<uint32_t> selected);
 

@@ -27,6 +27,27 @@ void applyFromWidget(LiveForest& live, const scene::Command& command, EditUiStat
     ui.status = error.empty() ? ui.status : error;
 }
 
+void drawHierarchy(const scene::Tree& tree, int v, EditUiState& ui)
+{
+    const scene::Volume& vol = tree.volumes[size_t(v)];
+    std::string label = "volume " + std::to_string(v) +
+                        (vol.name ? " \"" + *vol.name + "\"" : std::string()) +
+                        (vol.kind == scene::VolumeKind::Independent ? "  (independent)" : "");
+    ImGui::PushID(v);
+    if (ImGui::Selectable(label.c_str(), ui.volume == v))
+        ui.volume = v;
+    ImGui::PopID();
+    for (size_t c = 0; c < tree.volumes.size(); ++c)
+        if (tree.volumes[c].parent == v && tree.volumes[c].kind == scene::VolumeKind::Stacked) {
+            ImGui::Indent();
+            drawHierarchy(tree, int(c), ui);
+            ImGui::Unindent();
+        }
+    for (size_t c = 0; c < tree.volumes.size(); ++c)
+        if (tree.volumes[c].parent == v && tree.volumes[c].kind == scene::VolumeKind::Independent)
+            drawHierarchy(tree, int(c), ui);
+}
+
 } // namespace
 
 void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, const std::string& savePath,
@@ -42,14 +63,9 @@ void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, 
     ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_FirstUseEver);
     ImGui::Begin("Edit tree");
     ImGui::Text("tree %u: %zu volumes%s", id, tree->volumes.size(), live.pending() ? "  (regrowing...)" : "");
-    for (size_t v = 0; v < tree->volumes.size(); ++v) {
-        const scene::Volume& vol = tree->volumes[v];
-        std::string label = "volume " + std::to_string(v) +
-                            (vol.kind == scene::VolumeKind::Stacked ? " stacked" : " independent") +
-                            (vol.parent >= 0 ? " on " + std::to_string(vol.parent) : std::string(" (root)"));
-        if (ImGui::Selectable(label.c_str(), ui.volume == int(v)))
-            ui.volume = int(v);
-    }
+    // The hierarchy (Algorithm 2, right): a stacked volume under the one it sits on, an independent
+    // volume beside the stack it grows from.
+    drawHierarchy(*tree, 0, ui);
     ImGui::Separator();
 
     const scene::Volume& vol = tree->volumes[size_t(ui.volume)];
@@ -81,6 +97,19 @@ void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, 
                         setTropismsAndBuds(id, ui.volume, vol, gravitropism, phototropism, firstBuds[0], firstBuds[1],
                                            secondBuds[0], secondBuds[1]),
                         ui, "params");
+    }
+    // Each volume's own leaves (Fig. 7: two trees in one).
+    float leafSize = float(vol.params.leaves.size);
+    float leafColor[3] = {float(vol.params.leaves.color[0]), float(vol.params.leaves.color[1]),
+                          float(vol.params.leaves.color[2])};
+    bool leavesChanged = ImGui::SliderFloat("leaf size (m)", &leafSize, 0.02f, 1.0f, "%.2f");
+    leavesChanged |= ImGui::ColorEdit3("leaf colour", leafColor);
+    if (leavesChanged) {
+        scene::SetVolumeParams c{id, ui.volume, vol.params, 0};
+        c.params.leaves.size = leafSize;
+        c.params.leaves.color = {leafColor[0], leafColor[1], leafColor[2]};
+        c.fields = scene::ParamField::LeavesSize | scene::ParamField::LeavesColor;
+        applyFromWidget(live, c, ui, "leaves");
     }
     if (!ImGui::IsAnyItemActive())
         ui.activeWidget = 0;

@@ -36,11 +36,22 @@ int stackTop(const scene::Tree& tree)
 
 } // namespace
 
-void VolumeTool::setActive(bool active)
+void VolumeTool::setActive(bool active, Mode mode)
 {
     active_ = active;
+    mode_ = mode;
     dragging_ = false;
+    attach_.reset();
     points_.clear();
+}
+
+const char* VolumeTool::prompt() const
+{
+    if (!active_)
+        return "";
+    if (mode_ == Mode::Independent && !attach_)
+        return "independent branch: click the trunk where it starts";
+    return points_.empty() ? "drag the bottom line" : "drag the top line";
 }
 
 std::optional<glm::vec3> VolumeTool::onPlane(float x, float y, float w, float h, const engine::Camera& camera) const
@@ -63,6 +74,20 @@ std::optional<scene::Command> VolumeTool::update(bool leftDown, float x, float y
     if (!active_)
         return std::nullopt;
     const scene::ExpandedTree& tree = grown.trees[treeIndex];
+    if (mode_ == Mode::Independent && !attach_) {
+        // Algorithm 2 starts from a point the user chooses on the trunk.
+        if (leftDown && !dragging_) {
+            dragging_ = true;
+        } else if (!leftDown && dragging_) {
+            dragging_ = false;
+            std::optional<TrunkHit> hit = pickTrunk(grown, treeIndex, camera, x, y, w, h);
+            if (hit) {
+                attach_ = hit->point;
+                host_ = hit->volume;
+            }
+        }
+        return std::nullopt;
+    }
     if (points_.empty() && !dragging_ && leftDown) {
         // The drawing plane: vertical, through the tree's base, facing the camera (DESIGN.md section 2).
         glm::vec3 toViewer = -camera.forward;
@@ -70,7 +95,7 @@ std::optional<scene::Command> VolumeTool::update(bool leftDown, float x, float y
         if (glm::length(toViewer) < 1e-4f)
             return std::nullopt; // looking straight down: no vertical plane faces the camera
         planeNormal_ = glm::normalize(toViewer);
-        planePoint_ = glm::vec3(tree.position);
+        planePoint_ = attach_ ? treeToWorld(tree, *attach_) : glm::vec3(tree.position);
     }
     std::optional<glm::vec3> p = onPlane(x, y, w, h, camera);
     if (!p)
@@ -96,12 +121,19 @@ std::optional<scene::Command> VolumeTool::update(bool leftDown, float x, float y
                                          worldToTree(tree, glm::vec3(tree.position)));
             lines.planeNormal = toVec3(n);
             scene::Volume v;
-            v.kind = scene::VolumeKind::Stacked;
-            v.parent = stackTop(documentTree);
+            if (mode_ == Mode::Independent && attach_) {
+                v.kind = scene::VolumeKind::Independent;
+                v.parent = std::clamp(host_, 0, int(documentTree.volumes.size()) - 1);
+                v.attach = toVec3(*attach_);
+            } else {
+                v.kind = scene::VolumeKind::Stacked;
+                v.parent = stackTop(documentTree);
+            }
             v.params = documentTree.volumes[size_t(v.parent)].params;
             v.shape = lines;
             lastDrawn_ = points_;
             points_.clear();
+            attach_.reset();
             return scene::AddVolume{tree.id, v};
         }
     }
@@ -122,11 +154,19 @@ void VolumeTool::appendOverlay(const GrownScene& grown, size_t treeIndex, std::v
         out.push_back({dragStart_, rubber});
         out.push_back({dragEnd_, rubber});
     }
+    const scene::ExpandedTree& tree = grown.trees[treeIndex];
+    if (attach_) {
+        // The attach point as a small cross.
+        glm::vec3 a = treeToWorld(tree, *attach_);
+        for (glm::vec3 axis : {glm::vec3(0.3f, 0, 0), glm::vec3(0, 0.3f, 0), glm::vec3(0, 0, 0.3f)}) {
+            out.push_back({a - axis, movement});
+            out.push_back({a + axis, movement});
+        }
+    }
+    if (mode_ == Mode::Independent || tree.spec.volumes.empty())
+        return;
     // Fig. 2b: the ray from the volume below through its top centre, and the movement from where the
     // new bottom centre will be moved (that top centre) to where it is drawn.
-    const scene::ExpandedTree& tree = grown.trees[treeIndex];
-    if (tree.spec.volumes.empty())
-        return;
     int top = 0;
     for (size_t v = 1; v < tree.spec.volumes.size(); ++v)
         if (tree.spec.volumes[v].kind == growth::VolumeKind::Stacked)

@@ -3,7 +3,8 @@
 // the camera. The new volume is stacked on the top of the tree's stack, in the drawn (lines) form, so
 // loading derives its internal volume and slope force, and stacking its alignment and offset force.
 // While drawing, the lines, the alignment ray of the volume below and the movement vector that gives
-// e_g (Fig. 2b) are shown.
+// e_g (Fig. 2b) are shown. In the independent-branch mode (Algorithm 2) a click on the trunk first
+// picks where the volume attaches; the drawing plane then passes through that point.
 #pragma once
 
 #include "grown_scene.h"
@@ -20,8 +21,15 @@ namespace sylva {
 
 class VolumeTool {
 public:
+    enum class Mode {
+        Stacked,     // V: the new volume is stacked on the top of the tree's stack
+        Independent, // B: click the trunk first; the new volume grows its own sub-trunk from there
+    };
     bool active() const { return active_; }
-    void setActive(bool active);
+    Mode mode() const { return mode_; }
+    void setActive(bool active, Mode mode = Mode::Stacked);
+    // What the tool waits for, for the status line.
+    const char* prompt() const;
 
     // Feeds the left button and cursor (window pixels, top-left origin) for tree `treeIndex`. Returns
     // the AddVolume command once the top line is released.
@@ -39,6 +47,9 @@ private:
     std::optional<glm::vec3> onPlane(float x, float y, float w, float h, const engine::Camera& camera) const;
 
     bool active_ = false;
+    Mode mode_ = Mode::Stacked;
+    std::optional<glm::vec3> attach_; // Independent: the picked trunk point, tree-local
+    int host_ = 0;                    // Independent: the volume whose trunk it is
     bool dragging_ = false;
     glm::vec3 planePoint_{0}, planeNormal_{0, 0, 1}; // world; the normal points toward the viewer
     std::vector<glm::vec3> points_;                  // world end points drawn so far (0, 2 or 4)

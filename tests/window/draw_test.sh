@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Usage: draw_test.sh SYLVA — run from the source root. The volume tool in `sylva view` under Xvfb:
-# select the Fig. 3 tree, press V, drag a bottom line and a top line with the mouse, save, quit; then
-# check that the saved document holds a third, stacked volume in the drawn form whose end points are
-# where the mouse went (projected back to within a pixel), that the tree's hash changed, and that
-# there were no validation errors.
+# select the Fig. 3 tree, press V, drag a bottom line and a top line with the mouse; then with B click
+# the trunk and drag an independent-branch volume's two lines; save, quit. Check that the saved
+# document holds a third, stacked volume in the drawn form whose end points are where the mouse went
+# (projected back to within a pixel), a fourth, independent volume attached on the trunk where it was
+# clicked, that the tree's hash changed, and that there were no validation errors.
 set -uo pipefail
 sylva=$(readlink -f "$1")
 for tool in xvfb-run xdotool jq awk; do
@@ -30,6 +31,12 @@ xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
   stroke() { xdotool mousemove $1 sleep 0.3 mousedown 1 sleep 0.3 mousemove $2 sleep 0.3 mousemove $3 sleep 0.3 mouseup 1 sleep 0.5; }
   stroke "$B0" "$(echo $B0 $B1 | awk "{print int((\$1+\$3)/2), int((\$2+\$4)/2)}")" "$B1"
   stroke "$T0" "$(echo $T0 $T1 | awk "{print int((\$1+\$3)/2), int((\$2+\$4)/2)}")" "$T1"
+  sleep 1.5
+  xdotool key v; sleep 0.3
+  xdotool key b; sleep 0.3
+  xdotool mousemove 307 244 sleep 0.3 click 1 sleep 0.5   # the trunk at (0.3, 2.0, 0)
+  stroke "400 250" "425 240" "450 230"
+  stroke "480 200" "510 195" "540 190"
   sleep 2
   xdotool key ctrl+s; sleep 0.5
   xdotool key Escape
@@ -45,14 +52,18 @@ expect() {
   if "$@" >/dev/null 2>&1; then passes=$((passes + 1)); else echo "FAIL $name"; failures=$((failures + 1)); fi
 }
 expect exit-code test "$(cat "$tmp/rc" 2>/dev/null)" = 0
-expect one-volume-drawn jq -e '.drawn_volumes == 1' "$tmp/out.json"
+expect two-volumes-drawn jq -e '.drawn_volumes == 2' "$tmp/out.json"
 expect no-validation-errors jq -e '.validation_errors == 0' "$tmp/out.json"
-expect three-volumes jq -e '.trees[0].volumes | length == 3' "$tmp/saved.json"
+expect four-volumes jq -e '.trees[0].volumes | length == 4' "$tmp/saved.json"
+expect independent-on-the-trunk jq -e '.trees[0].volumes[3] | .kind == "independent" and
+  ((.attach[0] - 0.3) | fabs) < 0.35 and ((.attach[1] - 2.0) | fabs) < 0.35 and (.attach[2] | fabs) < 0.35' "$tmp/saved.json"
 expect stacked-on-the-top jq -e '.trees[0].volumes[2].parent == 1 and (.trees[0].volumes[2].kind // "stacked") == "stacked"' "$tmp/saved.json"
 # The saved end points are the drawn ones (the tree stands at the origin, unrotated).
 expect saved-equals-drawn jq -e --slurpfile o "$tmp/out.json" '
-  [.trees[0].volumes[2].lines.bottom[], .trees[0].volumes[2].lines.top[]] as $s | $o[0].last_drawn as $d |
+  [.trees[0].volumes[3].lines.bottom[], .trees[0].volumes[3].lines.top[]] as $s | $o[0].last_drawn as $d |
   [range(0; 4) | [range(0; 3) as $k | ($s[.][$k] - $d[.][$k]) | fabs] | max] | max < 1e-3' "$tmp/saved.json"
+expect stacked-volume-drawn-form jq -e '
+  .trees[0].volumes[2].lines | (.bottom | length == 2) and (.top | length == 2)' "$tmp/saved.json"
 # Each end point projects back onto the pixel the mouse was at, within 1.5 pixels (the scene's camera:
 # the view did not move).
 cam=$(jq -c '.cameras[0]' "$tmp/scene.json")
