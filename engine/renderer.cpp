@@ -7,6 +7,8 @@
 
 #include "bark_frag.spv.h"
 #include "bark_vert.spv.h"
+#include "backdrop_frag.spv.h"
+#include "backdrop_vert.spv.h"
 #include "impostor_frag.spv.h"
 #include "impostor_vert.spv.h"
 #include "leaf_frag.spv.h"
@@ -132,6 +134,7 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
         {shader::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {shader::kBindingMeshes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
         {shader::kBindingImpostors, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {shader::kBindingBackdrop, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
     };
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.bindingCount = uint32_t(std::size(bindings));
@@ -151,7 +154,7 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
     const uint32_t setCount = 2 * options_.framesInFlight + 1;
     VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, setCount},
                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * setCount},
-                                    {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4 * setCount}};
+                                    {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 5 * setCount}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = setCount;
     poolInfo.poolSizeCount = uint32_t(std::size(sizes));
@@ -234,7 +237,42 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
     std::memcpy(captureInstance_.mapped, &identity, sizeof(identity));
 
     createPipelines();
+    const uint8_t clear[4] = {0, 0, 0, 0};
+    backdrop_ = createImage(device_, {1, 1, VK_FORMAT_R8G8B8A8_SRGB,
+                                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1});
+    uploadTexture(device_, backdrop_, clear);
     setTreeMeshes({});
+}
+
+void Renderer::writeAllDescriptors()
+{
+    for (uint32_t slot = 0; slot < slots_.size(); ++slot) {
+        writeDescriptors(slot, slots_[slot].uniforms, slots_[slot].instances);
+        if (slots_[slot].shadowSetWritten)
+            writeDescriptors(options_.framesInFlight + slot, slots_[slot].uniforms, slots_[slot].shadowInstances);
+    }
+}
+
+void Renderer::setBackdrop(const uint8_t* rgba, uint32_t width, uint32_t height)
+{
+    VK_CHECK(vkDeviceWaitIdle(device_.device));
+    destroyImage(device_, backdrop_);
+    const uint8_t clear[4] = {0, 0, 0, 0};
+    if (!rgba) {
+        width = height = 1;
+        rgba = clear;
+    }
+    backdrop_ = createImage(device_, {width, height, VK_FORMAT_R8G8B8A8_SRGB,
+                                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1});
+    uploadTexture(device_, backdrop_, rgba);
+    backdropVisible_ = rgba != clear;
+    writeAllDescriptors();
+}
+
+void Renderer::placeBackdrop(const glm::vec3 corners[4], float opacity)
+{
+    for (int i = 0; i < 4; ++i)
+        backdropCorners_[i] = glm::vec4(corners[i], i == 0 ? opacity : 0.0f);
 }
 
 Renderer::~Renderer()
@@ -242,7 +280,8 @@ Renderer::~Renderer()
     VkDevice dev = device_.device;
     vkDeviceWaitIdle(dev);
     for (VkPipeline p : {barkPipeline_, barkShadowPipeline_, leafPipeline_, leafShadowPipeline_, barkCapturePipeline_,
-                         leafCapturePipeline_, terrainPipeline_, skyPipeline_, linePipeline_, impostorPipeline_})
+                         leafCapturePipeline_, terrainPipeline_, skyPipeline_, linePipeline_, impostorPipeline_,
+                         backdropPipeline_})
         vkDestroyPipeline(dev, p, nullptr);
     for (Buffer* b : {&barkVertices_, &barkIndices_, &leafCards_, &meshInfos_, &captureUniforms_, &captureInstance_,
                       &terrainVertices_, &terrainIndices_})
@@ -256,7 +295,7 @@ Renderer::~Renderer()
     }
     for (PendingUpload& p : pendingUploads_)
         destroyBuffer(device_, p.staging);
-    for (GpuImage* i : {&leafTexture_, &barkTexture_, &shadowMap_, &impostorAtlas_})
+    for (GpuImage* i : {&leafTexture_, &barkTexture_, &shadowMap_, &impostorAtlas_, &backdrop_})
         destroyImage(device_, *i);
     for (VkSampler s : {textureSampler_, shadowSampler_, atlasSampler_})
         vkDestroySampler(dev, s, nullptr);
@@ -281,6 +320,8 @@ void Renderer::createPipelines()
     VkShaderModule lineFrag = createShaderModule(dev, spirv(kSpirv_lines_frag));
     VkShaderModule impostorVert = createShaderModule(dev, spirv(kSpirv_impostor_vert));
     VkShaderModule impostorFrag = createShaderModule(dev, spirv(kSpirv_impostor_frag));
+    VkShaderModule backdropVert = createShaderModule(dev, spirv(kSpirv_backdrop_vert));
+    VkShaderModule backdropFrag = createShaderModule(dev, spirv(kSpirv_backdrop_frag));
 
     VertexLayout meshLayout;
     meshLayout.bindings = {{0, sizeof(MeshVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
@@ -361,8 +402,16 @@ void Renderer::createPipelines()
     lines.blend = true;
     linePipeline_ = createGraphicsPipeline(dev, lines);
 
+    GraphicsPipelineInfo backdrop = main;
+    backdrop.vertex = backdropVert;
+    backdrop.fragment = backdropFrag;
+    backdrop.cull = VK_CULL_MODE_NONE;
+    backdrop.depthWrite = false;
+    backdrop.blend = true;
+    backdropPipeline_ = createGraphicsPipeline(dev, backdrop);
+
     for (VkShaderModule m : {barkVert, barkFrag, leafVert, leafFrag, leafShadowFrag, terrainVert, terrainFrag, skyVert,
-                             skyFrag, lineVert, lineFrag, impostorVert, impostorFrag})
+                             skyFrag, lineVert, lineFrag, impostorVert, impostorFrag, backdropVert, backdropFrag})
         vkDestroyShaderModule(dev, m, nullptr);
 }
 
@@ -376,6 +425,7 @@ void Renderer::writeDescriptors(uint32_t set, const Buffer& uniforms, const Buff
     VkDescriptorImageInfo barkTex{textureSampler_, barkTexture_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkDescriptorImageInfo shadow{shadowSampler_, shadowMap_.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL};
     VkDescriptorImageInfo atlas{atlasSampler_, impostorAtlas_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkDescriptorImageInfo backdrop{atlasSampler_, backdrop_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     struct Binding {
         uint32_t slot;
         VkDescriptorType type;
@@ -390,6 +440,7 @@ void Renderer::writeDescriptors(uint32_t set, const Buffer& uniforms, const Buff
         {shader::kBindingBarkTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &barkTex},
         {shader::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &shadow},
         {shader::kBindingImpostors, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &atlas},
+        {shader::kBindingBackdrop, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &backdrop},
     };
     VkWriteDescriptorSet writes[std::size(bindings)] = {};
     for (size_t i = 0; i < std::size(bindings); ++i) {
@@ -1110,6 +1161,14 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipeline_);
     vkCmdDraw(cmd, 3, 1, 0, 0);
     stats.drawCalls++;
+
+    if (backdropVisible_ && overlaysVisible_) {
+        shader::DrawConstants c{shader::kPassBackdrop, 0, 0, 0, backdropCorners_};
+        vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(c), &c);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, backdropPipeline_);
+        vkCmdDraw(cmd, 6, 1, 0, 0);
+        stats.drawCalls++;
+    }
 
     if (overlaysVisible_ && sb.lineCount > 0) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, linePipeline_);

@@ -89,6 +89,12 @@ public:
     // Overlay lines for frame slot `slot` (pairs of vertices; drawn on top of the scene, depth-tested).
     void setLines(uint32_t slot, std::span<const LineVertex> vertices);
     void setOverlaysVisible(bool visible) { overlaysVisible_ = visible; }
+    // A reference photo drawn as a quad with these world corners (bottom-left, bottom-right,
+    // top-right, top-left), blended at `opacity` behind what stands in front of it. Null pixels remove
+    // it. Uploading waits for the GPU (a photo is loaded rarely); moving it or changing the opacity
+    // does not.
+    void setBackdrop(const uint8_t* rgba, uint32_t width, uint32_t height);
+    void placeBackdrop(const glm::vec3 corners[4], float opacity);
     // Overrides the level of detail for every tree (0, 1 or 2 = impostor), or -1 to choose by distance.
     void forceLod(int level) { forcedLod_ = level; }
     const LodStats& lodStats() const { return lodStats_; }
@@ -127,6 +133,7 @@ private:
 
     void createPipelines();
     void writeDescriptors(uint32_t set, const Buffer& uniforms, const Buffer& instances);
+    void writeAllDescriptors();
     void updateSceneBounds();
     void buildShadowDraws(uint32_t slot);
     void captureImpostors();
@@ -149,7 +156,10 @@ private:
     VkPipeline leafPipeline_ = VK_NULL_HANDLE, leafShadowPipeline_ = VK_NULL_HANDLE;
     VkPipeline barkCapturePipeline_ = VK_NULL_HANDLE, leafCapturePipeline_ = VK_NULL_HANDLE;
     VkPipeline terrainPipeline_ = VK_NULL_HANDLE, skyPipeline_ = VK_NULL_HANDLE, linePipeline_ = VK_NULL_HANDLE;
-    VkPipeline impostorPipeline_ = VK_NULL_HANDLE;
+    VkPipeline impostorPipeline_ = VK_NULL_HANDLE, backdropPipeline_ = VK_NULL_HANDLE;
+    GpuImage backdrop_;
+    bool backdropVisible_ = false;
+    glm::mat4 backdropCorners_{0};
 
     GpuImage leafTexture_, barkTexture_, shadowMap_, impostorAtlas_;
     VkSampler textureSampler_ = VK_NULL_HANDLE, shadowSampler_ = VK_NULL_HANDLE, atlasSampler_ = VK_NULL_HANDLE;

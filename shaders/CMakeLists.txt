@@ -9,6 +9,7 @@ set(SYLVA_SHADER_SOURCES
   terrain.vert.glsl terrain.frag.glsl
   sky.vert.glsl sky.frag.glsl
   impostor.vert.glsl impostor.frag.glsl
+  backdrop.vert.glsl backdrop.frag.glsl
   lines.vert.glsl lines.frag.glsl
 )
 set(SYLVA_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/spirv)

@@ -23,12 +23,15 @@ SYLVA_CONST kBindingBarkTexture = 4;   // combined image sampler: the generated 
 SYLVA_CONST kBindingShadowMap = 5;     // combined image sampler with depth compare: the sun's shadow map
 SYLVA_CONST kBindingMeshes = 6;        // storage MeshInfo[]: per tree mesh, for impostors
 SYLVA_CONST kBindingImpostors = 7;     // combined image sampler: the impostor atlas, one cell per mesh
+SYLVA_CONST kBindingBackdrop = 8;      // combined image sampler: the reference photo (Kim 2013, Fig. 8)
 
 SYLVA_CONST kLeafWords = 9;            // position xyz, size, orientation quaternion xyzw, RGBA8 colour
 
 SYLVA_CONST kPassMain = 0;             // push constant `pass`: shade into the colour target
 SYLVA_CONST kPassShadow = 1;           // ... or write depth as seen from the sun
 SYLVA_CONST kPassCapture = 2;          // ... or draw one mesh into its impostor cell (captureViewProj)
+SYLVA_CONST kPassBackdrop = 3;         // ... or the reference photo: captureViewProj's columns hold its
+                                       // corners (xyz) and w of column 0 its opacity
 
 SYLVA_CONST kLeafModeAxis = 0;         // leaves turn about their stalk axis toward the camera
 SYLVA_CONST kLeafModeFacing = 1;       // leaves face the camera (screen-aligned)

@@ -7,6 +7,7 @@
 #include "view_camera.h"
 #include "view_edit_panel.h"
 #include "view_volume_tool.h"
+#include "silhouette.h"
 #include "volume_edits.h"
 #include "live_forest.h"
 #include "gltf_export.h"
@@ -50,6 +51,8 @@ Opens SCENE (default scenes/forest.json) in a window and flies through it.
   X             export the forest to glTF (--export PATH, default SCENE with .glb), in the background
   Esc           quit (the camera pose is printed as JSON)
   --save PATH   where Ctrl+S saves (default: SCENE itself)
+  --reference PHOTO   a reference photo as a backdrop behind the selected tree, to trace volumes
+                over (Kim 2013, Fig. 8); the panel sets its opacity and scale and loads others
 )";
 
 uint32_t rgba(float r, float g, float b, float a)
@@ -143,7 +146,7 @@ void appendBudPoints(const GrownScene& grown, size_t tree, std::vector<engine::L
 
 int runView(int argc, char** argv)
 {
-    CliArgs args(argc, argv, {"device", "camera", "width", "height", "screenshot-dir", "save", "export"},
+    CliArgs args(argc, argv, {"device", "camera", "width", "height", "screenshot-dir", "save", "export", "reference"},
                  {"validate", "hide-ui", "help"});
     if (args.flag("help")) {
         std::fputs(kViewUsage, stdout);
@@ -201,6 +204,49 @@ int runView(int argc, char** argv)
         LiveForest live(grown, renderer);
         EditUiState editUi;
         VolumeTool volumeTool;
+
+        // The reference photo (Fig. 8): a backdrop plane behind a tree, facing the camera.
+        struct Reference {
+            char path[512] = {};
+            float opacity = 0.6f, scale = 1.2f;
+            float aspect = 1.0f;
+            bool loaded = false;
+            std::string error;
+        } reference;
+        auto placeReference = [&] {
+            size_t tree = selected ? *selected : 0;
+            if (!reference.loaded || grown.trees.empty())
+                return;
+            Bounds b = treeBounds(grown, uint32_t(tree));
+            glm::vec3 base(grown.trees[tree].position);
+            float tall = (b.max.y - base.y) * reference.scale;
+            glm::vec3 toViewer = -camera.camera().forward;
+            toViewer.y = 0;
+            toViewer = glm::length(toViewer) > 1e-4f ? glm::normalize(toViewer) : glm::vec3(0, 0, 1);
+            glm::vec3 right = glm::normalize(glm::cross(glm::vec3(0, 1, 0), toViewer));
+            glm::vec3 centre = base - toViewer * (0.5f * glm::length(b.max - b.min) + 0.5f);
+            float half = 0.5f * tall * reference.aspect;
+            glm::vec3 corners[4] = {centre - right * half, centre + right * half,
+                                    centre + right * half + glm::vec3(0, tall, 0),
+                                    centre - right * half + glm::vec3(0, tall, 0)};
+            renderer.placeBackdrop(corners, reference.opacity);
+        };
+        auto loadReference = [&](const std::string& file) {
+            ImageLoadResult img = loadImage(file);
+            if (!img.image) {
+                reference.error = img.error;
+                std::fprintf(stderr, "%s: %s\n", file.c_str(), img.error.c_str());
+                return;
+            }
+            renderer.setBackdrop(img.image->rgba.data(), uint32_t(img.image->width), uint32_t(img.image->height));
+            reference.aspect = float(img.image->width) / float(std::max(img.image->height, 1));
+            reference.loaded = true;
+            reference.error.clear();
+            std::snprintf(reference.path, sizeof(reference.path), "%s", file.c_str());
+            placeReference();
+        };
+        if (std::optional<std::string> photo = args.value("reference"))
+            loadReference(*photo);
         // The export runs on its own thread while edits are frozen, so frames keep coming.
         struct ExportJob {
             std::thread thread;
@@ -368,6 +414,29 @@ int runView(int argc, char** argv)
                                 volumeTool.mode() == VolumeTool::Mode::Stacked ? "V" : "B");
                     ImGui::End();
                 }
+                ImGui::SetNextWindowPos(ImVec2(float(window.width()) - 330.0f, 10), ImGuiCond_FirstUseEver);
+                ImGui::SetNextWindowSize(ImVec2(320, 0), ImGuiCond_FirstUseEver);
+                ImGui::Begin("Reference photo");
+                ImGui::InputText("file", reference.path, sizeof(reference.path));
+                if (ImGui::Button("load"))
+                    loadReference(reference.path);
+                if (reference.loaded) {
+                    ImGui::SameLine();
+                    if (ImGui::Button("place behind the tree"))
+                        placeReference();
+                    ImGui::SameLine();
+                    if (ImGui::Button("remove")) {
+                        renderer.setBackdrop(nullptr, 0, 0);
+                        reference.loaded = false;
+                    }
+                    bool moved = ImGui::SliderFloat("opacity", &reference.opacity, 0.0f, 1.0f);
+                    moved |= ImGui::SliderFloat("scale", &reference.scale, 0.2f, 3.0f);
+                    if (moved)
+                        placeReference();
+                }
+                if (!reference.error.empty())
+                    ImGui::TextWrapped("%s", reference.error.c_str());
+                ImGui::End();
                 if (exportJob.thread.joinable()) {
                     ImGui::SetNextWindowPos(ImVec2(400, 10), ImGuiCond_FirstUseEver);
                     ImGui::Begin("Export");

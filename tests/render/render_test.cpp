@@ -166,6 +166,42 @@ TEST(Render, LevelsOfDetailLeaveNoHoles)
     EXPECT_GT(skyPixels(full), 0.2) << "the view must show sky for the test to mean anything";
 }
 
+TEST(Render, AReferencePhotoShowsBehindTheTree)
+{
+    GrownScene grown;
+    std::vector<std::string> errors;
+    GrowSceneOptions options;
+    options.progress = false;
+    ASSERT_TRUE(growScene(sourcePath("scenes/paper/fig3_two_line.json"), options, grown, errors));
+    engine::RendererOptions rendererOptions;
+    rendererOptions.framesInFlight = 1;
+    engine::Renderer renderer(gVulkan->device, rendererOptions);
+    uploadScene(grown, renderer);
+    engine::OffscreenTarget target(gVulkan->device, 320, 180);
+    engine::Camera camera = *sceneCamera(grown, "");
+    target.renderFrame(renderer, camera, true);
+    const std::vector<uint8_t> without = target.pixels();
+
+    // A plain red photo on a plane behind the tree, half transparent.
+    std::vector<uint8_t> red(16 * 16 * 4);
+    for (size_t i = 0; i < red.size(); i += 4) {
+        red[i] = 255;
+        red[i + 3] = 255;
+    }
+    renderer.setBackdrop(red.data(), 16, 16);
+    const glm::vec3 corners[4] = {{-6, 0, -3}, {6, 0, -3}, {6, 12, -3}, {-6, 12, -3}};
+    renderer.placeBackdrop(corners, 0.5f);
+    target.renderFrame(renderer, camera, true);
+    const std::vector<uint8_t>& with = target.pixels();
+    size_t redder = 0;
+    for (size_t i = 0; i < with.size(); i += 4)
+        redder += with[i] > without[i] + 30 ? 1 : 0;
+    EXPECT_GT(redder, with.size() / 4 / 10) << "the photo covers a good part of the view";
+    renderer.setBackdrop(nullptr, 0, 0);
+    target.renderFrame(renderer, camera, true);
+    EXPECT_EQ(target.pixels(), without) << "removing the photo restores the image";
+}
+
 TEST(Render, ARegrowingTreeKeepsItsOldMeshUntilOneSwap)
 {
     // An artificially slow regrowth job: frames keep coming with the old tree, then the new mesh is
