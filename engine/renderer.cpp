@@ -528,8 +528,9 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
     for (PendingUpload& p : pendingUploads_)
         destroyBuffer(device_, p.staging);
     pendingUploads_.clear();
-    // Headroom for regrown trees (updateTreeMesh): a quarter more, and at least a few big trees' worth.
-    auto headroom = [](size_t bytes) { return bytes + bytes / 4 + (8u << 20); };
+    // Headroom for regrown trees (updateTreeMesh appends; replaced ranges are reclaimed at the next
+    // rebuild): half as much again, and at least dozens of big trees' worth.
+    auto headroom = [](size_t bytes) { return bytes + bytes / 2 + (32u << 20); };
     barkVertices_ = makeArena(device_, headroom(vertices.size()), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     barkIndices_ = makeArena(device_, headroom(indices.size() * sizeof(uint32_t)), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     leafCards_ = makeArena(device_, headroom(leaves.size() * sizeof(LeafCard)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
@@ -543,6 +544,11 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
     uploadBuffer(device_, leafCards_, 0, leaves.data(), leaves.size() * sizeof(LeafCard));
     uploadBuffer(device_, meshInfos_, 0, infos.data(), infos.size() * sizeof(shader::MeshInfo));
 
+    // Every set naming the old arenas is rewritten: the main sets by setInstances, the capture set by
+    // captureImpostors, the shadow sets when the shadow pass next builds its draws.
+    for (SlotBuffers& sb : slots_)
+        sb.shadowSetWritten = false;
+    shadowDirty_ = true;
     instanceDescs_.clear();
     setInstances({});
     captureImpostors();

@@ -27,6 +27,7 @@ add_library(sylva_app STATIC
   view_camera.cpp
   view_edit_panel.cpp
   view_volume_tool.cpp
+  view_handles.cpp
   volume_edits.cpp
   live_forest.cpp
   cmd_view.cpp

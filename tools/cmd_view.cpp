@@ -7,6 +7,7 @@
 #include "view_camera.h"
 #include "view_edit_panel.h"
 #include "view_volume_tool.h"
+#include "view_handles.h"
 #include "silhouette.h"
 #include "volume_edits.h"
 #include "live_forest.h"
@@ -39,7 +40,9 @@ const char* kViewUsage = R"(usage: sylva view [SCENE] [--device D] [--validate] 
 Opens SCENE (default scenes/forest.json) in a window and flies through it.
   W A S D       fly forward, left, back, right        Q E     down, up
   right drag    look around                           wheel   flying speed
-  left click    select a tree                         F       frame the selection
+  left click    select a tree, or a volume of the selected tree by its frustum;
+                drag a volume's handles (end or rim points, centre) to reshape or move it
+                                                      F       frame the selection
   H             hide / show the UI and overlays       P       screenshot into --screenshot-dir (default .)
   [ ]           narrow / widen the selected volume's top     , .   ... its bottom     Tab   next volume
   Ctrl+Z Ctrl+Y undo / redo                           Ctrl+S  save the scene (atomically) to --save
@@ -204,6 +207,7 @@ int runView(int argc, char** argv)
         LiveForest live(grown, renderer);
         EditUiState editUi;
         VolumeTool volumeTool;
+        VolumeHandles handles;
 
         // The reference photo (Fig. 8): a backdrop plane behind a tree, facing the camera.
         struct Reference {
@@ -364,6 +368,14 @@ int runView(int argc, char** argv)
                         drawnVolumes++;
                     }
                 }
+            } else if (selected && showUi && !io.WantCaptureMouse &&
+                       [&] {
+                           int winW = 0, winH = 0;
+                           glfwGetWindowSize(w, &winW, &winH);
+                           return handles.update(leftDown, float(x), float(y), float(winW), float(winH),
+                                                 camera.camera(), grown, *selected, live, editUi);
+                       }()) {
+                // the press went to a volume's handle or frustum
             } else if (leftDown && !leftWasDown && !io.WantCaptureMouse) {
                 int winW = 0, winH = 0;
                 glfwGetWindowSize(w, &winW, &winH);
@@ -399,6 +411,8 @@ int runView(int argc, char** argv)
             }
             if (selected) {
                 volumeTool.appendOverlay(grown, *selected, lines);
+                if (!volumeTool.active())
+                    handles.appendOverlay(grown, *selected, live, editUi, camera.camera(), lines);
                 appendBudPoints(grown, *selected, lines);
             }
             renderer.setLines(frame.slot, lines);

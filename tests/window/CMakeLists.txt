@@ -9,3 +9,6 @@ set_tests_properties(window.view_live_edit PROPERTIES LABELS "vulkan;no-sanitize
 add_test(NAME window.view_draw_volume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/draw_test.sh $<TARGET_FILE:sylva>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(window.view_draw_volume PROPERTIES LABELS "vulkan;no-sanitizer" TIMEOUT 240 SKIP_RETURN_CODE 77)
+add_test(NAME window.view_volume_handles COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/handles_test.sh $<TARGET_FILE:sylva>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(window.view_volume_handles PROPERTIES LABELS "vulkan;no-sanitizer" TIMEOUT 240 SKIP_RETURN_CODE 77)
