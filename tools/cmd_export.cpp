@@ -131,7 +131,7 @@ int runExport(int argc, char** argv)
     auto t0 = std::chrono::steady_clock::now();
     GrownScene grown;
     std::vector<std::string> errors;
-    if (!growScene(path, {.threads = threads, .onlyTree = treeId, .progress = true}, grown, errors)) {
+    if (!growScene(path, {.threads = threads, .onlyTree = treeId, .progress = true, .onProgress = {}}, grown, errors)) {
         for (const std::string& e : errors)
             std::fprintf(stderr, "%s\n", e.c_str());
         return 2;

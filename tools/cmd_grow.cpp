@@ -48,7 +48,11 @@ int runGrow(int argc, char** argv)
 
     GrownScene grown;
     std::vector<std::string> errors;
-    if (!growScene(path, {.threads = threads, .steps = steps, .onlyTree = treeId, .progress = true}, grown, errors)) {
+    GrowSceneOptions options;
+    options.threads = threads;
+    options.steps = steps;
+    options.onlyTree = treeId;
+    if (!growScene(path, options, grown, errors)) {
         for (const std::string& e : errors)
             std::fprintf(stderr, "%s\n", e.c_str());
         return 2;

@@ -9,6 +9,7 @@
 #include "view_volume_tool.h"
 #include "view_handles.h"
 #include "silhouette.h"
+#include "growth/scene/scene_load.h"
 #include "volume_edits.h"
 #include "live_forest.h"
 #include "gltf_export.h"
@@ -23,6 +24,7 @@
 #include <imgui.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <filesystem>
@@ -172,18 +174,25 @@ int runView(int argc, char** argv)
         std::filesystem::path(path).replace_extension(".glb").string());
     uint64_t swaps = 0;
 
+    // Bad input is reported before a window opens; the forest then grows behind a progress bar.
+    {
+        scene::FileCheck check = scene::checkFile(path);
+        if (!check.errors.empty()) {
+            for (const scene::LoadError& e : check.errors)
+                std::fprintf(stderr, "%s\n", scene::formatError(e).c_str());
+            return 2;
+        }
+        scene::LoadResult loaded = scene::loadScene(path);
+        std::string cameraName = args.value("camera").value_or("");
+        bool known = cameraName.empty() || !loaded.scene ||
+                     std::any_of(loaded.scene->cameras.begin(), loaded.scene->cameras.end(),
+                                 [&](const scene::Camera& c) { return c.name == cameraName; });
+        if (!known) {
+            std::fprintf(stderr, "%s: no camera named '%s'\n", path.c_str(), cameraName.c_str());
+            return 2;
+        }
+    }
     GrownScene grown;
-    std::vector<std::string> errors;
-    if (!growScene(path, {}, grown, errors)) {
-        for (const std::string& e : errors)
-            std::fprintf(stderr, "%s\n", e.c_str());
-        return 2;
-    }
-    std::optional<engine::Camera> start = sceneCamera(grown, args.value("camera").value_or(""));
-    if (!start) {
-        std::fprintf(stderr, "%s: no camera named '%s'\n", path.c_str(), args.value("camera")->c_str());
-        return 2;
-    }
 
     engine::WindowOptions windowOptions;
     windowOptions.width = width;
@@ -192,7 +201,7 @@ int runView(int argc, char** argv)
     windowOptions.device.validation = args.flag("validate");
     windowOptions.device.choice = args.value("device").value_or("");
     uint32_t validationErrors = 0;
-    FlyCamera camera(*start);
+    FlyCamera camera{engine::Camera{}};
     int frames = 0;
     std::optional<uint32_t> selected;
     {
@@ -202,6 +211,47 @@ int runView(int argc, char** argv)
         rendererOptions.colorFormat = window.colorFormat();
         rendererOptions.framesInFlight = window.framesInFlight();
         engine::Renderer renderer(window.device(), rendererOptions);
+
+        // Grow the forest on a worker while the window shows its progress.
+        {
+            std::atomic<size_t> done{0}, total{1};
+            std::atomic<bool> finished{false};
+            std::vector<std::string> errors;
+            bool ok = false;
+            std::thread grower([&] {
+                GrowSceneOptions options;
+                options.progress = false;
+                options.onProgress = [&](size_t d, size_t t) {
+                    done = d;
+                    total = t;
+                };
+                ok = growScene(path, options, grown, errors);
+                finished = true;
+            });
+            while (!finished && !window.shouldClose()) {
+                engine::Window::Frame frame;
+                if (!window.beginFrame(frame)) {
+                    glfwWaitEventsTimeout(0.05);
+                    continue;
+                }
+                window.beginUi();
+                ImGui::SetNextWindowPos(ImVec2(float(window.width()) * 0.5f - 160.0f, float(window.height()) * 0.5f - 30.0f));
+                ImGui::SetNextWindowSize(ImVec2(320, 0));
+                ImGui::Begin("Growing the forest", nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+                ImGui::ProgressBar(float(done) / float(std::max<size_t>(total, 1)));
+                ImGui::Text("%zu of %zu trees", size_t(done), size_t(total));
+                ImGui::End();
+                renderer.record(frame.cmd, frame.target, camera.camera(), frame.slot);
+                window.endFrame(frame, true);
+            }
+            grower.join();
+            if (!ok) {
+                for (const std::string& e : errors)
+                    std::fprintf(stderr, "%s\n", e.c_str());
+                return 2;
+            }
+        }
+        camera = FlyCamera(*sceneCamera(grown, args.value("camera").value_or("")));
         uploadScene(grown, renderer);
         engine::Lighting lighting = sceneLighting(grown);
         LiveForest live(grown, renderer);

@@ -52,8 +52,13 @@ bool growScene(const std::string& path, const GrowSceneOptions& options, GrownSc
     forest.threads = options.threads;
     forest.build.maxSteps = options.steps;
     ProgressBar bar("growing");
-    if (options.progress)
-        forest.progress = [&](growth::ForestProgress p) { bar.update(p.done, p.total); };
+    if (options.progress || options.onProgress)
+        forest.progress = [&](growth::ForestProgress p) {
+            if (options.progress)
+                bar.update(p.done, p.total);
+            if (options.onProgress)
+                options.onProgress(p.done, p.total);
+        };
     auto t0 = std::chrono::steady_clock::now();
     growth::ForestGrower().grow(specs, out.results, forest, &out.seconds);
     out.growSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -6,6 +6,7 @@
 #include "growth/scene/scene.h"
 #include "growth/tree_builder.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct GrowSceneOptions {
     int steps = -1;          // stop growth after this many steps (negative: full growth)
     int64_t onlyTree = -1;   // grow only the tree with this id
     bool progress = true;    // a progress bar on stderr when it is a terminal
+    // Called after each grown tree from a worker thread (never concurrently with itself).
+    std::function<void(size_t done, size_t total)> onProgress;
 };
 
 // Loads, validates, expands and grows `path`. On bad input returns false and fills `errors` with

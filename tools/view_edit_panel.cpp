@@ -72,14 +72,20 @@ void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, 
     scene::Frustum f = frustumOf(vol);
     float wb = float(f.wb), wt = float(f.wt);
     float height = float(distance(f.ct, f.cb));
+    // Tilt: the axis's lean from vertical (degrees) and its azimuth about +Y.
+    double dx = f.ct[0] - f.cb[0], dy = f.ct[1] - f.cb[1], dz = f.ct[2] - f.cb[2];
+    float tilt = float(std::atan2(std::sqrt(dx * dx + dz * dz), dy) * 180.0 / 3.14159265358979);
+    float azimuth = float(std::atan2(dz, dx) * 180.0 / 3.14159265358979);
     bool changed = ImGui::SliderFloat("bottom width (m)", &wb, 0.1f, 30.0f, "%.2f");
     changed |= ImGui::SliderFloat("top width (m)", &wt, 0.0f, 30.0f, "%.2f");
     changed |= ImGui::SliderFloat("height (m)", &height, 0.5f, 40.0f, "%.2f");
+    changed |= ImGui::SliderFloat("tilt (deg)", &tilt, 0.0f, 80.0f, "%.1f");
+    changed |= ImGui::SliderFloat("tilt azimuth (deg)", &azimuth, -180.0f, 180.0f, "%.0f");
     if (changed) {
-        double old = distance(f.ct, f.cb);
-        scene::Vec3 ct = f.ct;
-        for (int k = 0; k < 3; ++k)
-            ct[size_t(k)] = f.cb[size_t(k)] + (f.ct[size_t(k)] - f.cb[size_t(k)]) * (double(height) / old);
+        const double t = double(tilt) * 3.14159265358979 / 180.0, a = double(azimuth) * 3.14159265358979 / 180.0;
+        const double h = double(height);
+        scene::Vec3 ct = {f.cb[0] + h * std::sin(t) * std::cos(a), f.cb[1] + h * std::cos(t),
+                          f.cb[2] + h * std::sin(t) * std::sin(a)};
         applyFromWidget(live, reshapeVolume(id, ui.volume, vol, wb, wt, ct), ui, "shape");
     }
 
