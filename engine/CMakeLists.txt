@@ -9,6 +9,9 @@ add_library(sylva_engine STATIC
   vk/resources.cpp
   vk/pipeline.cpp
   renderer.cpp
+  renderer_frame.cpp
+  renderer_impostors.cpp
+  renderer_pipelines.cpp
   lod.cpp
   headless.cpp
 )

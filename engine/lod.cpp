@@ -17,6 +17,11 @@ std::vector<uint32_t> simplifyBark(std::span<const MeshVertex> vertices, std::sp
     return out;
 }
 
+std::vector<uint32_t> levelOneBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices)
+{
+    return simplifyBark(vertices, indices, 0.1f, 0.02f);
+}
+
 void spreadLeaves(std::span<const LeafCard> leaves, LeafCard* out)
 {
     const size_t n = leaves.size();

@@ -15,6 +15,10 @@ namespace engine {
 std::vector<uint32_t> simplifyBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices,
                                    float targetFraction, float targetError);
 
+// The renderer's level-1 bark: a tenth of the triangles within 2% of the tree's size. What
+// Renderer::setTreeMeshes computes and what Renderer::updateTreeMesh expects.
+std::vector<uint32_t> levelOneBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices);
+
 // Writes `leaves` into `out` in an order where every prefix is spread over the whole tree (a fixed
 // stride permutation), so a level of detail can draw the first n leaves.
 void spreadLeaves(std::span<const LeafCard> leaves, LeafCard* out);

@@ -12,14 +12,6 @@
 
 namespace sylva {
 
-namespace {
-
-// Level-1 bark for a regrown mesh, as the renderer makes it at load (engine/renderer.cpp).
-constexpr float kLod1BarkFraction = 0.1f;
-constexpr float kLod1BarkError = 0.02f;
-
-} // namespace
-
 LiveForest::LiveForest(GrownScene& grown, engine::Renderer& renderer)
     : grown_(grown), renderer_(renderer), versions_(grown.trees.size(), 0), shown_(grown.trees.size(), 0),
       snapshot_(grown.scene)
@@ -134,10 +126,10 @@ void LiveForest::work()
         if (ok) {
             done.tree = std::move(expanded.trees[0]);
             builder.build(done.tree.spec, done.result);
-            done.lod1 = engine::simplifyBark(
+            done.lod1 = engine::levelOneBark(
                 {reinterpret_cast<const engine::MeshVertex*>(done.result.bark.vertices.data()),
                  done.result.bark.vertices.size()},
-                done.result.bark.indices, kLod1BarkFraction, kLod1BarkError);
+                done.result.bark.indices);
         }
         done.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::lock_guard lock(mutex_);

@@ -1,0 +1,410 @@
+// Per frame: uploads, culling and level selection, the shadow pass, and the passes into the target.
+#include "renderer_internal.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <cmath>
+#include <cstddef>
+
+namespace engine {
+
+using namespace detail;
+
+void Renderer::recordUploads(VkCommandBuffer cmd, uint32_t slot)
+{
+    SlotBuffers& sb = slots_[slot];
+    for (Buffer& b : sb.retired) // this slot's previous frame has finished (record()'s contract)
+        destroyBuffer(device_, b);
+    sb.retired.clear();
+    if (pendingUploads_.empty())
+        return;
+    for (PendingUpload& p : pendingUploads_) {
+        VkBufferCopy region{0, p.offset, p.staging.size};
+        vkCmdCopyBuffer(cmd, p.staging.buffer, p.destination, 1, &region);
+        sb.retired.push_back(p.staging);
+    }
+    pendingUploads_.clear();
+    VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    barrier.srcStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
+    barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    barrier.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT;
+    barrier.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT |
+                            VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.memoryBarrierCount = 1;
+    dep.pMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+void Renderer::buildShadowDraws(uint32_t slot)
+{
+    // Every tree whose bounds reach the shadow region, at level 1, grouped by mesh, into this slot's
+    // host-visible buffers (the slot's previous frame has finished).
+    std::vector<shader::TreeInstance> gpu;
+    std::vector<VkDrawIndexedIndirectCommand> bark;
+    std::vector<VkDrawIndirectCommand> leaves;
+    for (size_t o = 0; o < instanceOrder_.size();) {
+        uint32_t mesh = instanceDescs_[instanceOrder_[o]].mesh;
+        uint32_t first = uint32_t(gpu.size());
+        for (; o < instanceOrder_.size() && instanceDescs_[instanceOrder_[o]].mesh == mesh; ++o) {
+            uint32_t i = instanceOrder_[o];
+            const glm::vec4& sphere = instanceSpheres_[i];
+            if (glm::length(glm::vec3(sphere) - shadowCentre_) > shadowRadius_ + sphere.w)
+                continue;
+            const TreeInstanceDesc& d = instanceDescs_[i];
+            gpu.push_back({glm::vec4(d.position, d.scale), d.rotation, glm::vec4(d.barkColor, 0),
+                           glm::vec4(kLod1LeafScale, float(mesh), 0, 0)});
+        }
+        uint32_t count = uint32_t(gpu.size()) - first;
+        if (count == 0)
+            continue;
+        const MeshRange& r = meshes_[mesh];
+        if (r.indexCount[1] > 0)
+            bark.push_back({r.indexCount[1], count, r.firstIndex[1], r.vertexOffset, first});
+        if (r.leafCount[1] > 0)
+            leaves.push_back({6 * r.leafCount[1], count, 6 * r.firstLeaf, first});
+    }
+    SlotBuffers& sb = slots_[slot];
+    bool replaced = ensureHostBuffer(device_, sb.shadowInstances, std::max<size_t>(gpu.size(), 1) * sizeof(gpu[0]),
+                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    ensureHostBuffer(device_, sb.shadowBarkCommands, std::max<size_t>(bark.size(), 1) * sizeof(VkDrawIndexedIndirectCommand),
+                     VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    ensureHostBuffer(device_, sb.shadowLeafCommands, std::max<size_t>(leaves.size(), 1) * sizeof(VkDrawIndirectCommand),
+                     VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    std::memcpy(sb.shadowInstances.mapped, gpu.data(), gpu.size() * sizeof(gpu[0]));
+    std::memcpy(sb.shadowBarkCommands.mapped, bark.data(), bark.size() * sizeof(VkDrawIndexedIndirectCommand));
+    std::memcpy(sb.shadowLeafCommands.mapped, leaves.data(), leaves.size() * sizeof(VkDrawIndirectCommand));
+    sb.shadowBarkCount = uint32_t(bark.size());
+    sb.shadowLeafCount = uint32_t(leaves.size());
+    if (replaced || !sb.shadowSetWritten) {
+        writeDescriptors(options_.framesInFlight + slot, sb.uniforms, sb.shadowInstances);
+        sb.shadowSetWritten = true;
+    }
+}
+
+void Renderer::cullAndSelect(const Camera& camera, float aspect, uint32_t viewportHeight, uint32_t slot)
+{
+    glm::vec4 planes[6];
+    frustumPlanes(viewProjection(camera, aspect), planes);
+    // Pixels per metre at distance 1: a tree h metres tall at distance d is h * k / d pixels.
+    const float k = 0.5f * float(viewportHeight) / std::tan(0.5f * camera.fovY);
+
+    frameInstances_.clear();
+    frameBark_.clear();
+    frameLeaves_.clear();
+    lodStats_ = LodStats{};
+    std::vector<uint32_t> levelOf(instanceOrder_.size());
+    std::vector<float> distanceOf(instanceOrder_.size(), 0.0f);
+    for (size_t o = 0; o < instanceOrder_.size(); ++o) {
+        uint32_t i = instanceOrder_[o];
+        const glm::vec4& s = instanceSpheres_[i];
+        bool visible = true;
+        for (const glm::vec4& p : planes)
+            visible = visible && glm::dot(glm::vec3(p), glm::vec3(s)) + p.w > -s.w;
+        if (!visible) {
+            levelOf[o] = 3;
+            lodStats_.culled++;
+            continue;
+        }
+        float distance = std::max(glm::length(glm::vec3(s) - camera.position) - s.w, 0.1f);
+        distanceOf[o] = distance;
+        float pixels = instanceHeights_[i] * k / distance;
+        uint32_t level = pixels >= options_.lod0Pixels ? 0 : pixels >= options_.lod1Pixels ? 1 : 2;
+        if (forcedLod_ >= 0)
+            level = uint32_t(forcedLod_);
+        if (level == 2 && meshes_[instanceDescs_[i].mesh].impostorCell < 0)
+            level = 1;
+        levelOf[o] = level;
+    }
+
+    // Instances in level order, grouped by mesh within a level; a command per (level, mesh), the
+    // commands of a level sorted front to back so near trees fill the depth buffer first and hide
+    // the fragments behind them (shading, not triangles, is what lavapipe pays most for).
+    std::vector<float> barkKey, leafKey;
+    for (uint32_t level = 0; level < 3; ++level) {
+        size_t barkStart = frameBark_.size(), leafStart = frameLeaves_.size();
+        if (level == 2)
+            impostorFirst_ = uint32_t(frameInstances_.size());
+        for (size_t o = 0; o < instanceOrder_.size();) {
+            uint32_t mesh = instanceDescs_[instanceOrder_[o]].mesh;
+            uint32_t first = uint32_t(frameInstances_.size());
+            float nearest = INFINITY;
+            for (; o < instanceOrder_.size() && instanceDescs_[instanceOrder_[o]].mesh == mesh; ++o) {
+                if (levelOf[o] != level)
+                    continue;
+                nearest = std::min(nearest, distanceOf[o]);
+                const TreeInstanceDesc& d = instanceDescs_[instanceOrder_[o]];
+                frameInstances_.push_back({glm::vec4(d.position, d.scale), d.rotation,
+                                           glm::vec4(d.barkColor, d.highlighted ? 1.0f : 0.0f),
+                                           glm::vec4(level == 0 ? 1.0f : kLod1LeafScale, float(mesh), 0, 0)});
+            }
+            uint32_t count = uint32_t(frameInstances_.size()) - first;
+            if (count == 0)
+                continue;
+            lodStats_.instances[level] += count;
+            const MeshRange& r = meshes_[mesh];
+            if (level == 2) {
+                lodStats_.triangles[2] += 2ull * count;
+                continue;
+            }
+            if (r.indexCount[level] > 0) {
+                frameBark_.push_back({r.indexCount[level], count, r.firstIndex[level], r.vertexOffset, first});
+                barkKey.push_back(nearest);
+            }
+            if (r.leafCount[level] > 0) {
+                frameLeaves_.push_back({6 * r.leafCount[level], count, 6 * r.firstLeaf, first});
+                leafKey.push_back(nearest);
+            }
+            lodStats_.triangles[level] += (uint64_t(r.indexCount[level] / 3) + 2ull * r.leafCount[level]) * count;
+        }
+        sortByKey(frameBark_, barkKey, barkStart);
+        sortByKey(frameLeaves_, leafKey, leafStart);
+    }
+    impostorCount_ = uint32_t(frameInstances_.size()) - impostorFirst_;
+    barkCount_ = uint32_t(frameBark_.size());
+    leafCount_ = uint32_t(frameLeaves_.size());
+
+    SlotBuffers& sb = slots_[slot];
+    if (ensureHostBuffer(device_, sb.instances, std::max<size_t>(frameInstances_.size(), 1) * sizeof(shader::TreeInstance),
+                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT))
+        writeDescriptors(slot, sb.uniforms, sb.instances);
+    ensureHostBuffer(device_, sb.barkCommands, std::max<size_t>(frameBark_.size(), 1) * sizeof(VkDrawIndexedIndirectCommand),
+                     VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    ensureHostBuffer(device_, sb.leafCommands, std::max<size_t>(frameLeaves_.size(), 1) * sizeof(VkDrawIndirectCommand),
+                     VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    std::memcpy(sb.instances.mapped, frameInstances_.data(), frameInstances_.size() * sizeof(shader::TreeInstance));
+    std::memcpy(sb.barkCommands.mapped, frameBark_.data(), frameBark_.size() * sizeof(VkDrawIndexedIndirectCommand));
+    std::memcpy(sb.leafCommands.mapped, frameLeaves_.data(), frameLeaves_.size() * sizeof(VkDrawIndirectCommand));
+}
+
+void Renderer::drawTrees(VkCommandBuffer cmd, VkBuffer barkCommands, uint32_t barkCount, VkBuffer leafCommands,
+                         uint32_t leafCount, uint32_t pass)
+{
+    shader::DrawConstants constants{pass, 0, 0, 0, glm::mat4(1)};
+    vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(constants), &constants);
+    if (barkCount > 0) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                          pass == shader::kPassShadow ? barkShadowPipeline_ : barkPipeline_);
+        VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &barkVertices_.buffer, &offset);
+        vkCmdBindIndexBuffer(cmd, barkIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexedIndirect(cmd, barkCommands, 0, barkCount, sizeof(VkDrawIndexedIndirectCommand));
+    }
+    if (leafCount > 0) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                          pass == shader::kPassShadow ? leafShadowPipeline_ : leafPipeline_);
+        vkCmdDrawIndirect(cmd, leafCommands, 0, leafCount, sizeof(VkDrawIndirectCommand));
+    }
+}
+
+void Renderer::renderShadowMap(VkCommandBuffer cmd, uint32_t slot)
+{
+    // An orthographic sun camera around the shadow region.
+    const SlotBuffers& sb = slots_[slot];
+    glm::vec3 centre = shadowCentre_;
+    float radius = std::max(shadowRadius_, 1.0f);
+    glm::vec3 sun = lighting_.sunDirection;
+    glm::vec3 up = std::fabs(sun.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+    glm::mat4 view = glm::lookAt(centre + sun * radius * 2.0f, centre, up);
+    glm::mat4 proj = glm::ortho(-radius, radius, -radius, radius, radius * 0.5f, radius * 3.5f);
+    lightViewProj_ = proj * view;
+
+    VkImageMemoryBarrier2 toWrite = imageBarrier(
+        shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+        VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+        shadowInitialized_ ? VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED, kFragmentTests,
+        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+        VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+    pipelineBarrier(cmd, &toWrite, 1);
+
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = shadowMap_.view;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = {{0, 0}, {shadowMap_.width, shadowMap_.height}};
+    info.layerCount = 1;
+    info.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &info);
+    if (lighting_.shadows) {
+        VkViewport vp{0, 0, float(shadowMap_.width), float(shadowMap_.height), 0, 1};
+        VkRect2D scissor{{0, 0}, {shadowMap_.width, shadowMap_.height}};
+        vkCmdSetViewport(cmd, 0, 1, &vp);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        vkCmdSetDepthBias(cmd, 1.5f, 0.0f, 2.0f);
+        drawTrees(cmd, sb.shadowBarkCommands.buffer, sb.shadowBarkCount, sb.shadowLeafCommands.buffer,
+                  sb.shadowLeafCount, shader::kPassShadow);
+    }
+    vkCmdEndRendering(cmd);
+
+    VkImageMemoryBarrier2 toRead = imageBarrier(
+        shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT, kFragmentTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+        VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+        VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
+    pipelineBarrier(cmd, &toRead, 1);
+    shadowInitialized_ = true;
+    shadowDirty_ = false;
+}
+
+shader::FrameUniforms Renderer::frameUniforms(const Camera& camera, float aspect) const
+{
+    shader::FrameUniforms u{};
+    u.viewProj = viewProjection(camera, aspect);
+    u.inverseViewProj = glm::inverse(u.viewProj);
+    u.lightViewProj = lightViewProj_;
+    glm::vec3 right = glm::normalize(glm::cross(camera.forward, camera.up));
+    glm::vec3 up = glm::cross(right, camera.forward);
+    u.cameraPosition = glm::vec4(camera.position, 0);
+    u.cameraRight = glm::vec4(right, float(uint32_t(lighting_.leafMode)));
+    u.cameraUp = glm::vec4(up, 0);
+    u.sunDirection = glm::vec4(lighting_.sunDirection, lighting_.shadows ? 1.0f : 0.0f);
+    u.sunColor = glm::vec4(lighting_.sunColor, 0);
+    u.skyHorizon = glm::vec4(lighting_.skyHorizon, lighting_.fogDensity);
+    u.skyZenith = glm::vec4(lighting_.skyZenith, 0);
+    u.shadowParams = glm::vec4(1.0f / float(shadowMap_.width), 0.0005f, 0, 0);
+    u.atlasParams = glm::vec4(float(atlasPerRow_), float(atlasRows_), 0, 0);
+    return u;
+}
+
+FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, const Camera& camera, uint32_t slot)
+{
+    FrameStats stats;
+    SlotBuffers& sb = slots_[slot];
+    const float aspect = float(target.width) / float(std::max(target.height, 1u));
+    recordUploads(cmd, slot);
+    cullAndSelect(camera, aspect, target.height, slot);
+
+    // The shadow pass, when due, sets the light matrix; the uniforms written below (before submission)
+    // hold it for every pass of this frame, the shadow set reading the same slot's buffer.
+    // The shadow map covers a region around where the camera looks (the whole scene when it is
+    // small); it is re-rendered when geometry or the sun changed or the camera left the region's core.
+    {
+        glm::vec3 sceneCentre = 0.5f * (sceneMin_ + sceneMax_);
+        float sceneRadius = 0.5f * glm::length(sceneMax_ - sceneMin_);
+        glm::vec3 centre = sceneCentre;
+        float radius = sceneRadius;
+        if (sceneRadius > kShadowRadius) {
+            glm::vec3 ahead = camera.forward;
+            ahead.y = 0;
+            float al = glm::length(ahead);
+            centre = camera.position + (al > 1e-4f ? ahead / al : glm::vec3(0)) * (0.5f * kShadowRadius);
+            radius = kShadowRadius;
+        }
+        if (glm::length(centre - shadowCentre_) > 0.25f * radius || radius != shadowRadius_)
+            shadowDirty_ = true;
+        if (shadowDirty_) {
+            shadowCentre_ = centre;
+            shadowRadius_ = radius;
+        }
+    }
+    if (shadowDirty_ || !shadowInitialized_) {
+        buildShadowDraws(slot);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1,
+                                &sets_[options_.framesInFlight + slot], 0, nullptr);
+        renderShadowMap(cmd, slot);
+        stats.shadowRendered = true;
+        stats.drawCalls += (slots_[slot].shadowBarkCount > 0) + (slots_[slot].shadowLeafCount > 0);
+    }
+    shader::FrameUniforms u = frameUniforms(camera, aspect);
+    std::memcpy(sb.uniforms.mapped, &u, sizeof(u));
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &sets_[slot], 0, nullptr);
+
+    VkImageMemoryBarrier2 before[2] = {
+        imageBarrier(target.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, 0,
+                     target.colorLayoutBefore, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL),
+        imageBarrier(target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, kFragmentTests,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED, kFragmentTests,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                     VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL)};
+    pipelineBarrier(cmd, before, 2);
+
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = target.colorView;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    color.clearValue.color = {{lighting_.skyHorizon.x, lighting_.skyHorizon.y, lighting_.skyHorizon.z, 1.0f}};
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = target.depthView;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = {{0, 0}, {target.width, target.height}};
+    info.layerCount = 1;
+    info.colorAttachmentCount = 1;
+    info.pColorAttachments = &color;
+    info.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &info);
+
+    VkViewport vp{0, 0, float(target.width), float(target.height), 0, 1};
+    VkRect2D scissor{{0, 0}, {target.width, target.height}};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+
+    shader::DrawConstants constants{shader::kPassMain, 0, 0, 0, glm::mat4(1)};
+    vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(constants), &constants);
+    drawTrees(cmd, sb.barkCommands.buffer, barkCount_, sb.leafCommands.buffer, leafCount_, shader::kPassMain);
+    stats.drawCalls += (barkCount_ > 0) + (leafCount_ > 0);
+    if (impostorCount_ > 0) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, impostorPipeline_);
+        vkCmdDraw(cmd, 6, impostorCount_, 0, impostorFirst_);
+        stats.drawCalls++;
+    }
+    stats.triangles += lodStats_.triangles[0] + lodStats_.triangles[1] + lodStats_.triangles[2];
+    // The terrain after the trees (and the sky last): what the trees cover fails the depth test before
+    // it is shaded.
+    if (terrainIndexCount_ > 0) {
+        shader::DrawConstants terrainConstants{shader::kPassMain, 0, 0, 0, glm::mat4(1)};
+        vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(terrainConstants), &terrainConstants);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, terrainPipeline_);
+        VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &terrainVertices_.buffer, &offset);
+        vkCmdBindIndexBuffer(cmd, terrainIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, terrainIndexCount_, 1, 0, 0, 0);
+        stats.drawCalls++;
+        stats.triangles += terrainIndexCount_ / 3;
+    }
+
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipeline_);
+    vkCmdDraw(cmd, 3, 1, 0, 0);
+    stats.drawCalls++;
+
+    if (backdropVisible_ && overlaysVisible_) {
+        shader::DrawConstants c{shader::kPassBackdrop, 0, 0, 0, backdropCorners_};
+        vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(c), &c);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, backdropPipeline_);
+        vkCmdDraw(cmd, 6, 1, 0, 0);
+        stats.drawCalls++;
+    }
+
+    if (overlaysVisible_ && sb.lineCount > 0) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, linePipeline_);
+        VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &sb.lines.buffer, &offset);
+        vkCmdDraw(cmd, sb.lineCount, 1, 0, 0);
+        stats.drawCalls++;
+    }
+    vkCmdEndRendering(cmd);
+
+    if (target.colorLayoutAfter != VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL) {
+        VkPipelineStageFlags2 dstStage = target.colorLayoutAfter == VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL
+                                             ? VK_PIPELINE_STAGE_2_TRANSFER_BIT
+                                             : VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT;
+        VkAccessFlags2 dstAccess =
+            target.colorLayoutAfter == VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL ? VK_ACCESS_2_TRANSFER_READ_BIT : 0;
+        VkImageMemoryBarrier2 after = imageBarrier(
+            target.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, dstStage, dstAccess,
+            target.colorLayoutAfter);
+        pipelineBarrier(cmd, &after, 1);
+    }
+    return stats;
+}
+
+} // namespace engine

@@ -1,0 +1,106 @@
+// Impostors: every tree mesh captured at level 1 into its cell of the atlas, lit by the sun.
+#include "renderer_internal.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <cmath>
+#include <cstddef>
+
+namespace engine {
+
+using namespace detail;
+
+void Renderer::captureImpostors()
+{
+    VK_CHECK(vkDeviceWaitIdle(device_.device)); // frames in flight may sample the atlas
+    // Each mesh drawn once, at level 1, with an orthographic side view fitted to its bounds, lit by the
+    // sun and without fog or shadows; the background stays transparent.
+    shader::FrameUniforms u{};
+    u.viewProj = glm::mat4(1);
+    u.cameraPosition = glm::vec4(0, 0, -10000, 0);
+    u.cameraRight = glm::vec4(-1, 0, 0, float(uint32_t(lighting_.leafMode)));
+    u.cameraUp = glm::vec4(0, 1, 0, 0);
+    u.sunDirection = glm::vec4(lighting_.sunDirection, 0);
+    u.sunColor = glm::vec4(lighting_.sunColor, 0);
+    u.skyHorizon = glm::vec4(lighting_.skyHorizon, 0);
+    u.skyZenith = glm::vec4(lighting_.skyZenith, 0);
+    std::memcpy(captureUniforms_.mapped, &u, sizeof(u));
+    const uint32_t captureSet = 2 * options_.framesInFlight;
+    writeDescriptors(captureSet, captureUniforms_, captureInstance_);
+
+    GpuImage depth = createImage(device_, {impostorAtlas_.width, impostorAtlas_.height, VK_FORMAT_D32_SFLOAT,
+                                           VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, 1});
+    submitAndWait(device_, [&](VkCommandBuffer cmd) {
+        VkImageMemoryBarrier2 before[2] = {
+            imageBarrier(impostorAtlas_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_NONE, 0,
+                         VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL),
+            imageBarrier(depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_PIPELINE_STAGE_2_NONE, 0, VK_IMAGE_LAYOUT_UNDEFINED,
+                         kFragmentTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                         VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL)};
+        pipelineBarrier(cmd, before, 2);
+        VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        color.imageView = impostorAtlas_.view;
+        color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        color.clearValue.color = {{0, 0, 0, 0}};
+        VkRenderingAttachmentInfo depthInfo{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        depthInfo.imageView = depth.view;
+        depthInfo.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+        depthInfo.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        depthInfo.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        depthInfo.clearValue.depthStencil = {1.0f, 0};
+        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        info.renderArea = {{0, 0}, {impostorAtlas_.width, impostorAtlas_.height}};
+        info.layerCount = 1;
+        info.colorAttachmentCount = 1;
+        info.pColorAttachments = &color;
+        info.pDepthAttachment = &depthInfo;
+        vkCmdBeginRendering(cmd, &info);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &sets_[captureSet], 0,
+                                nullptr);
+        VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &barkVertices_.buffer, &offset);
+        vkCmdBindIndexBuffer(cmd, barkIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
+        for (const MeshRange& r : meshes_) {
+            if (r.impostorCell < 0)
+                continue;
+            uint32_t col = uint32_t(r.impostorCell) % atlasPerRow_, row = uint32_t(r.impostorCell) / atlasPerRow_;
+            VkViewport vp{float(col * options_.impostorWidth), float(row * options_.impostorHeight),
+                          float(options_.impostorWidth), float(options_.impostorHeight), 0, 1};
+            VkRect2D scissor{{int32_t(col * options_.impostorWidth), int32_t(row * options_.impostorHeight)},
+                             {options_.impostorWidth, options_.impostorHeight}};
+            vkCmdSetViewport(cmd, 0, 1, &vp);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            // The same framing the impostor card uses: centred on the bounds, as wide as the wider
+            // horizontal extent, from the base to the top; seen from -z.
+            float halfWidth = 0.5f * std::max(r.boundsMax.x - r.boundsMin.x, r.boundsMax.z - r.boundsMin.z);
+            glm::vec3 centre(0.5f * (r.boundsMin.x + r.boundsMax.x), 0, 0.5f * (r.boundsMin.z + r.boundsMax.z));
+            float depthRange = 2.0f * halfWidth + 1.0f;
+            glm::mat4 view = glm::lookAt(centre - glm::vec3(0, 0, depthRange), centre, glm::vec3(0, 1, 0));
+            // Bottom and top swapped: Vulkan's framebuffer y points down (off-centre, so flipping
+            // proj[1][1] alone would also need the translation flipped).
+            glm::mat4 proj = glm::ortho(-halfWidth, halfWidth, r.boundsMax.y, r.boundsMin.y, 0.0f, 2.0f * depthRange);
+            shader::DrawConstants c{shader::kPassCapture, 0, 0, 0, proj * view};
+            vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(c), &c);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, barkCapturePipeline_);
+            if (r.indexCount[1] > 0)
+                vkCmdDrawIndexed(cmd, r.indexCount[1], 1, r.firstIndex[1], r.vertexOffset, 0);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, leafCapturePipeline_);
+            if (r.leafCount[1] > 0)
+                vkCmdDraw(cmd, 6 * r.leafCount[1], 1, 6 * r.firstLeaf, 0);
+        }
+        vkCmdEndRendering(cmd);
+        VkImageMemoryBarrier2 after = imageBarrier(
+            impostorAtlas_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        pipelineBarrier(cmd, &after, 1);
+    });
+    destroyImage(device_, depth);
+}
+
+} // namespace engine
