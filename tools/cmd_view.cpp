@@ -353,6 +353,10 @@ int runView(int argc, char** argv)
                 if (keys.pressed(GLFW_KEY_ESCAPE))
                     window.requestClose();
                 screenshot = keys.pressed(GLFW_KEY_P);
+                if (editUi.toolRequest != 0 && selected)
+                    volumeTool.setActive(true, editUi.toolRequest == 1 ? VolumeTool::Mode::Stacked
+                                                                       : VolumeTool::Mode::Independent);
+                editUi.toolRequest = 0;
                 if (keys.pressed(GLFW_KEY_V) && selected)
                     volumeTool.setActive(!volumeTool.active(), VolumeTool::Mode::Stacked);
                 if (keys.pressed(GLFW_KEY_B) && selected)
@@ -451,13 +455,24 @@ int runView(int argc, char** argv)
             if (live.update(glfwGetTime()) > 0 && selected)
                 uploadInstances(grown, renderer, selected);
 
-            // Overlays: the selected tree's volumes as wire frusta, the edited one brighter.
+            // Overlays: the selected tree's volumes as wire frusta (the internal volume, Fig. 3's pink; the
+            // edited one brighter) and a drawn volume's two lines as the user drew them (Fig. 3's yellow).
             std::vector<engine::LineVertex> lines;
             if (selected) {
                 const scene::ExpandedTree& t = grown.trees[*selected];
                 for (size_t v = 0; v < t.spec.volumes.size(); ++v)
                     appendFrustum(t.spec.volumes[v], t,
-                                  int(v) == editUi.volume ? rgba(1, 0.9f, 0.2f, 1.0f) : rgba(0.9f, 0.3f, 0.2f, 0.7f), lines);
+                                  int(v) == editUi.volume ? rgba(1, 0.5f, 0.8f, 1.0f) : rgba(0.9f, 0.35f, 0.6f, 0.7f), lines);
+                if (std::optional<scene::Tree> doc = documentTree(live.document(), t.id))
+                    for (const scene::Volume& v : doc->volumes)
+                        if (const scene::Lines* l = std::get_if<scene::Lines>(&v.shape))
+                            for (const auto* line : {&l->bottom, &l->top}) {
+                                auto at = [&](const scene::Vec3& p) {
+                                    return treeToWorld(t, glm::vec3(float(p[0]), float(p[1]), float(p[2])));
+                                };
+                                lines.push_back({at((*line)[0]), rgba(1, 0.95f, 0.2f, 1)});
+                                lines.push_back({at((*line)[1]), rgba(1, 0.95f, 0.2f, 1)});
+                            }
             }
             if (selected) {
                 volumeTool.appendOverlay(grown, *selected, lines);

@@ -130,6 +130,12 @@ void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, 
                 found = true;
             }
     }
+    // The paper's tools (also V and B): draw a volume as two lines.
+    if (ImGui::Button("draw stacked volume (V)"))
+        ui.toolRequest = 1;
+    ImGui::SameLine();
+    if (ImGui::Button("draw independent branch (B)"))
+        ui.toolRequest = 2;
     if (ImGui::Button("add stacked")) {
         ui.status = live.apply(addStackedVolume(id, *tree, top));
         ui.activeWidget = 0;
