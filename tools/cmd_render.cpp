@@ -7,6 +7,7 @@
 #include "volume_edits.h"
 
 #include "engine/headless.h"
+#include "growth/scene/terrain.h"
 #include "engine/textures/texture_gen.h"
 #include "engine/vk/device.h"
 #include "growth/scene/atomic_file.h"
@@ -38,12 +39,13 @@ Renders SCENE headless (no window needed; Mesa's lavapipe works) into an opaque 
 )";
 
 const char* kBenchRenderUsage = R"(usage: sylva bench render [--scene S] [--frames N] [--width W] [--height H]
-                          [--camera NAME] [--device D] [--lod N] [--no-shadows] [--edits] [--json]
+                          [--camera NAME] [--device D] [--lod N] [--no-shadows] [--fly] [--edits] [--json]
 
 Renders N frames (default 30, after 3 warm-up frames) of SCENE (default scenes/forest.json) and
 reports the median and 95th-percentile frame time, triangles and draw calls per frame, and how many
-trees each level of detail drew. --edits renders N more frames while the tree nearest the camera is
-edited every frame and regrows in the background, and compares their frame times with the idle ones.
+trees each level of detail drew. --fly renders N more frames along a scripted 60 m fly-through from
+the camera. --edits renders N more frames while the tree nearest the camera is edited every frame
+and regrows in the background, and compares their frame times with the idle ones.
 )";
 
 using Clock = std::chrono::steady_clock;
@@ -205,7 +207,7 @@ int runRender(int argc, char** argv)
 int runBenchRender(int argc, char** argv)
 {
     CliArgs args(argc, argv, {"scene", "frames", "width", "height", "camera", "device", "lod"},
-                 {"validate", "no-shadows", "edits", "json", "help"});
+                 {"validate", "no-shadows", "edits", "fly", "json", "help"});
     if (args.flag("help")) {
         std::fputs(kBenchRenderUsage, stdout);
         return 0;
@@ -234,6 +236,29 @@ int runBenchRender(int argc, char** argv)
         frameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     }
     double median = percentile(frameMs, 0.5);
+
+    // --fly: a scripted fly-through, the frames again along a path from the camera: 60 m forward at
+    // eye height over the terrain while turning 90 degrees, the shadow region following. Frame f of N
+    // is at a fixed place on the path (time comes from the frame count, never the clock).
+    std::vector<double> flyFrameMs;
+    if (args.flag("fly")) {
+        engine::Camera c = s.camera;
+        glm::vec3 forward = c.forward;
+        forward.y = 0;
+        forward = glm::length(forward) > 1e-4f ? glm::normalize(forward) : glm::vec3(0, 0, 1);
+        for (int f = 0; f < frames; ++f) {
+            float u = frames > 1 ? float(f) / float(frames - 1) : 0.0f;
+            float turn = 1.5707963f * u;
+            glm::vec3 heading(forward.x * std::cos(turn) - forward.z * std::sin(turn), 0,
+                              forward.x * std::sin(turn) + forward.z * std::cos(turn));
+            c.position = s.camera.position + forward * (60.0f * u);
+            c.position.y = terrainHeight(s.grown.scene, c.position.x, c.position.z) + 2.0f;
+            c.forward = glm::normalize(heading + glm::vec3(0, 0.05f, 0));
+            t0 = Clock::now();
+            s.target->renderFrame(*s.renderer, c, false);
+            flyFrameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        }
+    }
 
     // --edits: the same frames again while the tree nearest the camera is edited every frame (its
     // lower volume's top widened and narrowed in turn), regrowing in the background: the frame time
@@ -271,6 +296,10 @@ int runBenchRender(int argc, char** argv)
     if (args.flag("json")) {
         nlohmann::ordered_json out;
         out["benchmark"] = "render";
+        if (!flyFrameMs.empty()) {
+            out["fly_median_ms"] = percentile(flyFrameMs, 0.5);
+            out["fly_p95_ms"] = percentile(flyFrameMs, 0.95);
+        }
         if (!editFrameMs.empty()) {
             out["editing_median_ms"] = percentile(editFrameMs, 0.5);
             out["editing_p95_ms"] = percentile(editFrameMs, 0.95);
@@ -305,6 +334,10 @@ int runBenchRender(int argc, char** argv)
                     (unsigned long long)lod.triangles[1], lod.instances[2], (unsigned long long)lod.triangles[2],
                     lod.culled);
         std::printf("  first frame (with the shadow map) %.2f ms\n", firstMs);
+        if (!flyFrameMs.empty())
+            std::printf("  along a 60 m fly-through path: %.2f ms per frame (p95 %.2f ms, %.1f fps)\n",
+                        percentile(flyFrameMs, 0.5), percentile(flyFrameMs, 0.95),
+                        1000.0 / percentile(flyFrameMs, 0.5));
         if (!editFrameMs.empty())
             std::printf("  while editing a tree every frame: %.2f ms per frame (p95 %.2f ms, %.0f%% of idle), %llu "
                         "regrown meshes swapped in\n",
