@@ -13,19 +13,16 @@ done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cp scenes/paper/fig3_two_line.json "$tmp/scene.json"
-export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva
+export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva SYLVA_HARNESS="$(dirname "$0")/harness.sh"
+. "$SYLVA_HARNESS"
 # The mouse strokes (window pixels): bottom line, then top line, above the tree's crown.
 export B0="240 70" B1="420 64" T0="300 22" T1="380 16"
 
 xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
   set -u
+  . "$SYLVA_HARNESS"
   tmp=$SYLVA_TEST_TMP
-  "$SYLVA_BIN" view "$tmp/scene.json" --hide-ui --validate --width 640 --height 360 --save "$tmp/saved.json" \
-      >"$tmp/out.json" 2>"$tmp/err.log" &
-  pid=$!
-  wid=$(xdotool search --sync --name "^Sylva" | head -1)
-  xdotool windowfocus "$wid"
-  sleep 2
+  start_view "$tmp/scene.json" --hide-ui --validate --width 640 --height 360 --save "$tmp/saved.json"
   xdotool mousemove 330 120 sleep 0.3 click 1 sleep 0.5
   xdotool key v; sleep 0.4
   stroke() { xdotool mousemove $1 sleep 0.3 mousedown 1 sleep 0.3 mousemove $2 sleep 0.3 mousemove $3 sleep 0.3 mouseup 1 sleep 0.5; }
@@ -39,18 +36,8 @@ xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
   stroke "480 200" "510 195" "540 190"
   sleep 2
   xdotool key ctrl+s; sleep 0.5
-  xdotool key Escape
-  for i in $(seq 1 100); do kill -0 $pid 2>/dev/null || break; sleep 0.2; done
-  if kill -0 $pid 2>/dev/null; then echo "sylva view did not exit on Esc"; kill $pid; exit 1; fi
-  wait $pid
-  echo $? >"$tmp/rc"
+  quit_view
 '
-passes=0
-failures=0
-expect() {
-  local name=$1; shift
-  if "$@" >/dev/null 2>&1; then passes=$((passes + 1)); else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
 expect exit-code test "$(cat "$tmp/rc" 2>/dev/null)" = 0
 expect two-volumes-drawn jq -e '.drawn_volumes == 2' "$tmp/out.json"
 expect no-validation-errors jq -e '.validation_errors == 0' "$tmp/out.json"
@@ -94,5 +81,4 @@ if [ "$failures" -ne 0 ]; then
   echo "stderr:"; sed 's/^/  | /' "$tmp/err.log" | tail -20; echo "stdout:"; cat "$tmp/out.json"
   jq -c '.trees[0].volumes[2]' "$tmp/saved.json" 2>/dev/null
 fi
-echo "draw: $passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+report draw

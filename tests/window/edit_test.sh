@@ -11,17 +11,14 @@ done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cp scenes/paper/fig3_two_line.json "$tmp/scene.json"
-export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva
+export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva SYLVA_HARNESS="$(dirname "$0")/harness.sh"
+. "$SYLVA_HARNESS"
 
 xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
   set -u
+  . "$SYLVA_HARNESS"
   tmp=$SYLVA_TEST_TMP
-  "$SYLVA_BIN" view "$tmp/scene.json" --hide-ui --validate --width 640 --height 360 --save "$tmp/saved.json" \
-      >"$tmp/out.json" 2>"$tmp/err.log" &
-  pid=$!
-  wid=$(xdotool search --sync --name "^Sylva" | head -1)
-  xdotool windowfocus "$wid"
-  sleep 2
+  start_view "$tmp/scene.json" --hide-ui --validate --width 640 --height 360 --save "$tmp/saved.json"
   shot() { import -window root -crop 640x360+0+0 "$tmp/$1.png"; }
   xdotool mousemove 330 120 sleep 0.3 click 1 sleep 0.5
   shot before
@@ -30,18 +27,8 @@ xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
   shot after
   xdotool key ctrl+s
   sleep 0.5
-  xdotool key Escape
-  for i in $(seq 1 100); do kill -0 $pid 2>/dev/null || break; sleep 0.2; done
-  if kill -0 $pid 2>/dev/null; then echo "sylva view did not exit on Esc"; kill $pid; exit 1; fi
-  wait $pid
-  echo $? >"$tmp/rc"
+  quit_view
 '
-passes=0
-failures=0
-expect() {
-  local name=$1; shift
-  if "$@" >/dev/null 2>&1; then passes=$((passes + 1)); else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
 top_width() { # length of volume 0's top line
   jq '.trees[0].volumes[0].lines.top | ((.[1][0] - .[0][0]) * (.[1][0] - .[0][0]) + (.[1][1] - .[0][1]) * (.[1][1] - .[0][1]) + (.[1][2] - .[0][2]) * (.[1][2] - .[0][2])) | sqrt' "$1"
 }
@@ -64,5 +51,4 @@ if [ "$failures" -ne 0 ]; then
   echo "widths: $old -> $new; hashes $h0 -> $h1; changed pixels $changed"
   mkdir -p "${SYLVA_TEST_KEEP:-/tmp}/sylva-edit-test" && cp "$tmp"/*.png "${SYLVA_TEST_KEEP:-/tmp}/sylva-edit-test/"
 fi
-echo "edit: $passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+report edit

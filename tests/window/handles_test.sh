@@ -12,33 +12,20 @@ done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cp scenes/paper/fig3_two_line.json "$tmp/scene.json"
-export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva
+export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva SYLVA_HARNESS="$(dirname "$0")/harness.sh"
+. "$SYLVA_HARNESS"
 xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
   set -u
+  . "$SYLVA_HARNESS"
   tmp=$SYLVA_TEST_TMP
-  "$SYLVA_BIN" view "$tmp/scene.json" --validate --width 800 --height 450 --save "$tmp/saved.json" \
-      >"$tmp/out.json" 2>"$tmp/err.log" &
-  pid=$!
-  wid=$(xdotool search --sync --name "^Sylva" | head -1)
-  xdotool windowfocus "$wid"
-  sleep 2
+  start_view "$tmp/scene.json" --validate --width 800 --height 450 --save "$tmp/saved.json"
   xdotool mousemove 420 150 sleep 0.3 click 1 sleep 0.5
   # (2.3, 0.2, 0), the bottom line right end, is at pixel (448, 362) from the scene camera.
   xdotool mousemove 448 362 sleep 0.3 mousedown 1 sleep 0.3 mousemove 470 362 sleep 0.3 mousemove 500 362 sleep 0.5 mouseup 1
   sleep 1.5
   xdotool key ctrl+s; sleep 0.5
-  xdotool key Escape
-  for i in $(seq 1 100); do kill -0 $pid 2>/dev/null || break; sleep 0.2; done
-  if kill -0 $pid 2>/dev/null; then kill $pid; exit 1; fi
-  wait $pid
-  echo $? >"$tmp/rc"
+  quit_view
 '
-passes=0
-failures=0
-expect() {
-  local name=$1; shift
-  if "$@" >/dev/null 2>&1; then passes=$((passes + 1)); else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
 expect exit-code test "$(cat "$tmp/rc" 2>/dev/null)" = 0
 expect no-validation-errors jq -e '.validation_errors == 0' "$tmp/out.json"
 expect regrown-while-dragging jq -e '.regrown >= 1' "$tmp/out.json"
@@ -50,5 +37,4 @@ if [ "$failures" -ne 0 ]; then
   echo "stderr:"; sed 's/^/  | /' "$tmp/err.log" | tail -20; cat "$tmp/out.json"
   jq -c '.trees[0].volumes[0].lines' "$tmp/saved.json" 2>/dev/null
 fi
-echo "handles: $passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+report handles

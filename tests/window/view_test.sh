@@ -9,17 +9,14 @@ for tool in xvfb-run xdotool import convert jq; do
 done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva
+export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva SYLVA_HARNESS="$(dirname "$0")/harness.sh"
+. "$SYLVA_HARNESS"
 
 xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
   set -u
+  . "$SYLVA_HARNESS"
   tmp=$SYLVA_TEST_TMP
-  "$SYLVA_BIN" view scenes/paper/fig3_two_line.json --hide-ui --validate --width 640 --height 360 \
-      >"$tmp/out.json" 2>"$tmp/err.log" &
-  pid=$!
-  wid=$(xdotool search --sync --name "^Sylva" | head -1)
-  xdotool windowfocus "$wid"
-  sleep 2
+  start_view scenes/paper/fig3_two_line.json --hide-ui --validate --width 640 --height 360
   shot() { import -window root -crop 640x360+0+0 "$tmp/$1.png"; }
   shot before
   xdotool keydown w; sleep 1.5; xdotool keyup w; sleep 0.5
@@ -28,13 +25,9 @@ xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
   xdotool mousemove 320 180 sleep 0.2 mousedown 3 sleep 0.2 mousemove 360 180 sleep 0.3 mousemove 400 180 sleep 0.3 mouseup 3
   sleep 0.5
   shot turned
-  xdotool windowsize "$wid" 0 0; sleep 1
-  xdotool windowsize "$wid" 640 360; sleep 1
-  xdotool key Escape
-  for i in $(seq 1 100); do kill -0 $pid 2>/dev/null || break; sleep 0.2; done
-  if kill -0 $pid 2>/dev/null; then echo "sylva view did not exit on Esc"; kill $pid; exit 1; fi
-  wait $pid
-  echo $? >"$tmp/rc"
+  xdotool windowsize "$VIEW_WINDOW" 0 0; sleep 1
+  xdotool windowsize "$VIEW_WINDOW" 640 360; sleep 1
+  quit_view
 '
 failures=0
 passes=0
@@ -69,5 +62,4 @@ if [ "$failures" -ne 0 ]; then
   echo "sky fraction before $before, after flying forward $forward"
   mkdir -p "${SYLVA_TEST_KEEP:-/tmp}/sylva-view-test" && cp "$tmp"/*.png "${SYLVA_TEST_KEEP:-/tmp}/sylva-view-test/"
 fi
-echo "window: $passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+report window
