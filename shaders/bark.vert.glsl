@@ -14,6 +14,8 @@ layout(location = 0) out vec3 outWorld;
 layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec2 outUv;
 layout(location = 3) out vec4 outColor;
+layout(location = 4) out vec4 outLight;
+layout(location = 5) out vec4 outFog;
 
 void main()
 {
@@ -23,6 +25,8 @@ void main()
     outNormal = rotateByQuaternion(inst.rotation, normalize(inNormal.xyz));
     outUv = inUv;
     outColor = inst.barkColor;
+    outLight = lightSpace(world, outNormal);
+    outFog = fogAt(world);
     mat4 viewProj = draw.pass == kPassShadow ? frame.lightViewProj
                   : draw.pass == kPassCapture ? draw.captureViewProj : frame.viewProj;
     gl_Position = viewProj * vec4(world, 1.0);

@@ -12,6 +12,8 @@ layout(location = 0) out vec3 outWorld;
 layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec2 outUv;
 layout(location = 3) out vec4 outColor;
+layout(location = 4) out vec4 outLight;
+layout(location = 5) out vec4 outFog;
 
 const vec2 kCorners[6] = vec2[](vec2(-0.5, 0.0), vec2(0.5, 0.0), vec2(0.5, 1.0),
                                 vec2(-0.5, 0.0), vec2(0.5, 1.0), vec2(-0.5, 1.0));
@@ -59,6 +61,8 @@ void main()
     outNormal = normal;
     outUv = vec2(corner.x + 0.5, 1.0 - corner.y);
     outColor = color;
+    outLight = lightSpace(world, normal);
+    outFog = fogAt(world);
     mat4 viewProj = shadow ? frame.lightViewProj : draw.pass == kPassCapture ? draw.captureViewProj : frame.viewProj;
     gl_Position = viewProj * vec4(world, 1.0);
 }

@@ -9,6 +9,8 @@ layout(location = 2) in vec2 inUv;
 layout(location = 0) out vec3 outWorld;
 layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec3 outAlbedo;
+layout(location = 3) out vec4 outLight;
+layout(location = 4) out vec4 outFog;
 
 float hash(vec2 p)
 {
@@ -31,5 +33,7 @@ void main()
     outAlbedo = mix(grass, soil, smoothstep(0.62, 0.8, noise(inPosition.xz * 0.05 + 7.0)));
     outWorld = inPosition;
     outNormal = normalize(inNormal.xyz);
+    outLight = lightSpace(inPosition, outNormal);
+    outFog = fogAt(inPosition);
     gl_Position = frame.viewProj * vec4(inPosition, 1.0);
 }
