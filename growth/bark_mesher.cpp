@@ -1,5 +1,7 @@
 #include "bark_mesher.h"
 
+#include "frame_math.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -8,6 +10,9 @@
 #include <cmath>
 
 namespace growth {
+
+using detail::perpendicular;
+using detail::transport;
 
 namespace {
 
@@ -35,18 +40,6 @@ const RingTable& ringTable()
 
 int8_t snorm8(float x) { return int8_t(std::lround(std::clamp(x, -1.0f, 1.0f) * 127.0f)); }
 
-glm::vec3 perpendicular(glm::vec3 d)
-{
-    glm::vec3 ref = std::fabs(d.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-    return glm::normalize(glm::cross(d, ref));
-}
-
-glm::vec3 transport(glm::vec3 n, glm::vec3 tangent)
-{
-    glm::vec3 p = n - glm::dot(n, tangent) * tangent;
-    float len = glm::length(p);
-    return len > 1e-5f ? p / len : perpendicular(tangent);
-}
 
 } // namespace
 

@@ -3,6 +3,8 @@
 // rules of DESIGN.md section 2. Comments marked (ours) are choices the paper leaves open.
 #include "grower.h"
 
+#include "frame_math.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -10,6 +12,9 @@
 #include <cmath>
 
 namespace growth {
+
+using detail::perpendicular;
+using detail::transport;
 
 namespace {
 
@@ -31,21 +36,6 @@ constexpr uint64_t kTrunkVolumeStream = 100;   // trunk child plans: one stream 
 constexpr uint64_t kIndependentSeed = 1000;    // sub-trunk seed: hash64(treeSeed, 1000 + volume)
 constexpr uint32_t kChildIndexStride = 4096;   // trunk child index: stack position * stride + i
 
-// A unit vector perpendicular to d, chosen deterministically.
-glm::vec3 perpendicular(glm::vec3 d)
-{
-    glm::vec3 ref = std::fabs(d.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-    return glm::normalize(glm::cross(d, ref));
-}
-
-// Projection transport: the frame normal carried onto a new tangent (rotation-minimizing for the
-// small turns between internodes).
-glm::vec3 transport(glm::vec3 n, glm::vec3 tangent)
-{
-    glm::vec3 p = n - glm::dot(n, tangent) * tangent;
-    float len = glm::length(p);
-    return len > 1e-5f ? p / len : perpendicular(tangent);
-}
 
 float lerp(float a, float b, float t) { return a + (b - a) * t; }
 

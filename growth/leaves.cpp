@@ -1,5 +1,6 @@
 #include "leaves.h"
 
+#include "frame_math.h"
 #include "rng.h"
 
 #include <glm/geometric.hpp>
@@ -22,12 +23,6 @@ uint32_t packColor(glm::vec3 c)
 {
     auto byte = [](float x) { return uint32_t(std::clamp(x, 0.0f, 1.0f) * 255.0f + 0.5f); };
     return byte(c.x) | (byte(c.y) << 8) | (byte(c.z) << 16) | (255u << 24);
-}
-
-glm::vec3 anyPerpendicular(glm::vec3 d)
-{
-    glm::vec3 ref = std::fabs(d.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-    return glm::normalize(glm::cross(d, ref));
 }
 
 // The unit quaternion (x, y, z, w) of the rotation whose matrix has columns x, y, z (orthonormal,
@@ -79,7 +74,7 @@ void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<Lea
                 ++j;
             if (frameOf != j) {
                 tangent = glm::normalize(n[j + 1].position - n[j].position);
-                e1 = anyPerpendicular(tangent);
+                e1 = detail::perpendicular(tangent);
                 e2 = glm::cross(tangent, e1);
                 frameOf = j;
             }
@@ -93,7 +88,7 @@ void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<Lea
             glm::vec3 y = kCosTilt * tangent + kSinTilt * side; // unit: tangent and side are orthonormal
             glm::vec3 zGuess = glm::vec3(0, 1, 0) - y.y * y;
             float zl = glm::length(zGuess);
-            glm::vec3 z = zl > 1e-4f ? zGuess / zl : anyPerpendicular(y);
+            glm::vec3 z = zl > 1e-4f ? zGuess / zl : detail::perpendicular(y);
             glm::vec4 q = quatFromBasis(glm::cross(y, z), y, z);
 
             LeafInstance leaf;

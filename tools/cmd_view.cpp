@@ -73,11 +73,7 @@ void appendFrustum(const growth::Volume& v, const scene::ExpandedTree& tree, uin
     glm::vec3 a = v.axis;
     glm::vec3 ref = std::fabs(a.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
     glm::vec3 e1 = glm::normalize(glm::cross(a, ref)), e2 = glm::cross(a, e1);
-    float c = std::cos(tree.rotation), s = std::sin(tree.rotation);
-    auto world = [&](glm::vec3 p) {
-        p *= tree.scale;
-        return glm::vec3(c * p.x + s * p.z, p.y, -s * p.x + c * p.z) + glm::vec3(tree.position);
-    };
+    auto world = [&](glm::vec3 p) { return treeToWorld(tree, p); };
     constexpr int kSegments = 32;
     for (int ring = 0; ring < 2; ++ring) {
         glm::vec3 centre = ring == 0 ? v.cb : v.ct;
@@ -136,13 +132,8 @@ void appendBudPoints(const GrownScene& grown, size_t tree, std::vector<engine::L
         float size = parent.trunk ? 0.12f : 0.06f;
         glm::vec3 p = sk.begin(b)->position;
         for (glm::vec3 axis : {glm::vec3(size, 0, 0), glm::vec3(0, size, 0), glm::vec3(0, 0, size)}) {
-            glm::vec3 a = p - axis, c = p + axis;
-            a *= t.scale;
-            c *= t.scale;
-            float cr = std::cos(t.rotation), sr = std::sin(t.rotation);
-            auto world = [&](glm::vec3 q) { return glm::vec3(cr * q.x + sr * q.z, q.y, -sr * q.x + cr * q.z) + glm::vec3(t.position); };
-            out.push_back({world(a), color});
-            out.push_back({world(c), color});
+            out.push_back({treeToWorld(t, p - axis), color});
+            out.push_back({treeToWorld(t, p + axis), color});
         }
     }
 }

@@ -166,20 +166,35 @@ TEST(Render, LevelsOfDetailLeaveNoHoles)
     EXPECT_GT(skyPixels(full), 0.2) << "the view must show sky for the test to mean anything";
 }
 
+// The Fig. 3 tree grown, uploaded and rendered once at 320x180: what the live tests start from.
+struct Fig3View {
+    GrownScene grown;
+    std::unique_ptr<engine::Renderer> renderer;
+    std::unique_ptr<engine::OffscreenTarget> target;
+    engine::Camera camera;
+
+    Fig3View()
+    {
+        std::vector<std::string> errors;
+        GrowSceneOptions options;
+        options.progress = false;
+        EXPECT_TRUE(growScene(sourcePath("scenes/paper/fig3_two_line.json"), options, grown, errors));
+        engine::RendererOptions rendererOptions;
+        rendererOptions.framesInFlight = 1;
+        renderer = std::make_unique<engine::Renderer>(gVulkan->device, rendererOptions);
+        uploadScene(grown, *renderer);
+        target = std::make_unique<engine::OffscreenTarget>(gVulkan->device, 320, 180);
+        camera = *sceneCamera(grown, "");
+        target->renderFrame(*renderer, camera, true);
+    }
+};
+
 TEST(Render, AReferencePhotoShowsBehindTheTree)
 {
-    GrownScene grown;
-    std::vector<std::string> errors;
-    GrowSceneOptions options;
-    options.progress = false;
-    ASSERT_TRUE(growScene(sourcePath("scenes/paper/fig3_two_line.json"), options, grown, errors));
-    engine::RendererOptions rendererOptions;
-    rendererOptions.framesInFlight = 1;
-    engine::Renderer renderer(gVulkan->device, rendererOptions);
-    uploadScene(grown, renderer);
-    engine::OffscreenTarget target(gVulkan->device, 320, 180);
-    engine::Camera camera = *sceneCamera(grown, "");
-    target.renderFrame(renderer, camera, true);
+    Fig3View view;
+    engine::Renderer& renderer = *view.renderer;
+    engine::OffscreenTarget& target = *view.target;
+    const engine::Camera& camera = view.camera;
     const std::vector<uint8_t> without = target.pixels();
 
     // A plain red photo on a plane behind the tree, half transparent.
@@ -206,18 +221,11 @@ TEST(Render, ARegrowingTreeKeepsItsOldMeshUntilOneSwap)
 {
     // An artificially slow regrowth job: frames keep coming with the old tree, then the new mesh is
     // swapped in once, between frames.
-    GrownScene grown;
-    std::vector<std::string> errors;
-    GrowSceneOptions options;
-    options.progress = false;
-    ASSERT_TRUE(growScene(sourcePath("scenes/paper/fig3_two_line.json"), options, grown, errors));
-    engine::RendererOptions rendererOptions;
-    rendererOptions.framesInFlight = 1;
-    engine::Renderer renderer(gVulkan->device, rendererOptions);
-    uploadScene(grown, renderer);
-    engine::OffscreenTarget target(gVulkan->device, 320, 180);
-    engine::Camera camera = *sceneCamera(grown, "");
-    target.renderFrame(renderer, camera, true);
+    Fig3View view;
+    GrownScene& grown = view.grown;
+    engine::Renderer& renderer = *view.renderer;
+    engine::OffscreenTarget& target = *view.target;
+    const engine::Camera& camera = view.camera;
     const std::vector<uint8_t> original = target.pixels();
 
     LiveForest live(grown, renderer);
