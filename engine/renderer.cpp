@@ -47,9 +47,8 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
         {shader::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kAllGraphics, nullptr},
         {shader::kBindingInstances, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
         {shader::kBindingLeaves, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
-        {shader::kBindingLeafTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {shader::kBindingBarkTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {shader::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {shader::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllGraphics, nullptr},
         {shader::kBindingMeshes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
         {shader::kBindingImpostors, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {shader::kBindingBackdrop, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
@@ -72,7 +71,7 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
     const uint32_t setCount = 2 * options_.framesInFlight + 1;
     VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, setCount},
                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * setCount},
-                                    {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 5 * setCount}};
+                                    {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4 * setCount}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = setCount;
     poolInfo.poolSizeCount = uint32_t(std::size(sizes));
@@ -86,8 +85,9 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
     sets_.resize(setCount);
     VK_CHECK(vkAllocateDescriptorSets(dev, &alloc, sets_.data()));
 
-    // Textures Sylva generates itself, once (no asset files).
-    for (auto [image, pixels] : {std::pair{&leafTexture_, makeLeafTexture(256)}, std::pair{&barkTexture_, makeBarkTexture(256)}}) {
+    // The bark texture, generated once (no asset files). Leaves need none: shaders/leaf_blade.glsl
+    // draws the blade.
+    for (auto [image, pixels] : {std::pair{&barkTexture_, makeBarkTexture(256)}}) {
         uint32_t mips = uint32_t(std::floor(std::log2(double(std::max(pixels.width, pixels.height))))) + 1;
         *image = createImage(device_, {uint32_t(pixels.width), uint32_t(pixels.height), VK_FORMAT_R8G8B8A8_SRGB,
                                        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
@@ -128,7 +128,7 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
         VkImageMemoryBarrier2 toRead = imageBarrier(shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT,
                                                     VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                                                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                                                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                                    kShadowReaders,
                                                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
                                                     VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
         pipelineBarrier(cmd, &toRead, 1);
@@ -141,7 +141,7 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
                                   MemoryUse::Upload);
         ensureHostBuffer(device_, s.instances, sizeof(shader::TreeInstance), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
         ensureHostBuffer(device_, s.barkCommands, sizeof(VkDrawIndexedIndirectCommand), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-        ensureHostBuffer(device_, s.leafCommands, sizeof(VkDrawIndirectCommand), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+        ensureHostBuffer(device_, s.leafCommands, sizeof(VkDrawIndexedIndirectCommand), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     }
     captureUniforms_ = createBuffer(device_, sizeof(shader::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                     MemoryUse::Upload);
@@ -213,7 +213,7 @@ Renderer::~Renderer()
     }
     for (PendingUpload& p : pendingUploads_)
         destroyBuffer(device_, p.staging);
-    for (GpuImage* i : {&leafTexture_, &barkTexture_, &shadowMap_, &impostorAtlas_, &backdrop_})
+    for (GpuImage* i : {&barkTexture_, &shadowMap_, &impostorAtlas_, &backdrop_})
         destroyImage(device_, *i);
     for (VkSampler s : {textureSampler_, shadowSampler_, atlasSampler_})
         vkDestroySampler(dev, s, nullptr);
@@ -228,7 +228,6 @@ void Renderer::writeDescriptors(uint32_t set, const Buffer& uniforms, const Buff
     VkDescriptorBufferInfo inst{instances.buffer, 0, VK_WHOLE_SIZE};
     VkDescriptorBufferInfo leaves{leafCards_.buffer, 0, VK_WHOLE_SIZE};
     VkDescriptorBufferInfo meshInfo{meshInfos_.buffer, 0, VK_WHOLE_SIZE};
-    VkDescriptorImageInfo leafTex{textureSampler_, leafTexture_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkDescriptorImageInfo barkTex{textureSampler_, barkTexture_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkDescriptorImageInfo shadow{shadowSampler_, shadowMap_.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL};
     VkDescriptorImageInfo atlas{atlasSampler_, impostorAtlas_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
@@ -243,7 +242,6 @@ void Renderer::writeDescriptors(uint32_t set, const Buffer& uniforms, const Buff
         {shader::kBindingInstances, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &inst, nullptr},
         {shader::kBindingLeaves, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &leaves, nullptr},
         {shader::kBindingMeshes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &meshInfo, nullptr},
-        {shader::kBindingLeafTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &leafTex},
         {shader::kBindingBarkTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &barkTex},
         {shader::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &shadow},
         {shader::kBindingImpostors, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &atlas},
@@ -274,12 +272,17 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
 
     // Counts, offsets, then one upload per arena. Bytes are copied, not elements, so callers may pass
     // any layout-identical vertex type through a byte-reinterpreting span.
-    size_t vertexCount = 0, indexCount = 0, leafCount = 0;
+    size_t vertexCount = 0, indexCount = 0, leafCount = 0, maxLeaves = 0;
     for (size_t m = 0; m < meshes.size(); ++m) {
         vertexCount += meshes[m].vertices.size();
         indexCount += meshes[m].indices.size() + lod1[m].size();
         leafCount += meshes[m].leaves.size();
+        maxLeaves = std::max(maxLeaves, meshes[m].leaves.size());
     }
+    // The leaf quads' indices, after the bark's: room for regrown trees twice the largest one's leaves.
+    quadFirstIndex_ = uint32_t(indexCount);
+    quadCapacity_ = uint32_t(std::max<size_t>(2 * maxLeaves, 4096));
+    indexCount += 6 * size_t(quadCapacity_);
     std::vector<std::byte> vertices(vertexCount * sizeof(MeshVertex));
     std::vector<uint32_t> indices(indexCount);
     std::vector<LeafCard> leaves(leafCount);
@@ -311,6 +314,12 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
         v += d.vertices.size();
         i += d.indices.size() + lod1[m].size();
         l += d.leaves.size();
+    }
+
+    for (uint32_t k = 0; k < quadCapacity_; ++k) {
+        const uint32_t corner[6] = {0, 1, 2, 0, 2, 3};
+        for (uint32_t c = 0; c < 6; ++c)
+            indices[quadFirstIndex_ + 6 * k + c] = 4 * k + corner[c];
     }
 
     // Impostor atlas: one cell per mesh, as many as fit in an 8192-pixel square.
@@ -404,7 +413,7 @@ bool Renderer::updateTreeMesh(uint32_t mesh, const TreeMeshDesc& d, std::span<co
     const size_t indexCount = d.indices.size() + lod1Indices.size();
     if ((vertexUsed_ + d.vertices.size()) * sizeof(MeshVertex) > barkVertices_.size ||
         (indexUsed_ + indexCount) * sizeof(uint32_t) > barkIndices_.size ||
-        (leafUsed_ + d.leaves.size()) * sizeof(LeafCard) > leafCards_.size)
+        (leafUsed_ + d.leaves.size()) * sizeof(LeafCard) > leafCards_.size || d.leaves.size() > quadCapacity_)
         return false;
 
     auto stage = [&](VkBuffer destination, VkDeviceSize offset, const void* data, size_t bytes) {

@@ -33,7 +33,7 @@
 namespace engine {
 
 struct RendererOptions {
-    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_SRGB;
+    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM; // UNORM: the shaders encode sRGB (common.glsl)
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     uint32_t shadowMapSize = 2048;
     uint32_t framesInFlight = 2; // frame slots: record(slot) for slot < framesInFlight
@@ -117,6 +117,8 @@ private:
         glm::vec3 boundsMin, boundsMax;
         int32_t impostorCell;                  // -1: no impostor (level 1 instead)
     };
+    VkDrawIndexedIndirectCommand leafCommand(const MeshRange& r, uint32_t level, uint32_t instances,
+                                             uint32_t firstInstance) const;
     struct SlotBuffers {
         Buffer uniforms, instances, barkCommands, leafCommands, lines;
         uint32_t lineCount = 0;
@@ -161,12 +163,15 @@ private:
     bool backdropVisible_ = false;
     glm::mat4 backdropCorners_{0};
 
-    GpuImage leafTexture_, barkTexture_, shadowMap_, impostorAtlas_;
+    GpuImage barkTexture_, shadowMap_, impostorAtlas_;
     VkSampler textureSampler_ = VK_NULL_HANDLE, shadowSampler_ = VK_NULL_HANDLE, atlasSampler_ = VK_NULL_HANDLE;
     uint32_t atlasPerRow_ = 1, atlasRows_ = 1;
 
     Buffer barkVertices_, barkIndices_, leafCards_, meshInfos_;
     size_t vertexUsed_ = 0, indexUsed_ = 0, leafUsed_ = 0; // elements; capacities are the buffers' sizes
+    // Leaf quads are indexed (four vertex-shader runs a leaf, not six): quadCapacity_ leaves' worth of
+    // indices 4k, 4k+1, 4k+2, 4k, 4k+2, 4k+3 at quadFirstIndex_ of the bark index arena.
+    uint32_t quadFirstIndex_ = 0, quadCapacity_ = 0;
     std::vector<PendingUpload> pendingUploads_;
     bool shadowsStale_ = false;
     std::vector<MeshRange> meshes_;
@@ -185,7 +190,7 @@ private:
     uint32_t barkCount_ = 0, leafCount_ = 0, impostorFirst_ = 0, impostorCount_ = 0;
     std::vector<shader::TreeInstance> frameInstances_;
     std::vector<VkDrawIndexedIndirectCommand> frameBark_;
-    std::vector<VkDrawIndirectCommand> frameLeaves_;
+    std::vector<VkDrawIndexedIndirectCommand> frameLeaves_;
     LodStats lodStats_;
     int forcedLod_ = -1;
 

@@ -37,13 +37,20 @@ void Renderer::recordUploads(VkCommandBuffer cmd, uint32_t slot)
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
+VkDrawIndexedIndirectCommand Renderer::leafCommand(const MeshRange& r, uint32_t level, uint32_t instances,
+                                                   uint32_t firstInstance) const
+{
+    // Four vertices a leaf (gl_VertexIndex / 4 is the leaf), six indices from the shared quad list.
+    return {6 * r.leafCount[level], instances, quadFirstIndex_, int32_t(4 * r.firstLeaf), firstInstance};
+}
+
 void Renderer::buildShadowDraws(uint32_t slot)
 {
     // Every tree whose bounds reach the shadow region, at level 1, grouped by mesh, into this slot's
     // host-visible buffers (the slot's previous frame has finished).
     std::vector<shader::TreeInstance> gpu;
     std::vector<VkDrawIndexedIndirectCommand> bark;
-    std::vector<VkDrawIndirectCommand> leaves;
+    std::vector<VkDrawIndexedIndirectCommand> leaves;
     for (size_t o = 0; o < instanceOrder_.size();) {
         uint32_t mesh = instanceDescs_[instanceOrder_[o]].mesh;
         uint32_t first = uint32_t(gpu.size());
@@ -63,18 +70,18 @@ void Renderer::buildShadowDraws(uint32_t slot)
         if (r.indexCount[1] > 0)
             bark.push_back({r.indexCount[1], count, r.firstIndex[1], r.vertexOffset, first});
         if (r.leafCount[1] > 0)
-            leaves.push_back({6 * r.leafCount[1], count, 6 * r.firstLeaf, first});
+            leaves.push_back(leafCommand(r, 1, count, first));
     }
     SlotBuffers& sb = slots_[slot];
     bool replaced = ensureHostBuffer(device_, sb.shadowInstances, std::max<size_t>(gpu.size(), 1) * sizeof(gpu[0]),
                                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     ensureHostBuffer(device_, sb.shadowBarkCommands, std::max<size_t>(bark.size(), 1) * sizeof(VkDrawIndexedIndirectCommand),
                      VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-    ensureHostBuffer(device_, sb.shadowLeafCommands, std::max<size_t>(leaves.size(), 1) * sizeof(VkDrawIndirectCommand),
+    ensureHostBuffer(device_, sb.shadowLeafCommands, std::max<size_t>(leaves.size(), 1) * sizeof(VkDrawIndexedIndirectCommand),
                      VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     std::memcpy(sb.shadowInstances.mapped, gpu.data(), gpu.size() * sizeof(gpu[0]));
     std::memcpy(sb.shadowBarkCommands.mapped, bark.data(), bark.size() * sizeof(VkDrawIndexedIndirectCommand));
-    std::memcpy(sb.shadowLeafCommands.mapped, leaves.data(), leaves.size() * sizeof(VkDrawIndirectCommand));
+    std::memcpy(sb.shadowLeafCommands.mapped, leaves.data(), leaves.size() * sizeof(VkDrawIndexedIndirectCommand));
     sb.shadowBarkCount = uint32_t(bark.size());
     sb.shadowLeafCount = uint32_t(leaves.size());
     if (replaced || !sb.shadowSetWritten) {
@@ -153,7 +160,7 @@ void Renderer::cullAndSelect(const Camera& camera, float aspect, uint32_t viewpo
                 barkKey.push_back(nearest);
             }
             if (r.leafCount[level] > 0) {
-                frameLeaves_.push_back({6 * r.leafCount[level], count, 6 * r.firstLeaf, first});
+                frameLeaves_.push_back(leafCommand(r, level, count, first));
                 leafKey.push_back(nearest);
             }
             lodStats_.triangles[level] += (uint64_t(r.indexCount[level] / 3) + 2ull * r.leafCount[level]) * count;
@@ -171,11 +178,11 @@ void Renderer::cullAndSelect(const Camera& camera, float aspect, uint32_t viewpo
         writeDescriptors(slot, sb.uniforms, sb.instances);
     ensureHostBuffer(device_, sb.barkCommands, std::max<size_t>(frameBark_.size(), 1) * sizeof(VkDrawIndexedIndirectCommand),
                      VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-    ensureHostBuffer(device_, sb.leafCommands, std::max<size_t>(frameLeaves_.size(), 1) * sizeof(VkDrawIndirectCommand),
+    ensureHostBuffer(device_, sb.leafCommands, std::max<size_t>(frameLeaves_.size(), 1) * sizeof(VkDrawIndexedIndirectCommand),
                      VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     std::memcpy(sb.instances.mapped, frameInstances_.data(), frameInstances_.size() * sizeof(shader::TreeInstance));
     std::memcpy(sb.barkCommands.mapped, frameBark_.data(), frameBark_.size() * sizeof(VkDrawIndexedIndirectCommand));
-    std::memcpy(sb.leafCommands.mapped, frameLeaves_.data(), frameLeaves_.size() * sizeof(VkDrawIndirectCommand));
+    std::memcpy(sb.leafCommands.mapped, frameLeaves_.data(), frameLeaves_.size() * sizeof(VkDrawIndexedIndirectCommand));
 }
 
 void Renderer::drawTrees(VkCommandBuffer cmd, VkBuffer barkCommands, uint32_t barkCount, VkBuffer leafCommands,
@@ -183,18 +190,19 @@ void Renderer::drawTrees(VkCommandBuffer cmd, VkBuffer barkCommands, uint32_t ba
 {
     shader::DrawConstants constants{pass, 0, 0, 0, glm::mat4(1)};
     vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(constants), &constants);
+    // One index buffer for both: the bark's indices and, after them, the leaf quads'.
+    vkCmdBindIndexBuffer(cmd, barkIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
     if (barkCount > 0) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                           pass == shader::kPassShadow ? barkShadowPipeline_ : barkPipeline_);
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &barkVertices_.buffer, &offset);
-        vkCmdBindIndexBuffer(cmd, barkIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
         vkCmdDrawIndexedIndirect(cmd, barkCommands, 0, barkCount, sizeof(VkDrawIndexedIndirectCommand));
     }
     if (leafCount > 0) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                           pass == shader::kPassShadow ? leafShadowPipeline_ : leafPipeline_);
-        vkCmdDrawIndirect(cmd, leafCommands, 0, leafCount, sizeof(VkDrawIndirectCommand));
+        vkCmdDrawIndexedIndirect(cmd, leafCommands, 0, leafCount, sizeof(VkDrawIndexedIndirectCommand));
     }
 }
 
@@ -211,7 +219,7 @@ void Renderer::renderShadowMap(VkCommandBuffer cmd, uint32_t slot)
     lightViewProj_ = proj * view;
 
     VkImageMemoryBarrier2 toWrite = imageBarrier(
-        shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+        shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT, kShadowReaders,
         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
         shadowInitialized_ ? VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED, kFragmentTests,
         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
@@ -242,7 +250,7 @@ void Renderer::renderShadowMap(VkCommandBuffer cmd, uint32_t slot)
 
     VkImageMemoryBarrier2 toRead = imageBarrier(
         shadowMap_.image, VK_IMAGE_ASPECT_DEPTH_BIT, kFragmentTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-        VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+        VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kShadowReaders,
         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
     pipelineBarrier(cmd, &toRead, 1);
     shadowInitialized_ = true;

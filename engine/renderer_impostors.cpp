@@ -90,7 +90,10 @@ void Renderer::captureImpostors()
                 vkCmdDrawIndexed(cmd, r.indexCount[1], 1, r.firstIndex[1], r.vertexOffset, 0);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, leafCapturePipeline_);
             if (r.leafCount[1] > 0)
-                vkCmdDraw(cmd, 6 * r.leafCount[1], 1, 6 * r.firstLeaf, 0);
+                {
+                VkDrawIndexedIndirectCommand quads = leafCommand(r, 1, 1, 0);
+                vkCmdDrawIndexed(cmd, quads.indexCount, 1, quads.firstIndex, quads.vertexOffset, 0);
+            }
         }
         vkCmdEndRendering(cmd);
         VkImageMemoryBarrier2 after = imageBarrier(

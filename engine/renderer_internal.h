@@ -25,6 +25,9 @@ constexpr float kShadowRadius = 150.0f;
 
 inline const VkPipelineStageFlags2 kFragmentTests =
     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+// Leaves read the shadow map per corner, everything else per fragment.
+inline const VkPipelineStageFlags2 kShadowReaders =
+    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
 inline const VkShaderStageFlags kAllGraphics = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
 // A device-local arena of at least 16 bytes (Vulkan has no empty buffers), filled by uploads.

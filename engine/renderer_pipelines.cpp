@@ -10,6 +10,7 @@
 #include "impostor_vert.spv.h"
 #include "leaf_frag.spv.h"
 #include "leaf_shadow_frag.spv.h"
+#include "leaf_shadow_vert.spv.h"
 #include "leaf_vert.spv.h"
 #include "lines_frag.spv.h"
 #include "lines_vert.spv.h"
@@ -41,6 +42,7 @@ void Renderer::createPipelines()
     VkShaderModule barkFrag = createShaderModule(dev, spirv(kSpirv_bark_frag));
     VkShaderModule leafVert = createShaderModule(dev, spirv(kSpirv_leaf_vert));
     VkShaderModule leafFrag = createShaderModule(dev, spirv(kSpirv_leaf_frag));
+    VkShaderModule leafShadowVert = createShaderModule(dev, spirv(kSpirv_leaf_shadow_vert));
     VkShaderModule leafShadowFrag = createShaderModule(dev, spirv(kSpirv_leaf_shadow_frag));
     VkShaderModule terrainVert = createShaderModule(dev, spirv(kSpirv_terrain_vert));
     VkShaderModule terrainFrag = createShaderModule(dev, spirv(kSpirv_terrain_frag));
@@ -95,6 +97,7 @@ void Renderer::createPipelines()
     leafCapturePipeline_ = createGraphicsPipeline(dev, leafCapture);
 
     GraphicsPipelineInfo leafShadow = leaf;
+    leafShadow.vertex = leafShadowVert;
     leafShadow.fragment = leafShadowFrag;
     leafShadow.colorFormat = VK_FORMAT_UNDEFINED;
     leafShadow.depthFormat = VK_FORMAT_D32_SFLOAT;
@@ -140,7 +143,7 @@ void Renderer::createPipelines()
     backdrop.blend = true;
     backdropPipeline_ = createGraphicsPipeline(dev, backdrop);
 
-    for (VkShaderModule m : {barkVert, barkFrag, leafVert, leafFrag, leafShadowFrag, terrainVert, terrainFrag, skyVert,
+    for (VkShaderModule m : {barkVert, barkFrag, leafVert, leafFrag, leafShadowVert, leafShadowFrag, terrainVert, terrainFrag, skyVert,
                              skyFrag, lineVert, lineFrag, impostorVert, impostorFrag, backdropVert, backdropFrag})
         vkDestroyShaderModule(dev, m, nullptr);
 }

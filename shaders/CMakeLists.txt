@@ -1,11 +1,11 @@
 # Shaders: every name.stage.glsl compiled to SPIR-V at build time by glslangValidator, written as a C
 # header (name_stage.spv.h, an array kSpirv_name_stage) into the build folder and embedded in the engine,
-# so sylva runs from any folder. Depfiles track #includes (interop.h, common.glsl).
+# so sylva runs from any folder. Depfiles track #includes (interop.h, common.glsl, leaf_card.glsl, leaf_blade.glsl).
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 set(SYLVA_SHADER_SOURCES
   bark.vert.glsl bark.frag.glsl
-  leaf.vert.glsl leaf.frag.glsl leaf_shadow.frag.glsl
+  leaf.vert.glsl leaf.frag.glsl leaf_shadow.vert.glsl leaf_shadow.frag.glsl
   terrain.vert.glsl terrain.frag.glsl
   sky.vert.glsl sky.frag.glsl
   impostor.vert.glsl impostor.frag.glsl

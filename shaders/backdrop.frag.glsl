@@ -11,5 +11,5 @@ layout(location = 0) out vec4 outColor;
 void main()
 {
     vec4 c = texture(backdrop, inUv);
-    outColor = vec4(c.rgb, c.a * draw.captureViewProj[0].w);
+    outColor = vec4(toDisplay(c.rgb), c.a * draw.captureViewProj[0].w);
 }

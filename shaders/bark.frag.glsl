@@ -36,5 +36,5 @@ void main()
     vec3 color = albedo * (ambient(n) + frame.sunColor.rgb * diffuse);
     if (inColor.w > 0.5)
         color = mix(color, vec3(1.0, 0.75, 0.2), 0.35);
-    outColor = vec4(toneMap(mix(color, inFog.rgb, inFog.a)), 1.0);
+    outColor = displayColor(mix(color, inFog.rgb, inFog.a));
 }

@@ -35,13 +35,6 @@ vec4 fogAt(vec3 worldPos)
     return vec4(skyColor(normalize(vec3(toPoint.x, 0.05 * dist + 1e-6, toPoint.z))), amount);
 }
 
-// Fragment stage, whole fragment: the fog at a world point (impostors, which have no per-vertex fog).
-vec3 applyFog(vec3 color, vec3 worldPos)
-{
-    vec4 fog = fogAt(worldPos);
-    return mix(color, fog.rgb, fog.a);
-}
-
 // Fraction of sunlight reaching a point given in the sun's clip space: four bilinear depth-compare
 // taps (each a 2x2 PCF in the sampler), so soft edges cost four samples.
 float sunVisibilityAt(vec4 p)
@@ -54,13 +47,14 @@ float sunVisibilityAt(vec4 p)
         return 1.0;
     float texel = frame.shadowParams.x;
     float z = p.z - frame.shadowParams.y;
-    return 0.25 * (texture(shadowMap, vec3(uv + vec2(-0.75, -0.75) * texel, z)) +
-                   texture(shadowMap, vec3(uv + vec2(0.75, -0.75) * texel, z)) +
-                   texture(shadowMap, vec3(uv + vec2(-0.75, 0.75) * texel, z)) +
-                   texture(shadowMap, vec3(uv + vec2(0.75, 0.75) * texel, z)));
+    return 0.25 * (textureLod(shadowMap, vec3(uv + vec2(-0.75, -0.75) * texel, z), 0.0) +
+                   textureLod(shadowMap, vec3(uv + vec2(0.75, -0.75) * texel, z), 0.0) +
+                   textureLod(shadowMap, vec3(uv + vec2(-0.75, 0.75) * texel, z), 0.0) +
+                   textureLod(shadowMap, vec3(uv + vec2(0.75, 0.75) * texel, z), 0.0));
 }
 
-// One bilinear tap: for leaves, whose own cut-outs hide the difference, at a quarter of the cost.
+// One bilinear tap, usable in the vertex stage: leaves take it per corner, since a leaf is about as
+// large as a shadow-map texel (2048 texels over at most 300 m) and their cut-outs hide the rest.
 float sunVisibilityFastAt(vec4 p)
 {
     if (frame.sunDirection.w < 0.5)
@@ -69,7 +63,7 @@ float sunVisibilityFastAt(vec4 p)
     vec2 uv = p.xy * 0.5 + 0.5;
     if (uv.x <= 0.0 || uv.y <= 0.0 || uv.x >= 1.0 || uv.y >= 1.0 || p.z >= 1.0)
         return 1.0;
-    return texture(shadowMap, vec3(uv, p.z - frame.shadowParams.y));
+    return textureLod(shadowMap, vec3(uv, p.z - frame.shadowParams.y), 0.0);
 }
 
 // Hemispheric ambient: sky from above, warm ground bounce from below.
@@ -83,4 +77,27 @@ vec3 ambient(vec3 n)
 vec3 toneMap(vec3 c)
 {
     return c / (1.0 + c * 0.25);
+}
+
+// sRGB encoding, done here: Sylva renders into UNORM targets, since lavapipe's conversion of every
+// fragment written to an sRGB target cost about a sixth of a frame. Square roots fitted to the sRGB
+// curve: within 1/255 above linear 0.005, 3/255 below.
+vec3 toDisplay(vec3 c)
+{
+    vec3 s1 = sqrt(max(c, vec3(0.0)));
+    vec3 s2 = sqrt(s1);
+    vec3 s3 = sqrt(s2);
+    return 0.585122381 * s1 + 0.783140355 * s2 - 0.368262736 * s3;
+}
+
+// Its inverse for display-encoded images (the impostor atlas): a cubic within 0.5/255 of sRGB's.
+vec3 fromDisplay(vec3 c)
+{
+    return c * (c * (c * 0.305306011 + 0.682171111) + 0.012522878);
+}
+
+// A shaded colour as written to the target: tone-mapped, then encoded.
+vec4 displayColor(vec3 c)
+{
+    return vec4(toDisplay(toneMap(c)), 1.0);
 }

@@ -4,8 +4,8 @@
 
 layout(set = 0, binding = kBindingImpostors) uniform sampler2D impostorAtlas;
 
-layout(location = 0) in vec3 inWorld;
-layout(location = 1) in vec2 inUv;
+layout(location = 0) in vec2 inUv;
+layout(location = 1) in vec4 inFog;
 layout(location = 0) out vec4 outColor;
 
 void main()
@@ -13,6 +13,6 @@ void main()
     vec4 c = textureLod(impostorAtlas, inUv, 0.0);
     if (c.a < 0.5)
         discard;
-    // The capture is already lit and tone-mapped; only the fog is the viewer's.
-    outColor = vec4(applyFog(c.rgb, inWorld), 1.0);
+    // The capture is already lit, tone-mapped and encoded; only the fog is the viewer's.
+    outColor = vec4(toDisplay(mix(fromDisplay(c.rgb), inFog.rgb, inFog.a)), 1.0);
 }

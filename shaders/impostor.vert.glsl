@@ -7,8 +7,8 @@
 layout(std430, set = 0, binding = kBindingInstances) readonly buffer Instances { TreeInstance instances[]; };
 layout(std430, set = 0, binding = kBindingMeshes) readonly buffer Meshes { MeshInfo meshes[]; };
 
-layout(location = 0) out vec3 outWorld;
-layout(location = 1) out vec2 outUv;
+layout(location = 0) out vec2 outUv;
+layout(location = 1) out vec4 outFog; // per corner: a far tree's card spans little of the fog's range
 
 const vec2 kCorners[6] = vec2[](vec2(0, 0), vec2(1, 0), vec2(1, 1), vec2(0, 0), vec2(1, 1), vec2(0, 1));
 
@@ -30,6 +30,6 @@ void main()
     float perRow = frame.atlasParams.x, rows = frame.atlasParams.y;
     vec2 cellOrigin = vec2(mod(cell, perRow), floor(cell / perRow));
     outUv = (cellOrigin + vec2(corner.x, 1.0 - corner.y)) / vec2(perRow, rows);
-    outWorld = world;
+    outFog = fogAt(world);
     gl_Position = frame.viewProj * vec4(world, 1.0);
 }

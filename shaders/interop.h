@@ -18,7 +18,7 @@ using uint = uint32_t;
 SYLVA_CONST kBindingFrame = 0;         // uniform FrameUniforms
 SYLVA_CONST kBindingInstances = 1;     // storage TreeInstance[]: one per drawn tree
 SYLVA_CONST kBindingLeaves = 2;        // storage uint[]: leaves, kLeafWords words each
-SYLVA_CONST kBindingLeafTexture = 3;   // combined image sampler: the generated leaf (alpha = blade)
+                                       // 3: free (leaves were textured; shaders/leaf_blade.glsl)
 SYLVA_CONST kBindingBarkTexture = 4;   // combined image sampler: the generated bark
 SYLVA_CONST kBindingShadowMap = 5;     // combined image sampler with depth compare: the sun's shadow map
 SYLVA_CONST kBindingMeshes = 6;        // storage MeshInfo[]: per tree mesh, for impostors

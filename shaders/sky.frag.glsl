@@ -16,5 +16,5 @@ void main()
     glow *= glow;
     glow *= glow;
     color += frame.sunColor.rgb * (disc * 4.0 + glow * glow * 0.08);
-    outColor = vec4(toneMap(color), 1.0);
+    outColor = displayColor(color);
 }

@@ -17,5 +17,5 @@ void main()
     vec3 sun = frame.sunDirection.xyz;
     float diffuse = max(dot(n, sun), 0.0) * sunVisibilityAt(inLight);
     vec3 color = albedo * (ambient(n) + frame.sunColor.rgb * diffuse);
-    outColor = vec4(toneMap(mix(color, inFog.rgb, inFog.a)), 1.0);
+    outColor = displayColor(mix(color, inFog.rgb, inFog.a));
 }

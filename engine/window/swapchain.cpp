@@ -12,13 +12,13 @@ VkFormat chooseSwapchainFormat(const Device& device, VkSurfaceKHR surface)
     VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(device.physical, surface, &count, nullptr));
     std::vector<VkSurfaceFormatKHR> formats(count);
     VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(device.physical, surface, &count, formats.data()));
-    for (VkFormat want : {VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_SRGB})
+    // UNORM: the shaders write sRGB-encoded colours themselves (shaders/common.glsl), and ImGui's
+    // colours are authored encoded.
+    for (VkFormat want : {VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM})
         for (const VkSurfaceFormatKHR& f : formats)
             if (f.format == want && f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR)
                 return want;
-    if (formats.empty())
-        throw VulkanError("the window surface offers no formats");
-    return formats[0].format;
+    throw VulkanError("the window surface offers no 8-bit UNORM format in the sRGB colour space");
 }
 
 bool createSwapchain(const Device& device, VkSurfaceKHR surface, VkFormat format, uint32_t width, uint32_t height,

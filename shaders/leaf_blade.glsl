@@ -1,0 +1,39 @@
+// The leaf blade, drawn from its shape rather than sampled: the design of makeLeafTexture
+// (engine/textures/texture_gen.cpp, which glTF export still writes as a texture) in a few ALU
+// operations. On lavapipe a trilinear sRGB texture fetch per fragment cost more than all the rest
+// of a leaf's shading, for fragments that were mostly discarded.
+// uv: x across the card (0..1), y down it (0 at the tip's end, 1 at the stalk's).
+
+const float kBladeBase = 0.12, kBladeTip = 0.97;
+
+// Signed distance across the card to the blade's (or the stalk's) edge, positive inside; s the
+// fraction along the blade, ax the distance from the midrib.
+float leafBladeDistance(vec2 uv, out float s, out float ax)
+{
+    ax = abs(uv.x - 0.5);
+    float t = 1.0 - uv.y;
+    s = (t - kBladeBase) * (1.0 / (kBladeTip - kBladeBase));
+    // The texture's 0.4 sin(pi s^0.8)(1 - s/4) as a cubic (within 0.013), with its serration.
+    float halfWidth = s > 0.0 && s < 1.0 ? 2.18 * s * (1.0 - s) * (1.0 - 0.73 * s) : -1.0;
+    halfWidth *= 1.0 - 0.035 * abs(2.0 * fract(s * 18.0) - 1.0);
+    float stalk = t < kBladeBase + 0.03 ? 0.012 + 0.006 * clamp(t / kBladeBase, 0.0, 1.0) - ax : -1.0;
+    return max(halfWidth - ax, stalk);
+}
+
+// Linear albedo at a point inside: the pale blade, its midrib and lateral veins (faded out where
+// a vein is thinner than a pixel, as the texture's mipmaps would), darker toward the rim.
+vec3 leafBladeAlbedo(float distance, float s, float ax)
+{
+    const vec3 blade = vec3(0.45, 0.59, 0.31), vein = vec3(0.85, 0.91, 0.60);
+    float phase = s * 9.0 - ax * 7.0;
+    float line = abs(phase - round(phase));
+    float footprint = fwidth(phase) + 1e-4;           // phase units per pixel
+    const float kVeinHalfWidth = 0.044;                // in phase units (0.0035 of the card)
+    float lateral = clamp((kVeinHalfWidth - line) / footprint + 0.5, 0.0, 1.0) *
+                    min(1.0, 2.0 * kVeinHalfWidth / footprint) * sqrt(clamp(1.0 - ax * 2.5, 0.0, 1.0));
+    float midribHalfWidth = 0.010 * (1.0 - 0.6 * clamp(s, 0.0, 1.0));
+    float across = fwidth(ax) + 1e-4;
+    float midrib = clamp((midribHalfWidth - ax) / across + 0.5, 0.0, 1.0) * min(1.0, 2.0 * midribHalfWidth / across);
+    float amount = s <= 0.0 ? 1.0 : max(lateral, midrib);
+    return mix(blade, vein, amount) * (0.75 + 0.25 * clamp(distance * 33.0, 0.0, 1.0));
+}

@@ -1,0 +1,59 @@
+// Leaf cards expanded from leaf instances, for leaf.vert.glsl and leaf_shadow.vert.glsl: four vertices
+// per leaf (two indexed triangles), gl_VertexIndex / 4 the leaf (the indirect command's vertexOffset
+// points at the tree's first leaf), gl_InstanceIndex the tree instance.
+layout(std430, set = 0, binding = kBindingInstances) readonly buffer Instances { TreeInstance instances[]; };
+layout(std430, set = 0, binding = kBindingLeaves) readonly buffer Leaves { uint leafWords[]; };
+
+struct LeafCorner {
+    vec3 world;
+    vec3 normal;
+    vec2 uv;     // x across the card, y from the tip's end (0) to the stalk's (1)
+    vec4 color;  // the leaf's tint
+};
+
+const vec2 kCorners[4] = vec2[](vec2(-0.5, 0.0), vec2(0.5, 0.0), vec2(0.5, 1.0), vec2(-0.5, 1.0));
+
+// The corner of this vertex, the card turned toward `toward` (the eye, or the sun for shadows)
+// as the leaf mode says; `screenAligned` allows the camera-facing mode.
+LeafCorner leafCorner(vec3 toward, bool screenAligned)
+{
+    uint leaf = uint(gl_VertexIndex) / 4u;
+    vec2 corner = kCorners[uint(gl_VertexIndex) % 4u];
+    uint base = leaf * kLeafWords;
+    vec3 position = vec3(uintBitsToFloat(leafWords[base]), uintBitsToFloat(leafWords[base + 1u]),
+                         uintBitsToFloat(leafWords[base + 2u]));
+    float size = uintBitsToFloat(leafWords[base + 3u]);
+    vec4 q = vec4(uintBitsToFloat(leafWords[base + 4u]), uintBitsToFloat(leafWords[base + 5u]),
+                  uintBitsToFloat(leafWords[base + 6u]), uintBitsToFloat(leafWords[base + 7u]));
+
+    TreeInstance inst = instances[gl_InstanceIndex];
+    float scale = inst.positionScale.w;
+    vec3 world = rotateByQuaternion(inst.rotation, position * scale) + inst.positionScale.xyz;
+    vec3 stalk = rotateByQuaternion(inst.rotation, rotateByQuaternion(q, vec3(0, 1, 0)));
+    vec3 blade = rotateByQuaternion(inst.rotation, rotateByQuaternion(q, vec3(0, 0, 1)));
+
+    vec3 toEye = toward == vec3(0) ? normalize(frame.cameraPosition.xyz - world) : toward;
+    uint mode = uint(frame.cameraRight.w);
+    vec3 xAxis, yAxis, normal;
+    if (mode == kLeafModeFacing && screenAligned) {
+        xAxis = frame.cameraRight.xyz;
+        yAxis = frame.cameraUp.xyz;
+        normal = normalize(mix(blade, toEye, 0.5));
+    } else if (mode == kLeafModeCard) {
+        yAxis = stalk;
+        xAxis = normalize(cross(stalk, blade));
+        normal = blade;
+    } else {
+        yAxis = stalk;
+        vec3 side = cross(stalk, toEye);
+        xAxis = dot(side, side) > 1e-8 ? normalize(side) : normalize(cross(stalk, blade));
+        normal = normalize(mix(blade, toEye, 0.5));
+    }
+    float s = size * scale * inst.params.x;
+    LeafCorner c;
+    c.world = world + (xAxis * corner.x + yAxis * corner.y) * s;
+    c.normal = normal;
+    c.uv = vec2(corner.x + 0.5, 1.0 - corner.y);
+    c.color = unpackUnorm4x8(leafWords[base + 8u]);
+    return c;
+}
