@@ -17,9 +17,14 @@ std::vector<uint32_t> simplifyBark(std::span<const MeshVertex> vertices, std::sp
     return out;
 }
 
-std::vector<uint32_t> levelOneBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices)
+SimplifiedBark simplifiedBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices)
 {
-    return simplifyBark(vertices, indices, 0.1f, 0.02f);
+    // The reduced level from the near one: the same bound (errors are measured against the original
+    // positions, which both keep), a smaller input.
+    SimplifiedBark out;
+    out.near = simplifyBark(vertices, indices, 0.0f, kNearBarkError);
+    out.reduced = simplifyBark(vertices, out.near, 0.0f, kReducedBarkError);
+    return out;
 }
 
 void spreadLeaves(std::span<const LeafCard> leaves, LeafCard* out)
@@ -36,6 +41,14 @@ void spreadLeaves(std::span<const LeafCard> leaves, LeafCard* out)
         out[i] = leaves[j];
         j = (j + stride) % n;
     }
+}
+
+float meanLeafSize(std::span<const LeafCard> leaves)
+{
+    double sum = 0;
+    for (const LeafCard& l : leaves)
+        sum += l.size;
+    return leaves.empty() ? 0.0f : float(sum / double(leaves.size()));
 }
 
 } // namespace engine

@@ -15,12 +15,22 @@ namespace engine {
 std::vector<uint32_t> simplifyBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices,
                                    float targetFraction, float targetError);
 
-// The renderer's level-1 bark: a tenth of the triangles within 2% of the tree's size. What
-// Renderer::setTreeMeshes computes and what Renderer::updateTreeMesh expects.
-std::vector<uint32_t> levelOneBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices);
+// The renderer's simplified bark, what Renderer::setTreeMeshes computes and Renderer::updateTreeMesh
+// expects: `near` within kNearBarkError of the tree's size (a third to a half of the triangles; the
+// mesher's rings along smooth branches and around thin ones are what goes), drawn at level 0 instead
+// of the full mesh while that error is under a pixel; `reduced` within kReducedBarkError, level 1's.
+constexpr float kNearBarkError = 0.001f;
+constexpr float kReducedBarkError = 0.005f;
+struct SimplifiedBark {
+    std::vector<uint32_t> near, reduced;
+};
+SimplifiedBark simplifiedBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices);
 
 // Writes `leaves` into `out` in an order where every prefix is spread over the whole tree (a fixed
 // stride permutation), so a level of detail can draw the first n leaves.
 void spreadLeaves(std::span<const LeafCard> leaves, LeafCard* out);
+
+// The mean card size of `leaves` (0 for none): how large a tree's leaves are on screen, for thinning.
+float meanLeafSize(std::span<const LeafCard> leaves);
 
 } // namespace engine

@@ -265,9 +265,9 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
     VK_CHECK(vkDeviceWaitIdle(device_.device));
 
     // Level 1 bark for every mesh, in parallel: simplification is the expensive step here.
-    std::vector<std::vector<uint32_t>> lod1(meshes.size());
+    std::vector<SimplifiedBark> simplified(meshes.size());
     tbb::parallel_for(size_t(0), meshes.size(), [&](size_t m) {
-        lod1[m] = levelOneBark(meshes[m].vertices, meshes[m].indices);
+        simplified[m] = simplifiedBark(meshes[m].vertices, meshes[m].indices);
     });
 
     // Counts, offsets, then one upload per arena. Bytes are copied, not elements, so callers may pass
@@ -275,7 +275,7 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
     size_t vertexCount = 0, indexCount = 0, leafCount = 0, maxLeaves = 0;
     for (size_t m = 0; m < meshes.size(); ++m) {
         vertexCount += meshes[m].vertices.size();
-        indexCount += meshes[m].indices.size() + lod1[m].size();
+        indexCount += meshes[m].indices.size() + simplified[m].near.size() + simplified[m].reduced.size();
         leafCount += meshes[m].leaves.size();
         maxLeaves = std::max(maxLeaves, meshes[m].leaves.size());
     }
@@ -293,26 +293,27 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
         const TreeMeshDesc& d = meshes[m];
         MeshRange r;
         r.vertexOffset = int32_t(v);
-        r.firstIndex[0] = uint32_t(i);
-        r.indexCount[0] = uint32_t(d.indices.size());
-        r.firstIndex[1] = uint32_t(i + d.indices.size());
-        r.indexCount[1] = uint32_t(lod1[m].size());
+        std::span<const uint32_t> levels[3] = {d.indices, simplified[m].near, simplified[m].reduced};
+        for (int level = 0; level < 3; ++level) {
+            r.firstIndex[level] = uint32_t(i);
+            r.indexCount[level] = uint32_t(levels[level].size());
+            if (!levels[level].empty())
+                std::memcpy(indices.data() + i, levels[level].data(), levels[level].size_bytes());
+            i += levels[level].size();
+        }
         r.firstLeaf = uint32_t(l);
         r.leafCount[0] = uint32_t(d.leaves.size());
         r.leafCount[1] = uint32_t((d.leaves.size() + kLod1LeafDivisor - 1) / kLod1LeafDivisor);
+    r.leafSize = meanLeafSize(d.leaves);
+        r.leafSize = meanLeafSize(d.leaves);
         r.boundsMin = d.boundsMin;
         r.boundsMax = d.boundsMax;
         r.impostorCell = -1;
         meshes_.push_back(r);
         if (!d.vertices.empty())
             std::memcpy(vertices.data() + v * sizeof(MeshVertex), d.vertices.data(), d.vertices.size_bytes());
-        if (!d.indices.empty())
-            std::memcpy(indices.data() + i, d.indices.data(), d.indices.size_bytes());
-        if (!lod1[m].empty())
-            std::memcpy(indices.data() + i + d.indices.size(), lod1[m].data(), lod1[m].size() * sizeof(uint32_t));
         spreadLeaves(d.leaves, leaves.data() + l);
         v += d.vertices.size();
-        i += d.indices.size() + lod1[m].size();
         l += d.leaves.size();
     }
 
@@ -406,11 +407,11 @@ void Renderer::updateInstanceBounds()
     }
 }
 
-bool Renderer::updateTreeMesh(uint32_t mesh, const TreeMeshDesc& d, std::span<const uint32_t> lod1Indices)
+bool Renderer::updateTreeMesh(uint32_t mesh, const TreeMeshDesc& d, const SimplifiedBark& simplified)
 {
     if (mesh >= meshes_.size())
         throw std::invalid_argument("updateTreeMesh: no mesh " + std::to_string(mesh));
-    const size_t indexCount = d.indices.size() + lod1Indices.size();
+    const size_t indexCount = d.indices.size() + simplified.near.size() + simplified.reduced.size();
     if ((vertexUsed_ + d.vertices.size()) * sizeof(MeshVertex) > barkVertices_.size ||
         (indexUsed_ + indexCount) * sizeof(uint32_t) > barkIndices_.size ||
         (leafUsed_ + d.leaves.size()) * sizeof(LeafCard) > leafCards_.size || d.leaves.size() > quadCapacity_)
@@ -426,20 +427,22 @@ bool Renderer::updateTreeMesh(uint32_t mesh, const TreeMeshDesc& d, std::span<co
     };
     MeshRange& r = meshes_[mesh];
     r.vertexOffset = int32_t(vertexUsed_);
-    r.firstIndex[0] = uint32_t(indexUsed_);
-    r.indexCount[0] = uint32_t(d.indices.size());
-    r.firstIndex[1] = uint32_t(indexUsed_ + d.indices.size());
-    r.indexCount[1] = uint32_t(lod1Indices.size());
+    std::vector<uint32_t> indices;
+    indices.reserve(indexCount);
+    std::span<const uint32_t> levels[3] = {d.indices, simplified.near, simplified.reduced};
+    for (int level = 0; level < 3; ++level) {
+        r.firstIndex[level] = uint32_t(indexUsed_ + indices.size());
+        r.indexCount[level] = uint32_t(levels[level].size());
+        indices.insert(indices.end(), levels[level].begin(), levels[level].end());
+    }
     r.firstLeaf = uint32_t(leafUsed_);
     r.leafCount[0] = uint32_t(d.leaves.size());
     r.leafCount[1] = uint32_t((d.leaves.size() + kLod1LeafDivisor - 1) / kLod1LeafDivisor);
+    r.leafSize = meanLeafSize(d.leaves);
     r.boundsMin = d.boundsMin;
     r.boundsMax = d.boundsMax;
 
     stage(barkVertices_.buffer, vertexUsed_ * sizeof(MeshVertex), d.vertices.data(), d.vertices.size_bytes());
-    std::vector<uint32_t> indices(indexCount);
-    std::copy(d.indices.begin(), d.indices.end(), indices.begin());
-    std::copy(lod1Indices.begin(), lod1Indices.end(), indices.begin() + std::ptrdiff_t(d.indices.size()));
     stage(barkIndices_.buffer, indexUsed_ * sizeof(uint32_t), indices.data(), indices.size() * sizeof(uint32_t));
     std::vector<LeafCard> leaves(d.leaves.size());
     spreadLeaves(d.leaves, leaves.data());

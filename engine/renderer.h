@@ -16,6 +16,7 @@
 // frame in flight may read); record() never waits.
 #pragma once
 
+#include "lod.h"
 #include "render_types.h"
 #include "vk/device.h"
 #include "vk/resources.h"
@@ -75,11 +76,11 @@ public:
 
     // Replaces mesh `mesh` between frames without waiting for the GPU (a tree regrown after an edit):
     // the new geometry goes into free arena space and is uploaded by the next record(); the old range
-    // stays unused until the next setTreeMeshes(). `lod1Indices` is its level-1 bark (simplifyBark in
-    // lod.h), computed by the caller, off the frame thread. The shadow map and the mesh's impostor are
+    // stays unused until the next setTreeMeshes(). `simplified` is its simplified bark (simplifiedBark
+    // in lod.h), computed by the caller, off the frame thread. The shadow map and the mesh's impostor are
     // refreshed by refreshShadowsAndImpostors(). Returns false when the arenas are full: the caller
     // then rebuilds with setTreeMeshes().
-    bool updateTreeMesh(uint32_t mesh, const TreeMeshDesc& desc, std::span<const uint32_t> lod1Indices);
+    bool updateTreeMesh(uint32_t mesh, const TreeMeshDesc& desc, const SimplifiedBark& simplified);
     // Re-renders the shadow map and the impostors after updateTreeMesh() calls (waits for the GPU: call
     // it once edits settle). Returns whether anything was stale.
     bool refreshShadowsAndImpostors();
@@ -112,12 +113,14 @@ public:
 private:
     struct MeshRange {
         int32_t vertexOffset;
-        uint32_t firstIndex[2], indexCount[2]; // bark triangles per level
+        // Bark triangles: the full mesh, then simplifiedBark's near and reduced ones (lod.h).
+        uint32_t firstIndex[3], indexCount[3];
         uint32_t firstLeaf, leafCount[2];      // a level draws a prefix of the mesh's (spread) leaves
+        float leafSize;                        // mean leaf card size, mesh units
         glm::vec3 boundsMin, boundsMax;
         int32_t impostorCell;                  // -1: no impostor (level 1 instead)
     };
-    VkDrawIndexedIndirectCommand leafCommand(const MeshRange& r, uint32_t level, uint32_t instances,
+    VkDrawIndexedIndirectCommand leafCommand(const MeshRange& r, uint32_t leaves, uint32_t instances,
                                              uint32_t firstInstance) const;
     struct SlotBuffers {
         Buffer uniforms, instances, barkCommands, leafCommands, lines;

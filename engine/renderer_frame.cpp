@@ -37,11 +37,12 @@ void Renderer::recordUploads(VkCommandBuffer cmd, uint32_t slot)
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-VkDrawIndexedIndirectCommand Renderer::leafCommand(const MeshRange& r, uint32_t level, uint32_t instances,
+VkDrawIndexedIndirectCommand Renderer::leafCommand(const MeshRange& r, uint32_t leaves, uint32_t instances,
                                                    uint32_t firstInstance) const
 {
-    // Four vertices a leaf (gl_VertexIndex / 4 is the leaf), six indices from the shared quad list.
-    return {6 * r.leafCount[level], instances, quadFirstIndex_, int32_t(4 * r.firstLeaf), firstInstance};
+    // The first `leaves` of the mesh's (spread) leaves. Four vertices a leaf (gl_VertexIndex / 4 is the
+    // leaf), six indices from the shared quad list.
+    return {6 * leaves, instances, quadFirstIndex_, int32_t(4 * r.firstLeaf), firstInstance};
 }
 
 void Renderer::buildShadowDraws(uint32_t slot)
@@ -67,10 +68,10 @@ void Renderer::buildShadowDraws(uint32_t slot)
         if (count == 0)
             continue;
         const MeshRange& r = meshes_[mesh];
-        if (r.indexCount[1] > 0)
-            bark.push_back({r.indexCount[1], count, r.firstIndex[1], r.vertexOffset, first});
+        if (r.indexCount[kReducedBark] > 0)
+            bark.push_back({r.indexCount[kReducedBark], count, r.firstIndex[kReducedBark], r.vertexOffset, first});
         if (r.leafCount[1] > 0)
-            leaves.push_back(leafCommand(r, 1, count, first));
+            leaves.push_back(leafCommand(r, r.leafCount[1], count, first));
     }
     SlotBuffers& sb = slots_[slot];
     bool replaced = ensureHostBuffer(device_, sb.shadowInstances, std::max<size_t>(gpu.size(), 1) * sizeof(gpu[0]),
@@ -102,7 +103,7 @@ void Renderer::cullAndSelect(const Camera& camera, float aspect, uint32_t viewpo
     frameLeaves_.clear();
     lodStats_ = LodStats{};
     std::vector<uint32_t> levelOf(instanceOrder_.size());
-    std::vector<float> distanceOf(instanceOrder_.size(), 0.0f);
+    std::vector<float> distanceOf(instanceOrder_.size(), 0.0f), pixelsOf(instanceOrder_.size(), 0.0f);
     for (size_t o = 0; o < instanceOrder_.size(); ++o) {
         uint32_t i = instanceOrder_[o];
         const glm::vec4& s = instanceSpheres_[i];
@@ -117,6 +118,7 @@ void Renderer::cullAndSelect(const Camera& camera, float aspect, uint32_t viewpo
         float distance = std::max(glm::length(glm::vec3(s) - camera.position) - s.w, 0.1f);
         distanceOf[o] = distance;
         float pixels = instanceHeights_[i] * k / distance;
+        pixelsOf[o] = pixels;
         uint32_t level = pixels >= options_.lod0Pixels ? 0 : pixels >= options_.lod1Pixels ? 1 : 2;
         if (forcedLod_ >= 0)
             level = uint32_t(forcedLod_);
@@ -136,34 +138,52 @@ void Renderer::cullAndSelect(const Camera& camera, float aspect, uint32_t viewpo
         for (size_t o = 0; o < instanceOrder_.size();) {
             uint32_t mesh = instanceDescs_[instanceOrder_[o]].mesh;
             uint32_t first = uint32_t(frameInstances_.size());
-            float nearest = INFINITY;
+            const MeshRange& r = meshes_[mesh];
+            float nearest = INFINITY, leafPixels = 0, treePixels = 0;
             for (; o < instanceOrder_.size() && instanceDescs_[instanceOrder_[o]].mesh == mesh; ++o) {
                 if (levelOf[o] != level)
                     continue;
                 nearest = std::min(nearest, distanceOf[o]);
+                treePixels = std::max(treePixels, pixelsOf[o]);
                 const TreeInstanceDesc& d = instanceDescs_[instanceOrder_[o]];
+                leafPixels = std::max(leafPixels, r.leafSize * d.scale * k / distanceOf[o]);
                 frameInstances_.push_back({glm::vec4(d.position, d.scale), d.rotation,
                                            glm::vec4(d.barkColor, d.highlighted ? 1.0f : 0.0f),
-                                           glm::vec4(level == 0 ? 1.0f : kLod1LeafScale, float(mesh), 0, 0)});
+                                           glm::vec4(1.0f, float(mesh), 0, 0)});
             }
             uint32_t count = uint32_t(frameInstances_.size()) - first;
             if (count == 0)
                 continue;
             lodStats_.instances[level] += count;
-            const MeshRange& r = meshes_[mesh];
+            // Leaves thinned with distance (and grown to keep the crown's cover), so that no card is
+            // drawn much smaller than kMinLeafPixels: level 0 draws all to a quarter of them, level 1
+            // a quarter to a sixteenth. The group's largest leaves on screen decide for all of it.
+            uint32_t leaves = 0;
+            if (level < 2 && r.leafCount[0] > 0) {
+                float cover = (leafPixels / kMinLeafPixels) * (leafPixels / kMinLeafPixels);
+                float fraction = level == 0 ? std::clamp(cover, 1.0f / kLod1LeafDivisor, 1.0f)
+                                            : std::clamp(cover, kMinLeafFraction, 1.0f / kLod1LeafDivisor);
+                leaves = std::clamp(uint32_t(std::ceil(float(r.leafCount[0]) * fraction)), 1u, r.leafCount[0]);
+                float leafScale = std::sqrt(float(r.leafCount[0]) / float(leaves));
+                for (uint32_t j = first; j < first + count; ++j)
+                    frameInstances_[j].params.x = leafScale;
+            }
             if (level == 2) {
                 lodStats_.triangles[2] += 2ull * count;
                 continue;
             }
-            if (r.indexCount[level] > 0) {
-                frameBark_.push_back({r.indexCount[level], count, r.firstIndex[level], r.vertexOffset, first});
+            // Bark: level 1 draws the reduced mesh; level 0 the near one while its error (a fraction of
+            // the tree's size) is under a pixel on screen, else the full mesh.
+            uint32_t bark = level == 1 ? kReducedBark : treePixels * kNearBarkError <= 1.0f ? kNearBark : kFullBark;
+            if (r.indexCount[bark] > 0) {
+                frameBark_.push_back({r.indexCount[bark], count, r.firstIndex[bark], r.vertexOffset, first});
                 barkKey.push_back(nearest);
             }
-            if (r.leafCount[level] > 0) {
-                frameLeaves_.push_back(leafCommand(r, level, count, first));
+            if (leaves > 0) {
+                frameLeaves_.push_back(leafCommand(r, leaves, count, first));
                 leafKey.push_back(nearest);
             }
-            lodStats_.triangles[level] += (uint64_t(r.indexCount[level] / 3) + 2ull * r.leafCount[level]) * count;
+            lodStats_.triangles[level] += (uint64_t(r.indexCount[bark] / 3) + 2ull * leaves) * count;
         }
         sortByKey(frameBark_, barkKey, barkStart);
         sortByKey(frameLeaves_, leafKey, leafStart);

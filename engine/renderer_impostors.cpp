@@ -86,12 +86,12 @@ void Renderer::captureImpostors()
             shader::DrawConstants c{shader::kPassCapture, 0, 0, 0, proj * view};
             vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(c), &c);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, barkCapturePipeline_);
-            if (r.indexCount[1] > 0)
-                vkCmdDrawIndexed(cmd, r.indexCount[1], 1, r.firstIndex[1], r.vertexOffset, 0);
+            if (r.indexCount[kReducedBark] > 0)
+                vkCmdDrawIndexed(cmd, r.indexCount[kReducedBark], 1, r.firstIndex[kReducedBark], r.vertexOffset, 0);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, leafCapturePipeline_);
             if (r.leafCount[1] > 0)
                 {
-                VkDrawIndexedIndirectCommand quads = leafCommand(r, 1, 1, 0);
+                VkDrawIndexedIndirectCommand quads = leafCommand(r, r.leafCount[1], 1, 0);
                 vkCmdDrawIndexed(cmd, quads.indexCount, 1, quads.firstIndex, quads.vertexOffset, 0);
             }
         }

@@ -14,10 +14,16 @@
 
 namespace engine::detail {
 
-// Level 1: bark simplified by levelOneBark (lod.h); a quarter of the leaves, each twice as large (four
-// times the area) so the crown keeps its cover.
+// Bark index ranges of a mesh (MeshRange::firstIndex): the full mesh and simplifiedBark's (lod.h).
+constexpr uint32_t kFullBark = 0, kNearBark = 1, kReducedBark = 2;
+// Level 1 (and the impostors' and shadows' captures): the reduced bark; a quarter of the leaves, each
+// twice as large (four times the area) so the crown keeps its cover.
 constexpr uint32_t kLod1LeafDivisor = 4;
 constexpr float kLod1LeafScale = 2.0f;
+// Leaves thinned with distance (cullAndSelect): cards are drawn at least about this many pixels
+// large, down to this fraction of a tree's leaves.
+constexpr float kMinLeafPixels = 8.0f;
+constexpr float kMinLeafFraction = 1.0f / 16.0f;
 constexpr uint32_t kMaxAtlasSide = 8192;
 // Radius of the shadow map's region in a scene larger than it (metres): 2048 texels over 300 m.
 constexpr float kShadowRadius = 150.0f;

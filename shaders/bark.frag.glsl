@@ -32,7 +32,7 @@ void main()
 
     vec3 albedo = bark * inColor.rgb * 1.2;
     vec3 sun = frame.sunDirection.xyz;
-    float diffuse = max(dot(n, sun), 0.0) * sunVisibilityAt(inLight);
+    float diffuse = max(dot(n, sun), 0.0) * sunVisibilityFastAt(inLight);
     vec3 color = albedo * (ambient(n) + frame.sunColor.rgb * diffuse);
     if (inColor.w > 0.5)
         color = mix(color, vec3(1.0, 0.75, 0.2), 0.35);

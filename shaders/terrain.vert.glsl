@@ -6,11 +6,12 @@ layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec4 inNormal;
 layout(location = 2) in vec2 inUv;
 
-layout(location = 0) out vec3 outWorld;
-layout(location = 1) out vec3 outNormal;
-layout(location = 2) out vec3 outAlbedo;
-layout(location = 3) out vec4 outLight;
-layout(location = 4) out vec4 outFog;
+// The ground is lit per vertex (its grid is finer than its hills), except the sun's visibility:
+// the fragment stage adds sky light, sun light times visibility and fog.
+layout(location = 0) out vec3 outSky;   // albedo times ambient, fogged
+layout(location = 1) out vec3 outSun;   // albedo times direct sun, fogged
+layout(location = 2) out vec3 outFog;   // fog colour times its amount
+layout(location = 3) out vec4 outLight; // the point in the sun's clip space
 
 float hash(vec2 p)
 {
@@ -30,10 +31,12 @@ void main()
     float patches = noise(inPosition.xz * 0.08) * 0.6 + noise(inPosition.xz * 0.45) * 0.4;
     vec3 grass = mix(vec3(0.07, 0.12, 0.03), vec3(0.15, 0.19, 0.05), patches);
     vec3 soil = vec3(0.17, 0.13, 0.08);
-    outAlbedo = mix(grass, soil, smoothstep(0.62, 0.8, noise(inPosition.xz * 0.05 + 7.0)));
-    outWorld = inPosition;
-    outNormal = normalize(inNormal.xyz);
-    outLight = lightSpace(inPosition, outNormal);
-    outFog = fogAt(inPosition);
+    vec3 albedo = mix(grass, soil, smoothstep(0.62, 0.8, noise(inPosition.xz * 0.05 + 7.0)));
+    vec3 n = normalize(inNormal.xyz);
+    vec4 fog = fogAt(inPosition);
+    outSky = albedo * ambient(n) * (1.0 - fog.a);
+    outSun = albedo * frame.sunColor.rgb * max(dot(n, frame.sunDirection.xyz), 0.0) * (1.0 - fog.a);
+    outFog = fog.rgb * fog.a;
+    outLight = lightSpace(inPosition, n);
     gl_Position = frame.viewProj * vec4(inPosition, 1.0);
 }

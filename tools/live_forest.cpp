@@ -126,7 +126,7 @@ void LiveForest::work()
         if (ok) {
             done.tree = std::move(expanded.trees[0]);
             builder.build(done.tree.spec, done.result);
-            done.lod1 = engine::levelOneBark(
+            done.bark = engine::simplifiedBark(
                 {reinterpret_cast<const engine::MeshVertex*>(done.result.bark.vertices.data()),
                  done.result.bark.vertices.size()},
                 done.result.bark.indices);
@@ -181,7 +181,7 @@ int LiveForest::update(double now, double settleSeconds)
         desc.leaves = {reinterpret_cast<const engine::LeafCard*>(r.leaves.data()), r.leaves.size()};
         desc.boundsMin = r.boundsMin;
         desc.boundsMax = r.boundsMax;
-        if (!renderer_.updateTreeMesh(uint32_t(result), desc, d.lod1))
+        if (!renderer_.updateTreeMesh(uint32_t(result), desc, d.bark))
             rebuild = true;
         ++swapped;
         ++swaps_;

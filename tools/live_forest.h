@@ -69,7 +69,7 @@ private:
         uint64_t version;
         scene::ExpandedTree tree;
         growth::TreeResult result;
-        std::vector<uint32_t> lod1;
+        engine::SimplifiedBark bark;
         double seconds;
     };
 

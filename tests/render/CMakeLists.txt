@@ -10,3 +10,9 @@ target_compile_definitions(render_tests PRIVATE SYLVA_SOURCE_DIR="${PROJECT_SOUR
 # One process for all cases: instance and device creation cost ~0.3 s with the layer, so they are shared.
 add_test(NAME render.goldens COMMAND render_tests)
 set_tests_properties(render.goldens PROPERTIES LABELS "vulkan;no-sanitizer" TIMEOUT 600)
+
+# Level-of-detail geometry without a device (also under the sanitizers).
+add_executable(lod_tests lod_test.cpp)
+target_link_libraries(lod_tests PRIVATE sylva_engine sylva_growth GTest::gtest_main)
+target_include_directories(lod_tests PRIVATE ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(lod_tests DISCOVERY_TIMEOUT 60)

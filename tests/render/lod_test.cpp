@@ -1,0 +1,104 @@
+// Level-of-detail geometry (engine/lod.h) on a grown tree: simplified bark levels and leaf helpers.
+// No device needed, so these also run under the sanitizers.
+#include "engine/lod.h"
+#include "growth/tree_builder.h"
+#include "tests/growth/test_trees.h"
+
+#include <gtest/gtest.h>
+#include <glm/common.hpp>
+
+#include <cfloat>
+#include <cstring>
+
+namespace {
+
+struct GrownMesh {
+    growth::TreeResult tree;
+    std::span<const engine::MeshVertex> vertices;
+};
+
+GrownMesh grow()
+{
+    GrownMesh m;
+    growth::TreeBuilder builder;
+    builder.build(growth::testing::twoVolumeTree(11), m.tree);
+    m.vertices = {reinterpret_cast<const engine::MeshVertex*>(m.tree.bark.vertices.data()), m.tree.bark.vertices.size()};
+    return m;
+}
+
+// Bounds of the vertices a triangle list uses.
+void usedBounds(std::span<const engine::MeshVertex> v, std::span<const uint32_t> indices, glm::vec3& lo, glm::vec3& hi)
+{
+    lo = glm::vec3(FLT_MAX);
+    hi = glm::vec3(-FLT_MAX);
+    for (uint32_t i : indices) {
+        lo = glm::min(lo, v[i].position);
+        hi = glm::max(hi, v[i].position);
+    }
+}
+
+TEST(SimplifiedBark, LevelsHaveFewerTrianglesAndKeepTheTreesExtent)
+{
+    GrownMesh m = grow();
+    const std::vector<uint32_t>& full = m.tree.bark.indices;
+    ASSERT_GT(full.size(), 3000u);
+    engine::SimplifiedBark s = engine::simplifiedBark(m.vertices, full);
+    ASSERT_EQ(s.near.size() % 3, 0u);
+    ASSERT_EQ(s.reduced.size() % 3, 0u);
+    // The mesher's rings along smooth, thin branches are what the near level drops: at most 60% stay.
+    EXPECT_LT(s.near.size(), full.size() * 6 / 10);
+    EXPECT_GT(s.near.size(), 0u);
+    EXPECT_LE(s.reduced.size(), s.near.size());
+    for (uint32_t i : s.near)
+        ASSERT_LT(i, m.vertices.size());
+    for (uint32_t i : s.reduced)
+        ASSERT_LT(i, m.vertices.size());
+
+    // No branch goes missing: the used bounds stay within the error bound of the full mesh's.
+    glm::vec3 lo, hi, nearLo, nearHi, reducedLo, reducedHi;
+    usedBounds(m.vertices, full, lo, hi);
+    usedBounds(m.vertices, s.near, nearLo, nearHi);
+    usedBounds(m.vertices, s.reduced, reducedLo, reducedHi);
+    const float extent = glm::max(hi.x - lo.x, glm::max(hi.y - lo.y, hi.z - lo.z));
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(nearLo[a], lo[a], engine::kNearBarkError * extent * 2);
+        EXPECT_NEAR(nearHi[a], hi[a], engine::kNearBarkError * extent * 2);
+        EXPECT_NEAR(reducedLo[a], lo[a], engine::kReducedBarkError * extent * 2);
+        EXPECT_NEAR(reducedHi[a], hi[a], engine::kReducedBarkError * extent * 2);
+    }
+}
+
+TEST(SimplifiedBark, IsDeterministic)
+{
+    GrownMesh m = grow();
+    engine::SimplifiedBark a = engine::simplifiedBark(m.vertices, m.tree.bark.indices);
+    engine::SimplifiedBark b = engine::simplifiedBark(m.vertices, m.tree.bark.indices);
+    EXPECT_EQ(a.near, b.near);
+    EXPECT_EQ(a.reduced, b.reduced);
+}
+
+TEST(LeafHelpers, SpreadVisitsEveryLeafOnceAndMeanSizeAverages)
+{
+    std::vector<engine::LeafCard> leaves(1000);
+    for (size_t i = 0; i < leaves.size(); ++i) {
+        leaves[i] = {};
+        leaves[i].position = glm::vec3(float(i), 0, 0);
+        leaves[i].size = i % 2 ? 0.1f : 0.3f;
+    }
+    std::vector<engine::LeafCard> spread(leaves.size());
+    engine::spreadLeaves(leaves, spread.data());
+    std::vector<int> seen(leaves.size(), 0);
+    for (const engine::LeafCard& l : spread)
+        seen[size_t(l.position.x)]++;
+    for (int n : seen)
+        EXPECT_EQ(n, 1);
+    // A prefix (what a thinned level draws) spans the whole tree, not its first branches.
+    float maxInPrefix = 0;
+    for (size_t i = 0; i < 100; ++i)
+        maxInPrefix = std::max(maxInPrefix, spread[i].position.x);
+    EXPECT_GT(maxInPrefix, 900.0f);
+    EXPECT_FLOAT_EQ(engine::meanLeafSize(leaves), 0.2f);
+    EXPECT_EQ(engine::meanLeafSize({}), 0.0f);
+}
+
+} // namespace
