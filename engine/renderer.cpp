@@ -105,9 +105,9 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
     VkSamplerCreateInfo clamped = sampler;
     clamped.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
     clamped.addressModeU = clamped.addressModeV = clamped.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    clamped.maxLod = 0;
-    VK_CHECK(vkCreateSampler(dev, &clamped, nullptr, &atlasSampler_));
+    VK_CHECK(vkCreateSampler(dev, &clamped, nullptr, &atlasSampler_)); // the atlas's mips; one level for the photo
     VkSamplerCreateInfo shadow = clamped;
+    shadow.maxLod = 0;
     shadow.compareEnable = VK_TRUE;
     shadow.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
     VK_CHECK(vkCreateSampler(dev, &shadow, nullptr, &shadowSampler_));
@@ -325,14 +325,27 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
 
     // Impostor atlas: one cell per mesh, as many as fit in an 8192-pixel square.
     destroyImage(device_, impostorAtlas_);
-    uint32_t perRow = std::max(1u, kMaxAtlasSide / options_.impostorWidth);
-    uint32_t maxRows = kMaxAtlasSide / options_.impostorHeight;
+    cellWidth_ = options_.impostorWidth;
+    cellHeight_ = options_.impostorHeight;
+    for (int halvings = 0; halvings < 2 && (kMaxAtlasSide / cellWidth_) * (kMaxAtlasSide / cellHeight_) < meshes.size();
+         ++halvings) {
+        cellWidth_ /= 2;
+        cellHeight_ /= 2;
+    }
+    uint32_t perRow = std::max(1u, kMaxAtlasSide / cellWidth_);
+    uint32_t maxRows = kMaxAtlasSide / cellHeight_;
     uint32_t cells = std::min<uint32_t>(uint32_t(meshes.size()), perRow * maxRows);
     atlasPerRow_ = std::max(1u, std::min(perRow, cells));
     atlasRows_ = std::max(1u, (cells + atlasPerRow_ - 1) / atlasPerRow_);
-    impostorAtlas_ = createImage(device_, {atlasPerRow_ * options_.impostorWidth, atlasRows_ * options_.impostorHeight,
-                                           options_.colorFormat,
-                                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, 1});
+    // Mips down to cells 8 pixels wide, for far trees (without them the minified atlas aliases and
+    // its scattered fetches miss the caches).
+    uint32_t atlasMips = 1;
+    while ((cellWidth_ >> atlasMips) >= 8)
+        ++atlasMips;
+    impostorAtlas_ = createImage(device_, {atlasPerRow_ * cellWidth_, atlasRows_ * cellHeight_, options_.colorFormat,
+                                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                               VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                           atlasMips});
     for (uint32_t m = 0; m < meshes_.size(); ++m) {
         if (options_.lod1Pixels > 0 && m < cells)
             meshes_[m].impostorCell = int32_t(m);

@@ -41,14 +41,17 @@ struct RendererOptions {
     // A tree at least this many pixels tall on screen is drawn at level 0, at least lod1Pixels at
     // level 1, smaller ones as impostors. lod1Pixels = 0 turns impostors off.
     float lod0Pixels = 420.0f;
-    float lod1Pixels = 150.0f;
-    uint32_t impostorWidth = 96, impostorHeight = 128; // atlas cell, pixels
+    float lod1Pixels = 280.0f;
+    // Impostor atlas cell, pixels: about 1:1 for a tree lod1Pixels tall. Halved (down to a quarter)
+    // while a scene's meshes do not fit an 8192-pixel square.
+    uint32_t impostorWidth = 192, impostorHeight = 256;
 };
 
 struct LodStats {
     uint32_t instances[3] = {}; // drawn at level 0, level 1, as impostors
     uint32_t culled = 0;
     uint64_t triangles[3] = {};
+    uint64_t leaves[2] = {};    // leaf cards drawn at level 0 and level 1 (after thinning)
 };
 
 // Where a frame goes. The colour image must allow COLOR_ATTACHMENT usage; the depth image is the
@@ -148,7 +151,7 @@ private:
     void cullAndSelect(const Camera& camera, float aspect, uint32_t viewportHeight, uint32_t slot);
     void drawTrees(VkCommandBuffer cmd, VkBuffer barkCommands, uint32_t barkCount, VkBuffer leafCommands,
                    uint32_t leafCount, uint32_t pass);
-    shader::FrameUniforms frameUniforms(const Camera& camera, float aspect) const;
+    shader::FrameUniforms frameUniforms(const Camera& camera, float aspect, uint32_t viewportHeight) const;
 
     const Device& device_;
     RendererOptions options_;
@@ -169,6 +172,7 @@ private:
     GpuImage barkTexture_, shadowMap_, impostorAtlas_;
     VkSampler textureSampler_ = VK_NULL_HANDLE, shadowSampler_ = VK_NULL_HANDLE, atlasSampler_ = VK_NULL_HANDLE;
     uint32_t atlasPerRow_ = 1, atlasRows_ = 1;
+    uint32_t cellWidth_ = 0, cellHeight_ = 0; // the atlas's cells (RendererOptions::impostorWidth, or less)
 
     Buffer barkVertices_, barkIndices_, leafCards_, meshInfos_;
     size_t vertexUsed_ = 0, indexUsed_ = 0, leafUsed_ = 0; // elements; capacities are the buffers' sizes

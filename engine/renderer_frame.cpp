@@ -180,6 +180,7 @@ void Renderer::cullAndSelect(const Camera& camera, float aspect, uint32_t viewpo
                 barkKey.push_back(nearest);
             }
             if (leaves > 0) {
+                lodStats_.leaves[level] += uint64_t(leaves) * count;
                 frameLeaves_.push_back(leafCommand(r, leaves, count, first));
                 leafKey.push_back(nearest);
             }
@@ -277,7 +278,7 @@ void Renderer::renderShadowMap(VkCommandBuffer cmd, uint32_t slot)
     shadowDirty_ = false;
 }
 
-shader::FrameUniforms Renderer::frameUniforms(const Camera& camera, float aspect) const
+shader::FrameUniforms Renderer::frameUniforms(const Camera& camera, float aspect, uint32_t viewportHeight) const
 {
     shader::FrameUniforms u{};
     u.viewProj = viewProjection(camera, aspect);
@@ -293,7 +294,7 @@ shader::FrameUniforms Renderer::frameUniforms(const Camera& camera, float aspect
     u.skyHorizon = glm::vec4(lighting_.skyHorizon, lighting_.fogDensity);
     u.skyZenith = glm::vec4(lighting_.skyZenith, 0);
     u.shadowParams = glm::vec4(1.0f / float(shadowMap_.width), 0.0005f, 0, 0);
-    u.atlasParams = glm::vec4(float(atlasPerRow_), float(atlasRows_), 0, 0);
+    u.atlasParams = glm::vec4(float(atlasPerRow_), float(atlasRows_), float(cellHeight_), float(viewportHeight));
     return u;
 }
 
@@ -336,7 +337,7 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
         stats.shadowRendered = true;
         stats.drawCalls += (slots_[slot].shadowBarkCount > 0) + (slots_[slot].shadowLeafCount > 0);
     }
-    shader::FrameUniforms u = frameUniforms(camera, aspect);
+    shader::FrameUniforms u = frameUniforms(camera, aspect, target.height);
     std::memcpy(sb.uniforms.mapped, &u, sizeof(u));
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &sets_[slot], 0, nullptr);
 
@@ -400,7 +401,7 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
     }
 
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipeline_);
-    vkCmdDraw(cmd, 3, 1, 0, 0);
+    vkCmdDraw(cmd, 6 * shader::kSkyColumns * shader::kSkyRows, 1, 0, 0);
     stats.drawCalls++;
 
     if (backdropVisible_ && overlaysVisible_) {

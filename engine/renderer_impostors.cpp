@@ -68,10 +68,8 @@ void Renderer::captureImpostors()
             if (r.impostorCell < 0)
                 continue;
             uint32_t col = uint32_t(r.impostorCell) % atlasPerRow_, row = uint32_t(r.impostorCell) / atlasPerRow_;
-            VkViewport vp{float(col * options_.impostorWidth), float(row * options_.impostorHeight),
-                          float(options_.impostorWidth), float(options_.impostorHeight), 0, 1};
-            VkRect2D scissor{{int32_t(col * options_.impostorWidth), int32_t(row * options_.impostorHeight)},
-                             {options_.impostorWidth, options_.impostorHeight}};
+            VkViewport vp{float(col * cellWidth_), float(row * cellHeight_), float(cellWidth_), float(cellHeight_), 0, 1};
+            VkRect2D scissor{{int32_t(col * cellWidth_), int32_t(row * cellHeight_)}, {cellWidth_, cellHeight_}};
             vkCmdSetViewport(cmd, 0, 1, &vp);
             vkCmdSetScissor(cmd, 0, 1, &scissor);
             // The same framing the impostor card uses: centred on the bounds, as wide as the wider
@@ -96,12 +94,10 @@ void Renderer::captureImpostors()
             }
         }
         vkCmdEndRendering(cmd);
-        VkImageMemoryBarrier2 after = imageBarrier(
-            impostorAtlas_.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-        pipelineBarrier(cmd, &after, 1);
+        // The background is transparent black, so the mips hold colour premultiplied by coverage
+        // (impostor.frag.glsl divides it out).
+        recordMipChain(cmd, impostorAtlas_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
     });
     destroyImage(device_, depth);
 }

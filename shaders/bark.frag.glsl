@@ -8,7 +8,7 @@ layout(location = 0) in vec3 inWorld;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
 layout(location = 3) in vec4 inColor;
-layout(location = 4) in vec4 inLight;
+layout(location = 4) in vec3 inLight;
 layout(location = 5) in vec4 inFog;
 
 layout(location = 0) out vec4 outColor;
@@ -32,9 +32,9 @@ void main()
 
     vec3 albedo = bark * inColor.rgb * 1.2;
     vec3 sun = frame.sunDirection.xyz;
-    float diffuse = max(dot(n, sun), 0.0) * sunVisibilityFastAt(inLight);
+    float diffuse = max(dot(n, sun), 0.0) * sunVisibility(inLight);
     vec3 color = albedo * (ambient(n) + frame.sunColor.rgb * diffuse);
     if (inColor.w > 0.5)
         color = mix(color, vec3(1.0, 0.75, 0.2), 0.35);
-    outColor = displayColor(mix(color, inFog.rgb, inFog.a));
+    outColor = vec4(displayColor(mix(color, inFog.rgb, inFog.a)), 1.0);
 }

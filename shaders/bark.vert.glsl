@@ -14,7 +14,7 @@ layout(location = 0) out vec3 outWorld;
 layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec2 outUv;
 layout(location = 3) out vec4 outColor;
-layout(location = 4) out vec4 outLight;
+layout(location = 4) out vec3 outLight;
 layout(location = 5) out vec4 outFog;
 
 void main()

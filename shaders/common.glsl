@@ -20,10 +20,12 @@ vec3 skyColor(vec3 dir)
     return mix(frame.skyHorizon.rgb, frame.skyZenith.rgb, sqrt(up));
 }
 
-// Vertex stage: the point in the sun's clip space, pushed off the surface against acne.
-vec4 lightSpace(vec3 worldPos, vec3 normal)
+// Vertex stage: the point in the shadow map's space (uv in xy, biased depth in z; the sun's
+// projection is orthographic, so this interpolates exactly), pushed off the surface against acne.
+vec3 lightSpace(vec3 worldPos, vec3 normal)
 {
-    return frame.lightViewProj * vec4(worldPos + normal * 0.03, 1.0);
+    vec4 p = frame.lightViewProj * vec4(worldPos + normal * 0.03, 1.0);
+    return vec3(p.xy * 0.5 + 0.5, p.z - frame.shadowParams.y);
 }
 
 // Vertex stage: the fog toward a point, rgb its colour (the sky near the horizon that way), a amount.
@@ -35,35 +37,16 @@ vec4 fogAt(vec3 worldPos)
     return vec4(skyColor(normalize(vec3(toPoint.x, 0.05 * dist + 1e-6, toPoint.z))), amount);
 }
 
-// Fraction of sunlight reaching a point given in the sun's clip space: four bilinear depth-compare
-// taps (each a 2x2 PCF in the sampler), so soft edges cost four samples.
-float sunVisibilityAt(vec4 p)
+// Fraction of sunlight reaching a point given by lightSpace(): one bilinear depth-compare tap (a 2x2
+// PCF in the sampler). Per fragment on bark and ground (four taps cost the ground 3 ms a frame on
+// lavapipe); per corner on leaves, which are about a shadow-map texel large (2048 over at most 300 m).
+float sunVisibility(vec3 p)
 {
     if (frame.sunDirection.w < 0.5)
         return 1.0;
-    p.xyz /= p.w;
-    vec2 uv = p.xy * 0.5 + 0.5;
-    if (uv.x <= 0.0 || uv.y <= 0.0 || uv.x >= 1.0 || uv.y >= 1.0 || p.z >= 1.0)
+    if (p.x <= 0.0 || p.y <= 0.0 || p.x >= 1.0 || p.y >= 1.0 || p.z >= 1.0)
         return 1.0;
-    float texel = frame.shadowParams.x;
-    float z = p.z - frame.shadowParams.y;
-    return 0.25 * (textureLod(shadowMap, vec3(uv + vec2(-0.75, -0.75) * texel, z), 0.0) +
-                   textureLod(shadowMap, vec3(uv + vec2(0.75, -0.75) * texel, z), 0.0) +
-                   textureLod(shadowMap, vec3(uv + vec2(-0.75, 0.75) * texel, z), 0.0) +
-                   textureLod(shadowMap, vec3(uv + vec2(0.75, 0.75) * texel, z), 0.0));
-}
-
-// One bilinear tap, usable in the vertex stage: leaves take it per corner, since a leaf is about as
-// large as a shadow-map texel (2048 texels over at most 300 m) and their cut-outs hide the rest.
-float sunVisibilityFastAt(vec4 p)
-{
-    if (frame.sunDirection.w < 0.5)
-        return 1.0;
-    p.xyz /= p.w;
-    vec2 uv = p.xy * 0.5 + 0.5;
-    if (uv.x <= 0.0 || uv.y <= 0.0 || uv.x >= 1.0 || uv.y >= 1.0 || p.z >= 1.0)
-        return 1.0;
-    return textureLod(shadowMap, vec3(uv, p.z - frame.shadowParams.y), 0.0);
+    return textureLod(shadowMap, p, 0.0);
 }
 
 // Hemispheric ambient: sky from above, warm ground bounce from below.
@@ -90,14 +73,10 @@ vec3 toDisplay(vec3 c)
     return 0.585122381 * s1 + 0.783140355 * s2 - 0.368262736 * s3;
 }
 
-// Its inverse for display-encoded images (the impostor atlas): a cubic within 0.5/255 of sRGB's.
-vec3 fromDisplay(vec3 c)
+// A shaded colour as written to the target: tone-mapped, then encoded. Its square roots and divisions
+// are a large part of a cheap fragment shader on the CPU, so surfaces whose colour varies smoothly
+// (ground, sky, leaves, impostors' fog) encode per vertex and interpolate encoded colours.
+vec3 displayColor(vec3 c)
 {
-    return c * (c * (c * 0.305306011 + 0.682171111) + 0.012522878);
-}
-
-// A shaded colour as written to the target: tone-mapped, then encoded.
-vec4 displayColor(vec3 c)
-{
-    return vec4(toDisplay(toneMap(c)), 1.0);
+    return toDisplay(toneMap(c));
 }

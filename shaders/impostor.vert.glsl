@@ -8,7 +8,11 @@ layout(std430, set = 0, binding = kBindingInstances) readonly buffer Instances {
 layout(std430, set = 0, binding = kBindingMeshes) readonly buffer Meshes { MeshInfo meshes[]; };
 
 layout(location = 0) out vec2 outUv;
-layout(location = 1) out vec4 outFog; // per corner: a far tree's card spans little of the fog's range
+// The fog per corner (a far tree's card spans little of its range). The atlas holds encoded colours;
+// they are mixed with the fog in a gamma-2 space (square, mix, square root), near enough to sRGB's
+// for a mix and exact at both ends: rgb the encoded fog colour squared times the amount, a 1 - amount.
+layout(location = 1) out vec4 outFog;
+layout(location = 2) out float outLod;     // the atlas mip whose cell is about as tall as the card
 
 const vec2 kCorners[6] = vec2[](vec2(0, 0), vec2(1, 0), vec2(1, 1), vec2(0, 0), vec2(1, 1), vec2(0, 1));
 
@@ -30,6 +34,13 @@ void main()
     float perRow = frame.atlasParams.x, rows = frame.atlasParams.y;
     vec2 cellOrigin = vec2(mod(cell, perRow), floor(cell / perRow));
     outUv = (cellOrigin + vec2(corner.x, 1.0 - corner.y)) / vec2(perRow, rows);
-    outFog = fogAt(world);
+    // The card's height on screen, from its base and top (the same for all its corners).
+    vec4 base = frame.viewProj * vec4(centre, 1.0);
+    vec4 top = frame.viewProj * vec4(centre + vec3(0, (hi.y - lo.y) * scale, 0), 1.0);
+    float pixels = abs(top.y / top.w - base.y / base.w) * 0.5 * frame.atlasParams.w;
+    outLod = max(log2(frame.atlasParams.z / max(pixels, 1.0)), 0.0);
+    vec4 fog = fogAt(world);
+    vec3 encoded = toDisplay(fog.rgb);
+    outFog = vec4(encoded * encoded * fog.a, 1.0 - fog.a);
     gl_Position = frame.viewProj * vec4(world, 1.0);
 }

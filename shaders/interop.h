@@ -33,6 +33,9 @@ SYLVA_CONST kPassCapture = 2;          // ... or draw one mesh into its impostor
 SYLVA_CONST kPassBackdrop = 3;         // ... or the reference photo: captureViewProj's columns hold its
                                        // corners (xyz) and w of column 0 its opacity
 
+SYLVA_CONST kSkyColumns = 32;         // the sky's screen grid (sky.vert.glsl): 6 vertices a cell
+SYLVA_CONST kSkyRows = 18;
+
 SYLVA_CONST kLeafModeAxis = 0;         // leaves turn about their stalk axis toward the camera
 SYLVA_CONST kLeafModeFacing = 1;       // leaves face the camera (screen-aligned)
 SYLVA_CONST kLeafModeCard = 2;         // leaves keep their grown 3D orientation
@@ -50,7 +53,8 @@ struct FrameUniforms {
     vec4 skyHorizon;       // rgb, w = fog density per metre
     vec4 skyZenith;        // rgb, w unused
     vec4 shadowParams;     // x = 1 / shadow map size, y = depth bias, zw unused
-    vec4 atlasParams;      // x = impostor cells per atlas row, y = atlas rows, zw unused
+    vec4 atlasParams;      // x = impostor cells per atlas row, y = atlas rows, z = cell height and
+                           // w = viewport height, pixels
 };
 
 // Per drawn tree. std430.

@@ -3,18 +3,19 @@
 #include "common.glsl"
 #include "leaf_blade.glsl"
 
-// Lit per corner by leaf.vert.glsl: here only the blade's shape and colour, and the tone curve.
-layout(location = 0) in vec4 inUvLight;  // xy uv, zw light rg
-layout(location = 1) in vec4 inLightFog; // x light b, yzw fog colour times its amount
+// Lit and encoded per corner by leaf.vert.glsl (the blade's and the veins' colours): here only the
+// blade's shape, its veins and its rim.
+layout(location = 0) in vec4 inUvBlade; // xy uv, zw encoded blade colour rg
+layout(location = 1) in vec4 inBladeVein; // x blade b, yzw encoded vein colour
 
 layout(location = 0) out vec4 outColor;
 
 void main()
 {
     float s, ax;
-    float distance = leafBladeDistance(inUvLight.xy, s, ax);
+    float distance = leafBladeDistance(inUvBlade.xy, s, ax);
     if (distance < 0.0)
         discard;
-    vec3 light = vec3(inUvLight.zw, inLightFog.x);
-    outColor = displayColor(leafBladeAlbedo(distance, s, ax) * light + inLightFog.yzw);
+    vec3 blade = vec3(inUvBlade.zw, inBladeVein.x);
+    outColor = vec4(mix(blade, inBladeVein.yzw, leafVeinAmount(s, ax)) * leafRimShade(distance), 1.0);
 }

@@ -4,10 +4,10 @@
 #include "leaf_card.glsl"
 
 // Leaves in the main and capture passes. A leaf is a few centimetres across, a few pixels on screen,
-// about a shadow-map texel: it is lit per corner (sun, shadow, translucency, fog), and the fragment
-// stage only draws the blade (leaf_blade.glsl) and scales it by that light.
-layout(location = 0) out vec4 outUvLight;  // xy uv, zw light rg
-layout(location = 1) out vec4 outLightFog; // x light b, yzw fog colour times its amount
+// about a shadow-map texel: it is lit per corner (sun, shadow, translucency, fog) and its two colours
+// (blade and vein) encoded there; the fragment stage draws the blade and mixes them.
+layout(location = 0) out vec4 outUvBlade;  // xy uv, zw encoded blade colour rg
+layout(location = 1) out vec4 outBladeVein; // x blade b, yzw encoded vein colour
 
 void main()
 {
@@ -15,15 +15,19 @@ void main()
     vec3 eye = normalize(frame.cameraPosition.xyz - c.world);
     vec3 n = dot(c.normal, eye) < 0.0 ? -c.normal : c.normal;
     vec3 sun = frame.sunDirection.xyz;
-    float visibility = sunVisibilityFastAt(lightSpace(c.world, n));
+    float visibility = sunVisibility(lightSpace(c.world, n));
     // Wrapped diffuse for the side facing the sun, translucency for light coming through the blade.
     float diffuse = max(dot(n, sun) * 0.6 + 0.4, 0.0);
     float through = max(dot(-eye, sun), 0.0);
     float translucency = through * through * through * 0.6;
     vec4 fog = fogAt(c.world);
     vec3 light = c.color.rgb * (ambient(n) + frame.sunColor.rgb * (diffuse + translucency) * visibility) * (1.0 - fog.a);
-    outUvLight = vec4(c.uv, light.rg);
-    outLightFog = vec4(light.b, fog.rgb * fog.a);
+    vec3 blade = displayColor(kBladeAlbedo * light + fog.rgb * fog.a);
+    // The veins' colour as the blade's times the ratio of their encoded albedos (encoding is near a
+    // power law): a second encoding per corner cost a tenth of the leaves' vertex work.
+    vec3 vein = min(blade * kVeinOverBlade, vec3(1.0));
+    outUvBlade = vec4(c.uv, blade.rg);
+    outBladeVein = vec4(blade.b, vein);
     mat4 viewProj = draw.pass == kPassCapture ? draw.captureViewProj : frame.viewProj;
     gl_Position = viewProj * vec4(c.world, 1.0);
 }

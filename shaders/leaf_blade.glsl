@@ -1,4 +1,4 @@
-// The leaf blade, drawn from its shape rather than sampled: the design of makeLeafTexture
+// Fragment stage. The leaf blade, drawn from its shape rather than sampled: the design of makeLeafTexture
 // (engine/textures/texture_gen.cpp, which glTF export still writes as a texture) in a few ALU
 // operations. On lavapipe a trilinear sRGB texture fetch per fragment cost more than all the rest
 // of a leaf's shading, for fragments that were mostly discarded.
@@ -20,11 +20,10 @@ float leafBladeDistance(vec2 uv, out float s, out float ax)
     return max(halfWidth - ax, stalk);
 }
 
-// Linear albedo at a point inside: the pale blade, its midrib and lateral veins (faded out where
-// a vein is thinner than a pixel, as the texture's mipmaps would), darker toward the rim.
-vec3 leafBladeAlbedo(float distance, float s, float ax)
+// How much of a fragment is vein: the midrib and the lateral veins, faded out where a vein is thinner
+// than a pixel (as the texture's mipmaps did).
+float leafVeinAmount(float s, float ax)
 {
-    const vec3 blade = vec3(0.45, 0.59, 0.31), vein = vec3(0.85, 0.91, 0.60);
     float phase = s * 9.0 - ax * 7.0;
     float line = abs(phase - round(phase));
     float footprint = fwidth(phase) + 1e-4;           // phase units per pixel
@@ -34,6 +33,11 @@ vec3 leafBladeAlbedo(float distance, float s, float ax)
     float midribHalfWidth = 0.010 * (1.0 - 0.6 * clamp(s, 0.0, 1.0));
     float across = fwidth(ax) + 1e-4;
     float midrib = clamp((midribHalfWidth - ax) / across + 0.5, 0.0, 1.0) * min(1.0, 2.0 * midribHalfWidth / across);
-    float amount = s <= 0.0 ? 1.0 : max(lateral, midrib);
-    return mix(blade, vein, amount) * (0.75 + 0.25 * clamp(distance * 33.0, 0.0, 1.0));
+    return s <= 0.0 ? 1.0 : max(lateral, midrib);
+}
+
+// The blade darkens toward its rim; a factor on encoded colour, as the texture's design applied it.
+float leafRimShade(float distance)
+{
+    return 0.88 + 0.12 * clamp(distance * 33.0, 0.0, 1.0);
 }

@@ -4,6 +4,11 @@
 layout(std430, set = 0, binding = kBindingInstances) readonly buffer Instances { TreeInstance instances[]; };
 layout(std430, set = 0, binding = kBindingLeaves) readonly buffer Leaves { uint leafWords[]; };
 
+// The blade's two colours, linear, which leaf.vert.glsl lights and the fragment stage mixes
+// (leaf_blade.glsl): the pale blade and its veins (makeLeafTexture's, decoded).
+const vec3 kBladeAlbedo = vec3(0.45, 0.59, 0.31);
+const vec3 kVeinOverBlade = vec3(0.93 / 0.78, 0.96 / 0.88, 0.80 / 0.66); // encoded vein / blade
+
 struct LeafCorner {
     vec3 world;
     vec3 normal;
@@ -11,7 +16,9 @@ struct LeafCorner {
     vec4 color;  // the leaf's tint
 };
 
-const vec2 kCorners[4] = vec2[](vec2(-0.5, 0.0), vec2(0.5, 0.0), vec2(0.5, 1.0), vec2(-0.5, 1.0));
+// The card trimmed to the blade (leaf_blade.glsl: |x| <= 0.37, y <= 0.97 in card units): a quarter
+// less area than the unit square the leaf's size names, which lavapipe pays for in rasterized blocks.
+const vec2 kCorners[4] = vec2[](vec2(-0.38, 0.0), vec2(0.38, 0.0), vec2(0.38, 0.98), vec2(-0.38, 0.98));
 
 // The corner of this vertex, the card turned toward `toward` (the eye, or the sun for shadows)
 // as the leaf mode says; `screenAligned` allows the camera-facing mode.

@@ -1,20 +1,20 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "sky.glsl"
 
 layout(location = 0) in vec3 inRay;
+layout(location = 1) in vec3 inColor; // encoded per vertex, without the sun's disc
 layout(location = 0) out vec4 outColor;
 
 void main()
 {
-    vec3 dir = normalize(inRay);
-    vec3 color = skyColor(dir);
-    float sunAmount = max(dot(dir, frame.sunDirection.xyz), 0.0);
-    // A sun disc and a glow around it, from smoothsteps rather than high powers.
-    float disc = smoothstep(0.9993, 0.9996, sunAmount);
-    float glow = sunAmount * sunAmount;
-    glow *= glow;
-    glow *= glow;
-    color += frame.sunColor.rgb * (disc * 4.0 + glow * glow * 0.08);
-    outColor = displayColor(color);
+    vec3 color = inColor;
+    float sunAmount = dot(inRay, frame.sunDirection.xyz) * inversesqrt(dot(inRay, inRay));
+    if (sunAmount > 0.999) {
+        // Near the sun only: the whole sky per fragment, with its disc.
+        vec3 dir = normalize(inRay);
+        color = displayColor(skyRadiance(dir, sunDisc(sunAmount)));
+    }
+    outColor = vec4(color, 1.0);
 }

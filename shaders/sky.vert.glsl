@@ -1,15 +1,24 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "sky.glsl"
 
-// A full-screen triangle at the far plane; the view ray is computed per vertex (it is linear in
-// screen space), so the fragment shader does no matrix work.
+// The sky as a screen-covering grid at the far plane (kSkyColumns x kSkyRows cells, six vertices a
+// cell), coloured and encoded per vertex: its gradient and the sun's glow are smooth, and a full-screen
+// fragment shader's square roots cost several milliseconds on lavapipe. The fragment stage adds the
+// sun's disc, the one sharp thing.
 layout(location = 0) out vec3 outRay;
+layout(location = 1) out vec3 outColor; // encoded
+
+const uvec2 kCellCorners[6] = uvec2[](uvec2(0, 0), uvec2(1, 0), uvec2(1, 1), uvec2(0, 0), uvec2(1, 1), uvec2(0, 1));
 
 void main()
 {
-    vec2 p = vec2((gl_VertexIndex << 1) & 2, gl_VertexIndex & 2) * 2.0 - 1.0;
+    uint cell = uint(gl_VertexIndex) / 6u;
+    uvec2 corner = uvec2(cell % kSkyColumns, cell / kSkyColumns) + kCellCorners[uint(gl_VertexIndex) % 6u];
+    vec2 p = vec2(corner) / vec2(kSkyColumns, kSkyRows) * 2.0 - 1.0;
     vec4 far = frame.inverseViewProj * vec4(p, 1.0, 1.0);
     outRay = far.xyz / far.w - frame.cameraPosition.xyz;
+    outColor = displayColor(skyRadiance(normalize(outRay), 0.0));
     gl_Position = vec4(p, 1.0, 1.0);
 }

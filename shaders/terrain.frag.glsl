@@ -2,15 +2,15 @@
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
 
-// Lit per vertex by terrain.vert.glsl; the shadow is looked up here, where its edges fall.
-layout(location = 0) in vec3 inSky;
-layout(location = 1) in vec3 inSun;
-layout(location = 2) in vec3 inFog;
-layout(location = 3) in vec4 inLight;
+// Lit and encoded per vertex by terrain.vert.glsl; the shadow is looked up here, where its edges fall.
+layout(location = 0) in vec4 inSunlit;
+layout(location = 1) in vec4 inShadow;
+layout(location = 2) in float inDepth;
 
 layout(location = 0) out vec4 outColor;
 
 void main()
 {
-    outColor = displayColor(inSky + inSun * sunVisibilityFastAt(inLight) + inFog);
+    float visibility = sunVisibility(vec3(inSunlit.a, inShadow.a, inDepth));
+    outColor = vec4(mix(inShadow.rgb, inSunlit.rgb, visibility), 1.0);
 }

@@ -6,12 +6,11 @@ layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec4 inNormal;
 layout(location = 2) in vec2 inUv;
 
-// The ground is lit per vertex (its grid is finer than its hills), except the sun's visibility:
-// the fragment stage adds sky light, sun light times visibility and fog.
-layout(location = 0) out vec3 outSky;   // albedo times ambient, fogged
-layout(location = 1) out vec3 outSun;   // albedo times direct sun, fogged
-layout(location = 2) out vec3 outFog;   // fog colour times its amount
-layout(location = 3) out vec4 outLight; // the point in the sun's clip space
+// The ground is lit and encoded per vertex (its grid is finer than its hills), in sunlight and in
+// shadow; the fragment stage looks up the sun's visibility and mixes the two.
+layout(location = 0) out vec4 outSunlit;  // rgb encoded colour in sunlight, a shadow-map u
+layout(location = 1) out vec4 outShadow;  // rgb encoded colour in shadow, a shadow-map v
+layout(location = 2) out float outDepth;  // biased depth in the shadow map
 
 float hash(vec2 p)
 {
@@ -34,9 +33,11 @@ void main()
     vec3 albedo = mix(grass, soil, smoothstep(0.62, 0.8, noise(inPosition.xz * 0.05 + 7.0)));
     vec3 n = normalize(inNormal.xyz);
     vec4 fog = fogAt(inPosition);
-    outSky = albedo * ambient(n) * (1.0 - fog.a);
-    outSun = albedo * frame.sunColor.rgb * max(dot(n, frame.sunDirection.xyz), 0.0) * (1.0 - fog.a);
-    outFog = fog.rgb * fog.a;
-    outLight = lightSpace(inPosition, n);
+    vec3 sky = mix(albedo * ambient(n), fog.rgb, fog.a);
+    vec3 sun = albedo * frame.sunColor.rgb * max(dot(n, frame.sunDirection.xyz), 0.0) * (1.0 - fog.a);
+    vec3 light = lightSpace(inPosition, n);
+    outSunlit = vec4(displayColor(sky + sun), light.x);
+    outShadow = vec4(displayColor(sky), light.y);
+    outDepth = light.z;
     gl_Position = frame.viewProj * vec4(inPosition, 1.0);
 }

@@ -318,6 +318,7 @@ int runBenchRender(int argc, char** argv)
         const engine::LodStats& lod = s.renderer->lodStats();
         out["lod"] = {{"instances", {lod.instances[0], lod.instances[1], lod.instances[2]}},
                       {"triangles", {lod.triangles[0], lod.triangles[1], lod.triangles[2]}},
+                      {"leaves", {lod.leaves[0], lod.leaves[1]}},
                       {"culled", lod.culled}};
         out["first_frame_ms"] = firstMs;
         out["first_frame_renders_shadows"] = first.shadowRendered;
@@ -329,10 +330,11 @@ int runBenchRender(int argc, char** argv)
         std::printf("  %.2f ms per frame (p95 %.2f ms, %.1f fps), %llu triangles, %u draw calls per frame\n", median,
                     percentile(frameMs, 0.95), 1000.0 / median, (unsigned long long)stats.triangles, stats.drawCalls);
         const engine::LodStats& lod = s.renderer->lodStats();
-        std::printf("  level of detail: %u full (%llu triangles), %u reduced (%llu), %u impostors (%llu), %u culled\n",
-                    lod.instances[0], (unsigned long long)lod.triangles[0], lod.instances[1],
-                    (unsigned long long)lod.triangles[1], lod.instances[2], (unsigned long long)lod.triangles[2],
-                    lod.culled);
+        std::printf("  level of detail: %u full (%llu triangles, %llu leaves), %u reduced (%llu, %llu leaves), %u "
+                    "impostors (%llu), %u culled\n",
+                    lod.instances[0], (unsigned long long)lod.triangles[0], (unsigned long long)lod.leaves[0],
+                    lod.instances[1], (unsigned long long)lod.triangles[1], (unsigned long long)lod.leaves[1],
+                    lod.instances[2], (unsigned long long)lod.triangles[2], lod.culled);
         std::printf("  first frame (with the shadow map) %.2f ms\n", firstMs);
         if (!flyFrameMs.empty())
             std::printf("  along a 60 m fly-through path: %.2f ms per frame (p95 %.2f ms, %.1f fps)\n",

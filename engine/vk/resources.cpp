@@ -155,6 +155,57 @@ void pipelineBarrier(VkCommandBuffer cmd, const VkImageMemoryBarrier2* barriers,
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
+void recordMipChain(VkCommandBuffer cmd, const GpuImage& img, VkImageLayout level0Layout,
+                    VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess)
+{
+    // Level i-1 becomes a transfer source, then is blitted down into level i (whose old contents go).
+    int32_t w = int32_t(img.width), h = int32_t(img.height);
+    VkImageLayout previousLayout = level0Layout;
+    VkPipelineStageFlags2 previousStage = srcStage;
+    VkAccessFlags2 previousAccess = srcAccess;
+    for (uint32_t level = 1; level < img.mipLevels; ++level) {
+        VkImageMemoryBarrier2 barriers[2] = {
+            imageBarrier(img.image, VK_IMAGE_ASPECT_COLOR_BIT, previousStage, previousAccess, previousLayout,
+                         VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                         VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL),
+            imageBarrier(img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_NONE, 0, VK_IMAGE_LAYOUT_UNDEFINED,
+                         VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL)};
+        barriers[0].subresourceRange.baseMipLevel = level - 1;
+        barriers[1].subresourceRange.baseMipLevel = level;
+        pipelineBarrier(cmd, barriers, 2);
+        VkImageBlit blit{};
+        blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 1};
+        blit.srcOffsets[1] = {w, h, 1};
+        w = std::max(w / 2, 1);
+        h = std::max(h / 2, 1);
+        blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+        blit.dstOffsets[1] = {w, h, 1};
+        vkCmdBlitImage(cmd, img.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, img.image,
+                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
+        previousLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        previousStage = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
+        previousAccess = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    }
+    VkImageMemoryBarrier2 done[2];
+    uint32_t n = 0;
+    if (img.mipLevels > 1) {
+        done[n] = imageBarrier(img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                               VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                               VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        done[n].subresourceRange.levelCount = img.mipLevels - 1;
+        ++n;
+    }
+    done[n] = imageBarrier(img.image, VK_IMAGE_ASPECT_COLOR_BIT, previousStage, previousAccess, previousLayout,
+                           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    done[n].subresourceRange.baseMipLevel = img.mipLevels - 1;
+    done[n].subresourceRange.levelCount = 1;
+    ++n;
+    pipelineBarrier(cmd, done, n);
+}
+
 void uploadTexture(const Device& device, const GpuImage& img, const uint8_t* rgba)
 {
     VkDeviceSize size = VkDeviceSize(img.width) * img.height * 4;
@@ -171,44 +222,8 @@ void uploadTexture(const Device& device, const GpuImage& img, const uint8_t* rgb
         region.imageExtent = {img.width, img.height, 1};
         vkCmdCopyBufferToImage(cmd, staging.buffer, img.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
 
-        // Mip chain by successive blits: level i-1 becomes a transfer source, then is blitted down.
-        int32_t w = int32_t(img.width), h = int32_t(img.height);
-        for (uint32_t level = 1; level < img.mipLevels; ++level) {
-            VkImageMemoryBarrier2 toSrc = imageBarrier(img.image, VK_IMAGE_ASPECT_COLOR_BIT,
-                                                       VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                                                       VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
-                                                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-            toSrc.subresourceRange.baseMipLevel = level - 1;
-            pipelineBarrier(cmd, &toSrc, 1);
-            VkImageBlit blit{};
-            blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 1};
-            blit.srcOffsets[1] = {w, h, 1};
-            w = std::max(w / 2, 1);
-            h = std::max(h / 2, 1);
-            blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
-            blit.dstOffsets[1] = {w, h, 1};
-            vkCmdBlitImage(cmd, img.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, img.image,
-                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
-        }
-        VkImageMemoryBarrier2 done[2];
-        uint32_t n = 0;
-        if (img.mipLevels > 1) {
-            done[n] = imageBarrier(img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                                   VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-                                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-            done[n].subresourceRange.levelCount = img.mipLevels - 1;
-            ++n;
-        }
-        done[n] = imageBarrier(img.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                               VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                               VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-        done[n].subresourceRange.baseMipLevel = img.mipLevels - 1;
-        done[n].subresourceRange.levelCount = 1;
-        ++n;
-        pipelineBarrier(cmd, done, n);
+        recordMipChain(cmd, img, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                       VK_ACCESS_2_TRANSFER_WRITE_BIT);
     });
     destroyBuffer(device, staging);
 }

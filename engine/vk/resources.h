@@ -53,6 +53,12 @@ void destroyImage(const Device& device, GpuImage& image);
 // SHADER_READ_ONLY_OPTIMAL. The image needs TRANSFER_SRC | TRANSFER_DST | SAMPLED usage.
 void uploadTexture(const Device& device, const GpuImage& image, const uint8_t* rgba);
 
+// Records the mip chain of a colour image whose level 0 was just written (in `level0Layout`, by
+// `srcStage`/`srcAccess`) by successive linear blits, leaving every level SHADER_READ_ONLY_OPTIMAL
+// for the fragment stage. The image needs TRANSFER_SRC | TRANSFER_DST usage.
+void recordMipChain(VkCommandBuffer cmd, const GpuImage& image, VkImageLayout level0Layout,
+                    VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess);
+
 // A synchronization2 image barrier over all mips of a colour or depth image.
 VkImageMemoryBarrier2 imageBarrier(VkImage image, VkImageAspectFlags aspect, VkPipelineStageFlags2 srcStage,
                                    VkAccessFlags2 srcAccess, VkImageLayout oldLayout, VkPipelineStageFlags2 dstStage,
