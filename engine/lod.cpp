@@ -43,6 +43,16 @@ void spreadLeaves(std::span<const LeafCard> leaves, LeafCard* out)
     }
 }
 
+SimplifiedBark quickSimplifiedBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices)
+{
+    SimplifiedBark out;
+    out.reduced.resize(indices.size());
+    size_t n = meshopt_simplifySloppy(out.reduced.data(), indices.data(), indices.size(), &vertices[0].position.x,
+                                      vertices.size(), sizeof(MeshVertex), 0, kReducedBarkError, nullptr);
+    out.reduced.resize(n);
+    return out;
+}
+
 float meanLeafSize(std::span<const LeafCard> leaves)
 {
     double sum = 0;

@@ -18,13 +18,19 @@ std::vector<uint32_t> simplifyBark(std::span<const MeshVertex> vertices, std::sp
 // The renderer's simplified bark, what Renderer::setTreeMeshes computes and Renderer::updateTreeMesh
 // expects: `near` within kNearBarkError of the tree's size (a third to a half of the triangles; the
 // mesher's rings along smooth branches and around thin ones are what goes), drawn at level 0 instead
-// of the full mesh while that error is under a pixel; `reduced` within kReducedBarkError, level 1's.
+// of the full mesh while that error is under two pixels; `reduced` within kReducedBarkError, level 1's.
 constexpr float kNearBarkError = 0.001f;
 constexpr float kReducedBarkError = 0.005f;
 struct SimplifiedBark {
     std::vector<uint32_t> near, reduced;
 };
 SimplifiedBark simplifiedBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices);
+
+// The same for a tree regrown during an edit, in a fifth of the time (about 1 ms for 20,000
+// triangles, where simplifiedBark takes 5): no near level (the renderer draws the full mesh
+// instead, the better one) and the reduced level from meshoptimizer's sloppy simplifier, which
+// clusters vertices without keeping topology (a fifth more triangles for the same error).
+SimplifiedBark quickSimplifiedBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices);
 
 // Writes `leaves` into `out` in an order where every prefix is spread over the whole tree (a fixed
 // stride permutation), so a level of detail can draw the first n leaves.

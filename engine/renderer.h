@@ -80,7 +80,8 @@ public:
     // Replaces mesh `mesh` between frames without waiting for the GPU (a tree regrown after an edit):
     // the new geometry goes into free arena space and is uploaded by the next record(); the old range
     // stays unused until the next setTreeMeshes(). `simplified` is its simplified bark (simplifiedBark
-    // in lod.h), computed by the caller, off the frame thread. The shadow map and the mesh's impostor are
+    // or quickSimplifiedBark in lod.h; an empty near level draws the full mesh), computed by the
+    // caller, off the frame thread. The shadow map and the mesh's impostor are
     // refreshed by refreshShadowsAndImpostors(). Returns false when the arenas are full: the caller
     // then rebuilds with setTreeMeshes().
     bool updateTreeMesh(uint32_t mesh, const TreeMeshDesc& desc, const SimplifiedBark& simplified);

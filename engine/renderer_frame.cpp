@@ -173,8 +173,11 @@ void Renderer::cullAndSelect(const Camera& camera, float aspect, uint32_t viewpo
                 continue;
             }
             // Bark: level 1 draws the reduced mesh; level 0 the near one while its error (a fraction of
-            // the tree's size) is under a pixel on screen, else the full mesh.
-            uint32_t bark = level == 1 ? kReducedBark : treePixels * kNearBarkError <= 1.0f ? kNearBark : kFullBark;
+            // the tree's size) is under two pixels on screen (trees up to 2000 px tall), else the full
+            // mesh.
+            uint32_t bark = level == 1 ? kReducedBark : treePixels * kNearBarkError <= 2.0f ? kNearBark : kFullBark;
+            if (bark == kNearBark && r.indexCount[kNearBark] == 0)
+                bark = kFullBark; // regrown during an edit: no near level (quickSimplifiedBark)
             if (r.indexCount[bark] > 0) {
                 frameBark_.push_back({r.indexCount[bark], count, r.firstIndex[bark], r.vertexOffset, first});
                 barkKey.push_back(nearest);
@@ -354,9 +357,9 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     color.imageView = target.colorView;
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    // No colour clear: the sky's grid covers every pixel the scene leaves at the far plane.
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
     color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    color.clearValue.color = {{lighting_.skyHorizon.x, lighting_.skyHorizon.y, lighting_.skyHorizon.z, 1.0f}};
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth.imageView = target.depthView;
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;

@@ -4,6 +4,7 @@
 #include "bench_stats.h"
 #include "commands.h"
 
+#include "engine/lod.h"
 #include "growth/forest_grower.h"
 #include "growth/scene/edit_command.h"
 #include "growth/scene/expand.h"
@@ -248,7 +249,7 @@ int runBenchEdit(int argc, char** argv)
     const growth::Volume& v0 = chosen->spec.volumes[0];
     const double wb = double(v0.wb);
 
-    std::vector<double> total, applyMs, expandMs, buildMs;
+    std::vector<double> total, applyMs, expandMs, buildMs, lodMs;
     size_t triangles = 0;
     for (int i = 0; i < edits; ++i) {
         // The bottom width alternates between 1.1 and 0.9 of its original, from the same volume's shape.
@@ -268,10 +269,16 @@ int runBenchEdit(int argc, char** argv)
         }
         builder.build(one.trees[0].spec, result);
         auto t3 = Clock::now();
+        // The renderer's simplified bark levels, which the window's worker computes before the swap.
+        engine::SimplifiedBark simplified = engine::quickSimplifiedBark(
+            {reinterpret_cast<const engine::MeshVertex*>(result.bark.vertices.data()), result.bark.vertices.size()},
+            result.bark.indices);
+        auto t4 = Clock::now();
         applyMs.push_back(1000 * std::chrono::duration<double>(t1 - t0).count());
         expandMs.push_back(1000 * std::chrono::duration<double>(t2 - t1).count());
         buildMs.push_back(1000 * std::chrono::duration<double>(t3 - t2).count());
-        total.push_back(1000 * std::chrono::duration<double>(t3 - t0).count());
+        lodMs.push_back(1000 * std::chrono::duration<double>(t4 - t3).count());
+        total.push_back(1000 * std::chrono::duration<double>(t4 - t0).count());
         triangles = std::max(triangles, growth::statsOf(result).triangles);
     }
 
@@ -289,14 +296,15 @@ int runBenchEdit(int argc, char** argv)
         out["expand_ms"] = median(expandMs);
         out["build_ms"] = median(buildMs);
         out["build_p95_ms"] = percentile(buildMs, 0.95);
+        out["lod_ms"] = median(lodMs);
         std::printf("%s\n", out.dump(2).c_str());
     } else {
         std::printf("bench edit: tree %u ('%s', up to %zu triangles), %d setVolume edits\n", id, species.c_str(),
                     triangles, edits);
         std::printf("  edit to mesh: median %.3f ms, p95 %.3f ms (first edit, making it unique: %.3f ms)\n",
                     median(total), percentile(total, 0.95), total[0]);
-        std::printf("  medians: applyCommand %.3f ms, expandTree %.3f ms, build %.3f ms\n", median(applyMs),
-                    median(expandMs), median(buildMs));
+        std::printf("  medians: applyCommand %.3f ms, expandTree %.3f ms, build %.3f ms, bark levels %.3f ms\n",
+                    median(applyMs), median(expandMs), median(buildMs), median(lodMs));
     }
     return 0;
 }

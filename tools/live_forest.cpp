@@ -126,7 +126,7 @@ void LiveForest::work()
         if (ok) {
             done.tree = std::move(expanded.trees[0]);
             builder.build(done.tree.spec, done.result);
-            done.bark = engine::simplifiedBark(
+            done.bark = engine::quickSimplifiedBark(
                 {reinterpret_cast<const engine::MeshVertex*>(done.result.bark.vertices.data()),
                  done.result.bark.vertices.size()},
                 done.result.bark.indices);

@@ -68,6 +68,25 @@ TEST(SimplifiedBark, LevelsHaveFewerTrianglesAndKeepTheTreesExtent)
     }
 }
 
+TEST(SimplifiedBark, TheQuickLevelsForEditsKeepTheExtentWithoutANearLevel)
+{
+    GrownMesh m = grow();
+    const std::vector<uint32_t>& full = m.tree.bark.indices;
+    engine::SimplifiedBark quick = engine::quickSimplifiedBark(m.vertices, full);
+    EXPECT_TRUE(quick.near.empty()); // the renderer draws the full mesh instead
+    ASSERT_EQ(quick.reduced.size() % 3, 0u);
+    EXPECT_GT(quick.reduced.size(), 0u);
+    EXPECT_LT(quick.reduced.size(), full.size() / 2);
+    glm::vec3 lo, hi, qLo, qHi;
+    usedBounds(m.vertices, full, lo, hi);
+    usedBounds(m.vertices, quick.reduced, qLo, qHi);
+    const float extent = glm::max(hi.x - lo.x, glm::max(hi.y - lo.y, hi.z - lo.z));
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(qLo[a], lo[a], engine::kReducedBarkError * extent * 2);
+        EXPECT_NEAR(qHi[a], hi[a], engine::kReducedBarkError * extent * 2);
+    }
+}
+
 TEST(SimplifiedBark, IsDeterministic)
 {
     GrownMesh m = grow();
