@@ -260,11 +260,32 @@ void Renderer::writeDescriptors(uint32_t set, const Buffer& uniforms, const Buff
     vkUpdateDescriptorSets(device_.device, uint32_t(std::size(writes)), writes, 0, nullptr);
 }
 
+Renderer::MeshRange Renderer::placeMesh(const TreeMeshDesc& d, const SimplifiedBark& simplified, size_t firstVertex,
+                                        size_t indexBase, size_t firstLeaf, std::vector<uint32_t>& indices)
+{
+    MeshRange r;
+    r.vertexOffset = int32_t(firstVertex);
+    std::span<const uint32_t> levels[3] = {d.indices, simplified.near, simplified.reduced};
+    for (int level = 0; level < 3; ++level) {
+        r.firstIndex[level] = uint32_t(indexBase + indices.size());
+        r.indexCount[level] = uint32_t(levels[level].size());
+        indices.insert(indices.end(), levels[level].begin(), levels[level].end());
+    }
+    r.firstLeaf = uint32_t(firstLeaf);
+    r.leafCount[0] = uint32_t(d.leaves.size());
+    r.leafCount[1] = uint32_t((d.leaves.size() + kLod1LeafDivisor - 1) / kLod1LeafDivisor);
+    r.leafSize = meanLeafSize(d.leaves);
+    r.boundsMin = d.boundsMin;
+    r.boundsMax = d.boundsMax;
+    r.impostorCell = -1;
+    return r;
+}
+
 void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
 {
     VK_CHECK(vkDeviceWaitIdle(device_.device));
 
-    // Level 1 bark for every mesh, in parallel: simplification is the expensive step here.
+    // The simplified bark levels of every mesh, in parallel: simplification is the expensive step here.
     std::vector<SimplifiedBark> simplified(meshes.size());
     tbb::parallel_for(size_t(0), meshes.size(), [&](size_t m) {
         simplified[m] = simplifiedBark(meshes[m].vertices, meshes[m].indices);
@@ -282,34 +303,16 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
     // The leaf quads' indices, after the bark's: room for regrown trees twice the largest one's leaves.
     quadFirstIndex_ = uint32_t(indexCount);
     quadCapacity_ = uint32_t(std::max<size_t>(2 * maxLeaves, 4096));
-    indexCount += 6 * size_t(quadCapacity_);
     std::vector<std::byte> vertices(vertexCount * sizeof(MeshVertex));
-    std::vector<uint32_t> indices(indexCount);
+    std::vector<uint32_t> indices;
+    indices.reserve(indexCount + 6 * size_t(quadCapacity_));
     std::vector<LeafCard> leaves(leafCount);
     std::vector<shader::MeshInfo> infos(std::max<size_t>(meshes.size(), 1));
     meshes_.clear();
-    size_t v = 0, i = 0, l = 0;
+    size_t v = 0, l = 0;
     for (size_t m = 0; m < meshes.size(); ++m) {
         const TreeMeshDesc& d = meshes[m];
-        MeshRange r;
-        r.vertexOffset = int32_t(v);
-        std::span<const uint32_t> levels[3] = {d.indices, simplified[m].near, simplified[m].reduced};
-        for (int level = 0; level < 3; ++level) {
-            r.firstIndex[level] = uint32_t(i);
-            r.indexCount[level] = uint32_t(levels[level].size());
-            if (!levels[level].empty())
-                std::memcpy(indices.data() + i, levels[level].data(), levels[level].size_bytes());
-            i += levels[level].size();
-        }
-        r.firstLeaf = uint32_t(l);
-        r.leafCount[0] = uint32_t(d.leaves.size());
-        r.leafCount[1] = uint32_t((d.leaves.size() + kLod1LeafDivisor - 1) / kLod1LeafDivisor);
-    r.leafSize = meanLeafSize(d.leaves);
-        r.leafSize = meanLeafSize(d.leaves);
-        r.boundsMin = d.boundsMin;
-        r.boundsMax = d.boundsMax;
-        r.impostorCell = -1;
-        meshes_.push_back(r);
+        meshes_.push_back(placeMesh(d, simplified[m], v, 0, l, indices));
         if (!d.vertices.empty())
             std::memcpy(vertices.data() + v * sizeof(MeshVertex), d.vertices.data(), d.vertices.size_bytes());
         spreadLeaves(d.leaves, leaves.data() + l);
@@ -317,6 +320,7 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
         l += d.leaves.size();
     }
 
+    indices.resize(indices.size() + 6 * size_t(quadCapacity_));
     for (uint32_t k = 0; k < quadCapacity_; ++k) {
         const uint32_t corner[6] = {0, 1, 2, 0, 2, 3};
         for (uint32_t c = 0; c < 6; ++c)
@@ -365,7 +369,7 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
     barkIndices_ = makeArena(device_, headroom(indices.size() * sizeof(uint32_t)), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     leafCards_ = makeArena(device_, headroom(leaves.size() * sizeof(LeafCard)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     vertexUsed_ = vertexCount;
-    indexUsed_ = indexCount;
+    indexUsed_ = indices.size(); // the quads included
     leafUsed_ = leafCount;
     shadowsStale_ = false;
     meshInfos_ = makeArena(device_, infos.size() * sizeof(shader::MeshInfo), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
@@ -439,21 +443,11 @@ bool Renderer::updateTreeMesh(uint32_t mesh, const TreeMeshDesc& d, const Simpli
         pendingUploads_.push_back(p);
     };
     MeshRange& r = meshes_[mesh];
-    r.vertexOffset = int32_t(vertexUsed_);
     std::vector<uint32_t> indices;
     indices.reserve(indexCount);
-    std::span<const uint32_t> levels[3] = {d.indices, simplified.near, simplified.reduced};
-    for (int level = 0; level < 3; ++level) {
-        r.firstIndex[level] = uint32_t(indexUsed_ + indices.size());
-        r.indexCount[level] = uint32_t(levels[level].size());
-        indices.insert(indices.end(), levels[level].begin(), levels[level].end());
-    }
-    r.firstLeaf = uint32_t(leafUsed_);
-    r.leafCount[0] = uint32_t(d.leaves.size());
-    r.leafCount[1] = uint32_t((d.leaves.size() + kLod1LeafDivisor - 1) / kLod1LeafDivisor);
-    r.leafSize = meanLeafSize(d.leaves);
-    r.boundsMin = d.boundsMin;
-    r.boundsMax = d.boundsMax;
+    const int32_t cell = r.impostorCell;
+    r = placeMesh(d, simplified, vertexUsed_, indexUsed_, leafUsed_, indices);
+    r.impostorCell = cell;
 
     stage(barkVertices_.buffer, vertexUsed_ * sizeof(MeshVertex), d.vertices.data(), d.vertices.size_bytes());
     stage(barkIndices_.buffer, indexUsed_ * sizeof(uint32_t), indices.data(), indices.size() * sizeof(uint32_t));
@@ -475,6 +469,11 @@ bool Renderer::refreshShadowsAndImpostors()
     if (!shadowsStale_)
         return false;
     VK_CHECK(vkDeviceWaitIdle(device_.device));
+    // The regrown meshes' uploads first, in case no frame has recorded them yet (the capture reads them).
+    std::vector<Buffer> staging;
+    submitAndWait(device_, [&](VkCommandBuffer cmd) { staging = recordPendingUploads(cmd); });
+    for (Buffer& b : staging)
+        destroyBuffer(device_, b);
     updateSceneBounds();
     captureImpostors();
     shadowDirty_ = true;

@@ -126,6 +126,10 @@ private:
     };
     VkDrawIndexedIndirectCommand leafCommand(const MeshRange& r, uint32_t leaves, uint32_t instances,
                                              uint32_t firstInstance) const;
+    // A mesh's ranges for its vertices, bark levels and leaves starting at these arena elements; the
+    // bark levels' indices are appended to `indices`, whose element k is arena element indexBase + k.
+    static MeshRange placeMesh(const TreeMeshDesc& desc, const SimplifiedBark& simplified, size_t firstVertex,
+                               size_t indexBase, size_t firstLeaf, std::vector<uint32_t>& indices);
     struct SlotBuffers {
         Buffer uniforms, instances, barkCommands, leafCommands, lines;
         uint32_t lineCount = 0;
@@ -147,6 +151,9 @@ private:
     void buildShadowDraws(uint32_t slot);
     void captureImpostors();
     void recordUploads(VkCommandBuffer cmd, uint32_t slot);
+    // Records the copies of every pending upload and a barrier before their use; returns the staging
+    // buffers, for the caller to free once the commands have run.
+    std::vector<Buffer> recordPendingUploads(VkCommandBuffer cmd);
     void updateInstanceBounds();
     void renderShadowMap(VkCommandBuffer cmd, uint32_t slot);
     void cullAndSelect(const Camera& camera, float aspect, uint32_t viewportHeight, uint32_t slot);

@@ -16,13 +16,18 @@ void Renderer::recordUploads(VkCommandBuffer cmd, uint32_t slot)
     SlotBuffers& sb = slots_[slot];
     for (Buffer& b : sb.retired) // this slot's previous frame has finished (record()'s contract)
         destroyBuffer(device_, b);
-    sb.retired.clear();
+    sb.retired = recordPendingUploads(cmd);
+}
+
+std::vector<Buffer> Renderer::recordPendingUploads(VkCommandBuffer cmd)
+{
+    std::vector<Buffer> staging;
     if (pendingUploads_.empty())
-        return;
+        return staging;
     for (PendingUpload& p : pendingUploads_) {
         VkBufferCopy region{0, p.offset, p.staging.size};
         vkCmdCopyBuffer(cmd, p.staging.buffer, p.destination, 1, &region);
-        sb.retired.push_back(p.staging);
+        staging.push_back(p.staging);
     }
     pendingUploads_.clear();
     VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
@@ -35,6 +40,7 @@ void Renderer::recordUploads(VkCommandBuffer cmd, uint32_t slot)
     dep.memoryBarrierCount = 1;
     dep.pMemoryBarriers = &barrier;
     vkCmdPipelineBarrier2(cmd, &dep);
+    return staging;
 }
 
 VkDrawIndexedIndirectCommand Renderer::leafCommand(const MeshRange& r, uint32_t leaves, uint32_t instances,

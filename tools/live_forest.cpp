@@ -126,10 +126,8 @@ void LiveForest::work()
         if (ok) {
             done.tree = std::move(expanded.trees[0]);
             builder.build(done.tree.spec, done.result);
-            done.bark = engine::quickSimplifiedBark(
-                {reinterpret_cast<const engine::MeshVertex*>(done.result.bark.vertices.data()),
-                 done.result.bark.vertices.size()},
-                done.result.bark.indices);
+            engine::TreeMeshDesc mesh = meshDesc(done.result);
+            done.bark = engine::quickSimplifiedBark(mesh.vertices, mesh.indices);
         }
         done.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::lock_guard lock(mutex_);
@@ -174,14 +172,7 @@ int LiveForest::update(double now, double settleSeconds)
         grown_.results[result] = std::move(d.result);
         grown_.seconds[result] = d.seconds;
         grown_.trees[*i] = std::move(d.tree);
-        const growth::TreeResult& r = grown_.results[result];
-        engine::TreeMeshDesc desc;
-        desc.vertices = {reinterpret_cast<const engine::MeshVertex*>(r.bark.vertices.data()), r.bark.vertices.size()};
-        desc.indices = r.bark.indices;
-        desc.leaves = {reinterpret_cast<const engine::LeafCard*>(r.leaves.data()), r.leaves.size()};
-        desc.boundsMin = r.boundsMin;
-        desc.boundsMax = r.boundsMax;
-        if (!renderer_.updateTreeMesh(uint32_t(result), desc, d.bark))
+        if (!renderer_.updateTreeMesh(uint32_t(result), meshDesc(grown_.results[result]), d.bark))
             rebuild = true;
         ++swapped;
         ++swaps_;

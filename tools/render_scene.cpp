@@ -37,19 +37,23 @@ engine::MeshVertex terrainVertex(glm::vec3 p, glm::vec3 n)
 
 } // namespace
 
+engine::TreeMeshDesc meshDesc(const growth::TreeResult& r)
+{
+    // The renderer copies bytes; the layouts are asserted identical above.
+    engine::TreeMeshDesc m;
+    m.vertices = {reinterpret_cast<const engine::MeshVertex*>(r.bark.vertices.data()), r.bark.vertices.size()};
+    m.indices = r.bark.indices;
+    m.leaves = {reinterpret_cast<const engine::LeafCard*>(r.leaves.data()), r.leaves.size()};
+    m.boundsMin = r.boundsMin;
+    m.boundsMax = r.boundsMax;
+    return m;
+}
+
 void uploadScene(const GrownScene& grown, engine::Renderer& renderer)
 {
     std::vector<engine::TreeMeshDesc> meshes(grown.results.size());
-    for (size_t i = 0; i < grown.results.size(); ++i) {
-        const growth::TreeResult& r = grown.results[i];
-        engine::TreeMeshDesc& m = meshes[i];
-        // The renderer copies bytes; the layouts are asserted identical above.
-        m.vertices = {reinterpret_cast<const engine::MeshVertex*>(r.bark.vertices.data()), r.bark.vertices.size()};
-        m.indices = r.bark.indices;
-        m.leaves = {reinterpret_cast<const engine::LeafCard*>(r.leaves.data()), r.leaves.size()};
-        m.boundsMin = r.boundsMin;
-        m.boundsMax = r.boundsMax;
-    }
+    for (size_t i = 0; i < grown.results.size(); ++i)
+        meshes[i] = meshDesc(grown.results[i]);
     renderer.setTreeMeshes(meshes);
 
     renderer.setInstances(sceneInstances(grown));

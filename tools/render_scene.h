@@ -12,6 +12,9 @@
 
 namespace sylva {
 
+// A grown tree as the renderer's mesh: spans over `tree`'s own arrays (the layouts are identical).
+engine::TreeMeshDesc meshDesc(const growth::TreeResult& tree);
+
 // Uploads every distinct grown tree as a mesh, every tree as an instance, the terrain and the light.
 void uploadScene(const GrownScene& grown, engine::Renderer& renderer);
 

@@ -6,7 +6,9 @@
 #include "volume_edits.h"
 
 #include "engine/headless.h"
+#include "engine/lod.h"
 #include "engine/vk/device.h"
+#include "growth/tree_builder.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -254,6 +256,33 @@ TEST(Render, ARegrowingTreeKeepsItsOldMeshUntilOneSwap)
     EXPECT_EQ(swaps, 1);
     EXPECT_EQ(live.swaps(), 1u);
     EXPECT_NE(target.pixels(), original) << "after the swap the wider tree is drawn";
+}
+
+TEST(Render, AnUpdatedMeshDrawsLikeTheSameMeshUploadedWhole)
+{
+    // updateTreeMesh's arena bookkeeping (vertices, the three bark levels, leaves, and the leaf quads'
+    // indices it must not overwrite): the Fig. 3 tree swapped for another draws exactly as a renderer
+    // given that tree from the start.
+    Fig3View swapped;
+    const std::vector<uint8_t> original = swapped.target->pixels();
+    growth::TreeSpec spec = swapped.grown.trees[0].spec;
+    spec.seed += 1;
+    growth::TreeBuilder builder;
+    growth::TreeResult regrown;
+    builder.build(spec, regrown);
+    engine::TreeMeshDesc desc = meshDesc(regrown);
+    ASSERT_TRUE(swapped.renderer->updateTreeMesh(0, desc, engine::simplifiedBark(desc.vertices, desc.indices)));
+    EXPECT_TRUE(swapped.renderer->refreshShadowsAndImpostors());
+    swapped.target->renderFrame(*swapped.renderer, swapped.camera, true);
+
+    Fig3View whole;
+    ASSERT_EQ(whole.grown.resultOfTree[0], 0u);
+    whole.grown.results[0] = regrown;
+    uploadScene(whole.grown, *whole.renderer);
+    whole.target->renderFrame(*whole.renderer, whole.camera, true);
+
+    EXPECT_NE(swapped.target->pixels(), original) << "the other tree is drawn";
+    EXPECT_EQ(swapped.target->pixels(), whole.target->pixels());
 }
 
 } // namespace
