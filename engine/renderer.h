@@ -2,13 +2,16 @@
 // command buffer, for a window's swapchain image or an offscreen image alike (DESIGN.md section 5).
 //
 // Bark of every tree mesh lives in one vertex and one index arena, leaves in one card arena; all
-// instances of all meshes are drawn with one indexed indirect draw (bark) and one indirect draw
-// (leaves), a command per mesh and level of detail, so draw calls do not grow with the tree count.
+// instances of all meshes are drawn with two indexed indirect draws (bark; leaves, as quads from a
+// shared index list), a command per mesh and level of detail, so draw calls do not grow with the
+// tree count. Colour targets are UNORM: the shaders encode sRGB (shaders/common.glsl).
 //
 // Level of detail, chosen per instance and frame from the tree's height on screen after frustum
-// culling: level 0 is the full mesh; level 1 a meshoptimizer-simplified bark and a third of the
-// leaves, grown to keep the crown's cover; far trees are impostors, one card showing the tree's
-// capture in an atlas. Each tree is drawn at exactly one level, so there are no holes. The shadow map
+// culling: level 0 draws the full bark, or its near simplification while that is within two pixels
+// (lod.h), and every leaf down to a quarter of them; level 1 the reduced bark and a quarter to a
+// sixteenth of the leaves. Leaves are thinned so that cards stay about 8 px large, grown to keep the
+// crown's cover. Trees under lod1Pixels are impostors, one card showing the tree's capture in a
+// mip-mapped atlas. Each tree is drawn at exactly one level, so there are no holes. The shadow map
 // (level 1 for the trees of a region around the view, the whole scene when it is small) is
 // re-rendered only when geometry or the sun changed, or the camera left the region's core.
 //
