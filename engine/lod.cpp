@@ -9,6 +9,8 @@ namespace engine {
 std::vector<uint32_t> simplifyBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices,
                                    float targetFraction, float targetError)
 {
+    if (indices.empty() || vertices.empty())
+        return {}; // a tree without bark (and no vertices[0] to point meshoptimizer at)
     std::vector<uint32_t> out(indices.size());
     size_t target = size_t(float(indices.size() / 3) * targetFraction) * 3;
     size_t n = meshopt_simplify(out.data(), indices.data(), indices.size(), &vertices[0].position.x,
@@ -46,6 +48,8 @@ void spreadLeaves(std::span<const LeafCard> leaves, LeafCard* out)
 SimplifiedBark quickSimplifiedBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices)
 {
     SimplifiedBark out;
+    if (indices.empty() || vertices.empty())
+        return out;
     out.reduced.resize(indices.size());
     size_t n = meshopt_simplifySloppy(out.reduced.data(), indices.data(), indices.size(), &vertices[0].position.x,
                                       vertices.size(), sizeof(MeshVertex), 0, kReducedBarkError, nullptr);

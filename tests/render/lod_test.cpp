@@ -87,6 +87,14 @@ TEST(SimplifiedBark, TheQuickLevelsForEditsKeepTheExtentWithoutANearLevel)
     }
 }
 
+TEST(SimplifiedBark, ATreeWithoutBarkHasNoLevels)
+{
+    engine::SimplifiedBark full = engine::simplifiedBark({}, {});
+    engine::SimplifiedBark quick = engine::quickSimplifiedBark({}, {});
+    EXPECT_TRUE(full.near.empty() && full.reduced.empty());
+    EXPECT_TRUE(quick.near.empty() && quick.reduced.empty());
+}
+
 TEST(SimplifiedBark, IsDeterministic)
 {
     GrownMesh m = grow();
