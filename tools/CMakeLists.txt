@@ -7,30 +7,30 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 # libstb already holds stb_image's implementation (sylva fit reads photos): only its header is needed.
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(sylva_app STATIC
-  cli_args.cpp
-  bench_stats.cpp
-  grow_report.cpp
-  grown_scene.cpp
-  render_scene.cpp
-  terrain_mesh.cpp
-  gltf_export.cpp
-  cmd_grow.cpp
-  cmd_bench.cpp
-  cmd_validate.cpp
-  cmd_render.cpp
-  cmd_export.cpp
-  cmd_replay.cpp
-  cmd_fit.cpp
-  silhouette.cpp
-  volume_fit.cpp
-  cmd_bench_forest.cpp
-  view_camera.cpp
-  view_edit_panel.cpp
-  view_volume_tool.cpp
-  view_handles.cpp
-  volume_edits.cpp
-  live_forest.cpp
-  cmd_view.cpp
+  cli/cli_args.cpp
+  cli/grow_report.cpp
+  cli/cmd_grow.cpp
+  cli/cmd_validate.cpp
+  cli/cmd_replay.cpp
+  grown/grown_scene.cpp
+  grown/render_scene.cpp
+  grown/terrain_mesh.cpp
+  grown/volume_edits.cpp
+  grown/live_forest.cpp
+  render/cmd_render.cpp
+  export/gltf_export.cpp
+  export/cmd_export.cpp
+  fit/silhouette.cpp
+  fit/volume_fit.cpp
+  fit/cmd_fit.cpp
+  bench/bench_stats.cpp
+  bench/cmd_bench.cpp
+  bench/cmd_bench_forest.cpp
+  view/camera.cpp
+  view/edit_panel.cpp
+  view/volume_tool.cpp
+  view/handles.cpp
+  view/cmd_view.cpp
 )
 target_include_directories(sylva_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sylva_app

@@ -1,6 +1,6 @@
 // sylva: grow, check and (as the engine arrives) view and render growth-volume trees and forests.
-#include "cli_args.h"
-#include "commands.h"
+#include "cli/cli_args.h"
+#include "cli/commands.h"
 
 #include "engine/vk/vk_check.h"
 #include "engine/window/window.h"

@@ -1,5 +1,5 @@
 // The windowed front end: a GLFW window with a Vulkan swapchain, frames in flight, a Dear ImGui pass
-// and screenshots. The app (tools/cmd_view.cpp) owns the scene and turns input into camera moves.
+// and screenshots. The app (tools/view/) owns the scene and turns input into camera moves.
 //
 // Dear ImGui 1.86 has no dynamic-rendering path, so its pass is a classic render pass that loads the
 // frame the renderer drew (TOOLCHAIN.md) and leaves it ready to present.

@@ -1,0 +1,86 @@
+// sylva grow: grows a scene's trees in parallel (one oneTBB task per distinct tree, results merged by
+// tree id) and reports each one.
+#include "cli/cli_args.h"
+#include "cli/commands.h"
+#include "cli/grow_report.h"
+
+#include "grown/grown_scene.h"
+
+#include "growth/tree_hash.h"
+
+#include <cstdio>
+
+namespace sylva {
+
+namespace {
+
+const char* kGrowUsage = R"(usage: sylva grow SCENE [--tree ID] [--threads N] [--steps K] [--json | --summary]
+
+Grows every tree of SCENE (or only tree ID) and prints, per tree: id, species, branches, internodes,
+leaves, vertices, triangles, a 64-bit hash of the result and the milliseconds it took.
+  --tree ID     grow only the tree with this id
+  --threads N   worker threads (default: all cores)
+  --steps K     stop growth after K steps (growth animation frames)
+  --json        print one JSON object: {"trees": [{"id", "branches", "internodes", "leaves",
+                "vertices", "triangles", "hash", ...}], "seconds": ...}
+  --summary     print the totals line only
+Trees that share a species variant are grown once and reported with that template's figures.
+)";
+
+} // namespace
+
+int runGrow(int argc, char** argv)
+{
+    CliArgs args(argc, argv, {"tree", "threads", "steps"}, {"json", "summary", "help"});
+    if (args.flag("help")) {
+        std::fputs(kGrowUsage, stdout);
+        return 0;
+    }
+    int64_t treeId = args.integer("tree", -1, 0, UINT32_MAX);
+    int threads = int(args.integer("threads", 0, 1, 1024));
+    int steps = int(args.integer("steps", -1, 0, 1000000));
+    if (!args.ok() || args.positional().size() != 1) {
+        std::fprintf(stderr, "sylva grow: %s\n\n%s", args.ok() ? "expected one SCENE" : args.error().c_str(),
+                     kGrowUsage);
+        return 2;
+    }
+    const std::string& path = args.positional()[0];
+
+    GrownScene grown;
+    std::vector<std::string> errors;
+    GrowSceneOptions options;
+    options.threads = threads;
+    options.steps = steps;
+    options.onlyTree = treeId;
+    if (!growScene(path, options, grown, errors)) {
+        for (const std::string& e : errors)
+            std::fprintf(stderr, "%s\n", e.c_str());
+        return 2;
+    }
+    const std::vector<scene::ExpandedTree>& trees = grown.trees;
+    // Statistics and hashes per grown result: trees sharing a template share them.
+    std::vector<growth::TreeStats> stats(grown.results.size());
+    std::vector<uint64_t> hashes(grown.results.size());
+    for (size_t r = 0; r < grown.results.size(); ++r) {
+        stats[r] = growth::statsOf(grown.results[r]);
+        hashes[r] = growth::hashTree(grown.results[r]);
+    }
+    std::vector<TreeReport> reports(trees.size());
+    for (size_t i = 0; i < trees.size(); ++i) {
+        reports[i].id = trees[i].id;
+        reports[i].species = trees[i].species;
+        reports[i].stats = stats[grown.resultOfTree[i]];
+        reports[i].hash = hashes[grown.resultOfTree[i]];
+        reports[i].milliseconds = 1000.0 * grown.seconds[grown.resultOfTree[i]];
+        reports[i].variant = trees[i].variant;
+    }
+    if (args.flag("json"))
+        printTreeJson(reports, grown.growSeconds, grown.threads);
+    else if (args.flag("summary"))
+        printTreeSummary(reports, grown.growSeconds, grown.threads);
+    else
+        printTreeTable(reports, grown.growSeconds, grown.threads);
+    return 0;
+}
+
+} // namespace sylva

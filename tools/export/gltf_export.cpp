@@ -1,0 +1,617 @@
+#include "export/gltf_export.h"
+
+#include "engine/textures/texture_gen.h"
+
+#include <tiny_gltf.h>
+
+#include <nlohmann/json.hpp>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <sys/stat.h>
+
+namespace sylva {
+
+namespace {
+
+constexpr const char* kInstancingExtension = "EXT_mesh_gpu_instancing";
+// GLB lengths are uint32; leave room for the JSON chunk and headers.
+constexpr size_t kMaxBufferBytes = size_t(UINT32_MAX) - (size_t(64) << 20);
+
+// q * v * conj(q) for a unit quaternion (x, y, z, w).
+glm::vec3 rotate(const glm::vec4& q, const glm::vec3& v)
+{
+    glm::vec3 u(q.x, q.y, q.z);
+    glm::vec3 t = 2.0f * glm::cross(u, v);
+    return v + q.w * t + glm::cross(u, t);
+}
+
+tinygltf::Value idValue(uint32_t id)
+{
+    return id <= uint32_t(INT_MAX) ? tinygltf::Value(int(id)) : tinygltf::Value(double(id));
+}
+
+// Appends data to the model's one buffer: one bufferView per array, 4-byte aligned, accessors over them.
+class ModelWriter {
+public:
+    explicit ModelWriter(tinygltf::Model& model) : model_(model) { model_.buffers.emplace_back(); }
+
+    size_t bufferSize() const { return model_.buffers[0].data.size(); }
+
+    int addView(const void* bytes, size_t size, int target)
+    {
+        std::vector<unsigned char>& data = model_.buffers[0].data;
+        data.resize((data.size() + 3) & ~size_t(3), 0);
+        tinygltf::BufferView view;
+        view.buffer = 0;
+        view.byteOffset = data.size();
+        view.byteLength = size;
+        view.target = target;
+        const auto* p = static_cast<const unsigned char*>(bytes);
+        data.insert(data.end(), p, p + size);
+        model_.bufferViews.push_back(std::move(view));
+        return int(model_.bufferViews.size() - 1);
+    }
+
+    int addAccessor(int view, int componentType, int type, size_t count, bool normalized = false,
+                    std::vector<double> minValues = {}, std::vector<double> maxValues = {})
+    {
+        tinygltf::Accessor a;
+        a.bufferView = view;
+        a.byteOffset = 0;
+        a.componentType = componentType;
+        a.type = type;
+        a.count = count;
+        a.normalized = normalized;
+        a.minValues = std::move(minValues);
+        a.maxValues = std::move(maxValues);
+        model_.accessors.push_back(std::move(a));
+        return int(model_.accessors.size() - 1);
+    }
+
+    // Float3 data; with bounds, the accessor's min/max are the data's exact per-component extremes.
+    int addVec3(const std::vector<glm::vec3>& v, int target, bool bounds)
+    {
+        int view = addView(v.data(), v.size() * sizeof(glm::vec3), target);
+        if (!bounds)
+            return addAccessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, v.size());
+        glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+        for (const glm::vec3& p : v) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+        return addAccessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, v.size(), false,
+                           {lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z});
+    }
+
+    int addVec2(const std::vector<glm::vec2>& v, int target)
+    {
+        int view = addView(v.data(), v.size() * sizeof(glm::vec2), target);
+        return addAccessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, v.size());
+    }
+
+    int addVec4(const std::vector<glm::vec4>& v, int target)
+    {
+        int view = addView(v.data(), v.size() * sizeof(glm::vec4), target);
+        return addAccessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, v.size());
+    }
+
+    int addColors(const std::vector<uint8_t>& rgba)
+    {
+        int view = addView(rgba.data(), rgba.size(), TINYGLTF_TARGET_ARRAY_BUFFER);
+        return addAccessor(view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, rgba.size() / 4, true);
+    }
+
+    int addIndices(const std::vector<uint32_t>& indices)
+    {
+        int view = addView(indices.data(), indices.size() * sizeof(uint32_t), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+        return addAccessor(view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, indices.size());
+    }
+
+    int addPngTexture(const std::string& name, const engine::Image& image, int sampler)
+    {
+        std::vector<uint8_t> png = engine::encodePng(image);
+        if (png.empty())
+            return -1;
+        tinygltf::Image img;
+        img.name = name;
+        img.mimeType = "image/png";
+        img.bufferView = addView(png.data(), png.size(), 0);
+        model_.images.push_back(std::move(img));
+        tinygltf::Texture texture;
+        texture.name = name;
+        texture.sampler = sampler;
+        texture.source = int(model_.images.size() - 1);
+        model_.textures.push_back(std::move(texture));
+        return int(model_.textures.size() - 1);
+    }
+
+    int addSampler(int wrapS, int wrapT)
+    {
+        tinygltf::Sampler s;
+        s.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+        s.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
+        s.wrapS = wrapS;
+        s.wrapT = wrapT;
+        model_.samplers.push_back(s);
+        return int(model_.samplers.size() - 1);
+    }
+
+    int addMesh(std::string name, tinygltf::Primitive primitive)
+    {
+        tinygltf::Mesh mesh;
+        mesh.name = std::move(name);
+        primitive.mode = TINYGLTF_MODE_TRIANGLES;
+        mesh.primitives.push_back(std::move(primitive));
+        model_.meshes.push_back(std::move(mesh));
+        return int(model_.meshes.size() - 1);
+    }
+
+    int addNode(tinygltf::Node node)
+    {
+        model_.nodes.push_back(std::move(node));
+        return int(model_.nodes.size() - 1);
+    }
+
+    tinygltf::Node& node(int index) { return model_.nodes[size_t(index)]; }
+
+private:
+    tinygltf::Model& model_;
+};
+
+struct TemplateMeshes {
+    int bark = -1;   // glTF mesh index, -1 when the template has none
+    int leaves = -1;
+    size_t triangles = 0;
+};
+
+class ForestWriter {
+public:
+    ForestWriter(const ExportOptions& options, tinygltf::Model& model) : options_(options), model_(model), writer_(model) {}
+
+    TemplateMeshes addTemplate(const ExportTemplate& t)
+    {
+        TemplateMeshes out;
+        const growth::TreeResult& tree = *t.tree;
+        if (!tree.bark.vertices.empty() && !tree.bark.indices.empty()) {
+            positions_.clear();
+            normals_.clear();
+            uvs_.clear();
+            for (const growth::BarkVertex& v : tree.bark.vertices) {
+                positions_.push_back(v.position);
+                normals_.push_back(decodeNormal(v.normal));
+                uvs_.push_back(v.uv);
+            }
+            tinygltf::Primitive p;
+            p.attributes["POSITION"] = writer_.addVec3(positions_, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+            p.attributes["NORMAL"] = writer_.addVec3(normals_, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+            p.attributes["TEXCOORD_0"] = writer_.addVec2(uvs_, TINYGLTF_TARGET_ARRAY_BUFFER);
+            p.indices = writer_.addIndices(tree.bark.indices);
+            p.material = barkMaterial(t);
+            out.bark = writer_.addMesh(t.name + " bark", std::move(p));
+            stats.vertices += tree.bark.vertices.size();
+            stats.triangles += tree.bark.triangleCount();
+            out.triangles += tree.bark.triangleCount();
+        }
+        if (options_.leaves && !tree.leaves.empty()) {
+            positions_.clear();
+            normals_.clear();
+            uvs_.clear();
+            colors_.clear();
+            indices_.clear();
+            for (const growth::LeafInstance& leaf : tree.leaves) {
+                LeafCard card = leafCard(leaf);
+                uint32_t first = uint32_t(positions_.size());
+                for (int c = 0; c < 4; ++c) {
+                    positions_.push_back(card.corners[c]);
+                    normals_.push_back(card.normal);
+                    uvs_.push_back({kLeafCardUv[c][0], kLeafCardUv[c][1]});
+                    for (int channel = 0; channel < 4; ++channel)
+                        colors_.push_back(uint8_t(leaf.color >> (8 * channel)));
+                }
+                indices_.insert(indices_.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
+            }
+            tinygltf::Primitive p;
+            p.attributes["POSITION"] = writer_.addVec3(positions_, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+            p.attributes["NORMAL"] = writer_.addVec3(normals_, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+            p.attributes["TEXCOORD_0"] = writer_.addVec2(uvs_, TINYGLTF_TARGET_ARRAY_BUFFER);
+            p.attributes["COLOR_0"] = writer_.addColors(colors_);
+            p.indices = writer_.addIndices(indices_);
+            p.material = leafMaterial();
+            out.leaves = writer_.addMesh(t.name + " leaves", std::move(p));
+            stats.vertices += 4 * tree.leaves.size();
+            stats.triangles += 2 * tree.leaves.size();
+            out.triangles += 2 * tree.leaves.size();
+        }
+        return out;
+    }
+
+    // A node per part, children of `parent`, each referencing its mesh.
+    void addParts(int parent, const TemplateMeshes& meshes, const tinygltf::Value* instancing)
+    {
+        auto part = [&](const char* name, int mesh) {
+            if (mesh < 0)
+                return;
+            tinygltf::Node node;
+            node.name = name;
+            node.mesh = mesh;
+            if (instancing)
+                node.extensions[kInstancingExtension] = *instancing;
+            int index = writer_.addNode(std::move(node));
+            writer_.node(parent).children.push_back(index);
+        };
+        part("bark", meshes.bark);
+        part("leaves", meshes.leaves);
+    }
+
+    int addPlainTree(const ExportPlacement& tree, const TemplateMeshes& meshes)
+    {
+        tinygltf::Node node;
+        node.name = "tree " + std::to_string(tree.id);
+        if (!tree.species.empty())
+            node.name += " (" + tree.species + ")";
+        node.translation = {tree.position.x, tree.position.y, tree.position.z};
+        if (tree.rotation != 0)
+            node.rotation = {0.0, std::sin(0.5 * double(tree.rotation)), 0.0, std::cos(0.5 * double(tree.rotation))};
+        if (tree.scale != 1)
+            node.scale = {tree.scale, tree.scale, tree.scale};
+        int index = writer_.addNode(std::move(node));
+        addParts(index, meshes, nullptr);
+        return index;
+    }
+
+    int addInstancedGroup(const ExportTemplate& t, const std::vector<const ExportPlacement*>& trees,
+                          const TemplateMeshes& meshes)
+    {
+        std::vector<glm::vec3> translations, scales;
+        std::vector<glm::vec4> rotations;
+        tinygltf::Value::Array ids;
+        for (const ExportPlacement* tree : trees) {
+            translations.push_back(glm::vec3(tree->position));
+            double half = 0.5 * double(tree->rotation);
+            glm::vec4 q(0.0f, float(std::sin(half)), 0.0f, float(std::cos(half)));
+            rotations.push_back(q / glm::length(q));
+            scales.push_back(glm::vec3(tree->scale));
+            ids.push_back(idValue(tree->id));
+        }
+        tinygltf::Value::Object attributes;
+        attributes["TRANSLATION"] = tinygltf::Value(writer_.addVec3(translations, 0, false));
+        attributes["ROTATION"] = tinygltf::Value(writer_.addVec4(rotations, 0));
+        attributes["SCALE"] = tinygltf::Value(writer_.addVec3(scales, 0, false));
+        tinygltf::Value::Object extension;
+        extension["attributes"] = tinygltf::Value(std::move(attributes));
+        tinygltf::Value instancing(std::move(extension));
+
+        tinygltf::Node group;
+        group.name = t.name + " (" + std::to_string(trees.size()) + " trees)";
+        tinygltf::Value::Object extras;
+        extras["trees"] = tinygltf::Value(std::move(ids));
+        group.extras = tinygltf::Value(std::move(extras));
+        int index = writer_.addNode(std::move(group));
+        addParts(index, meshes, &instancing);
+        usedInstancing = true;
+        return index;
+    }
+
+    int addTerrain(const TerrainMesh& terrain)
+    {
+        tinygltf::Primitive p;
+        p.attributes["POSITION"] = writer_.addVec3(terrain.positions, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+        p.attributes["NORMAL"] = writer_.addVec3(terrain.normals, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+        p.indices = writer_.addIndices(terrain.indices);
+        tinygltf::Material m;
+        m.name = "terrain";
+        m.pbrMetallicRoughness.baseColorFactor = {0.16, 0.22, 0.09, 1.0};
+        m.pbrMetallicRoughness.metallicFactor = 0;
+        m.pbrMetallicRoughness.roughnessFactor = 1;
+        p.material = addMaterial(std::move(m));
+        tinygltf::Node node;
+        node.name = "terrain";
+        node.mesh = writer_.addMesh("terrain", std::move(p));
+        stats.vertices += terrain.positions.size();
+        stats.triangles += terrain.triangleCount();
+        stats.sceneTriangles += terrain.triangleCount();
+        return writer_.addNode(std::move(node));
+    }
+
+    size_t bufferSize() const { return writer_.bufferSize(); }
+
+    ExportStats stats;
+    bool usedInstancing = false;
+    bool textureFailed = false;
+
+private:
+    int addMaterial(tinygltf::Material m)
+    {
+        model_.materials.push_back(std::move(m));
+        return int(model_.materials.size() - 1);
+    }
+
+    int barkTexture()
+    {
+        if (barkTexture_ < -1)
+            return barkTexture_;
+        if (barkTexture_ == -1) {
+            int sampler = writer_.addSampler(TINYGLTF_TEXTURE_WRAP_REPEAT, TINYGLTF_TEXTURE_WRAP_REPEAT);
+            barkTexture_ = writer_.addPngTexture("bark", engine::makeBarkTexture(options_.textureSize), sampler);
+            if (barkTexture_ < 0) {
+                textureFailed = true;
+                barkTexture_ = -2;
+            }
+        }
+        return barkTexture_;
+    }
+
+    int barkMaterial(const ExportTemplate& t)
+    {
+        auto it = barkMaterials_.find(t.species);
+        if (it != barkMaterials_.end())
+            return it->second;
+        tinygltf::Material m;
+        m.name = t.species.empty() ? "bark" : "bark (" + t.species + ")";
+        m.pbrMetallicRoughness.baseColorFactor = {t.barkColor.x, t.barkColor.y, t.barkColor.z, 1.0};
+        m.pbrMetallicRoughness.metallicFactor = 0;
+        m.pbrMetallicRoughness.roughnessFactor = 0.9;
+        int texture = barkTexture();
+        if (texture >= 0)
+            m.pbrMetallicRoughness.baseColorTexture.index = texture;
+        int index = addMaterial(std::move(m));
+        barkMaterials_.emplace(t.species, index);
+        return index;
+    }
+
+    int leafMaterial()
+    {
+        if (leafMaterial_ >= 0)
+            return leafMaterial_;
+        int sampler = writer_.addSampler(TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE, TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE);
+        int texture = writer_.addPngTexture("leaf", engine::makeLeafTexture(options_.textureSize), sampler);
+        if (texture < 0)
+            textureFailed = true;
+        // COLOR_0 carries each leaf's colour; glTF multiplies it with the base colour and texture.
+        tinygltf::Material m;
+        m.name = "leaves";
+        m.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
+        if (texture >= 0)
+            m.pbrMetallicRoughness.baseColorTexture.index = texture;
+        m.pbrMetallicRoughness.metallicFactor = 0;
+        m.pbrMetallicRoughness.roughnessFactor = 0.7;
+        m.alphaMode = "MASK";
+        m.alphaCutoff = 0.5;
+        m.doubleSided = true;
+        leafMaterial_ = addMaterial(std::move(m));
+        return leafMaterial_;
+    }
+
+    const ExportOptions& options_;
+    tinygltf::Model& model_;
+    ModelWriter writer_;
+    std::map<std::string, int> barkMaterials_;
+    int leafMaterial_ = -1;
+    int barkTexture_ = -1;
+    std::vector<glm::vec3> positions_, normals_;
+    std::vector<glm::vec2> uvs_;
+    std::vector<uint8_t> colors_;
+    std::vector<uint32_t> indices_;
+};
+
+ExportResult failed(std::string error)
+{
+    ExportResult r;
+    r.error = std::move(error);
+    return r;
+}
+
+} // namespace
+
+LeafCard leafCard(const growth::LeafInstance& leaf)
+{
+    const glm::vec3 axisX = rotate(leaf.orientation, {1, 0, 0});
+    const glm::vec3 axisY = rotate(leaf.orientation, {0, 1, 0});
+    const glm::vec3 axisZ = rotate(leaf.orientation, {0, 0, 1});
+    const float half = 0.5f * leaf.size;
+    LeafCard card;
+    card.corners[0] = leaf.position - half * axisX;
+    card.corners[1] = leaf.position + half * axisX;
+    card.corners[2] = leaf.position + half * axisX + leaf.size * axisY;
+    card.corners[3] = leaf.position - half * axisX + leaf.size * axisY;
+    card.normal = glm::normalize(axisZ);
+    return card;
+}
+
+glm::vec3 decodeNormal(const int8_t normal[4])
+{
+    glm::vec3 n(std::max(float(normal[0]) / 127.0f, -1.0f), std::max(float(normal[1]) / 127.0f, -1.0f),
+                std::max(float(normal[2]) / 127.0f, -1.0f));
+    float length = glm::length(n);
+    return length > 0 ? n / length : glm::vec3(0, 1, 0);
+}
+
+ExportResult buildGltf(const ExportInput& input, const ExportOptions& options)
+{
+    if (input.trees.empty())
+        return failed("nothing to export: the scene has no trees");
+    if (options.textureSize < 16 || options.textureSize > 4096)
+        return failed("texture size " + std::to_string(options.textureSize) + " is not in [16, 4096]");
+    for (size_t i = 0; i < input.templates.size(); ++i)
+        if (!input.templates[i].tree)
+            return failed("template " + std::to_string(i) + " has no grown tree");
+    for (const ExportPlacement& tree : input.trees)
+        if (tree.templateIndex >= input.templates.size())
+            return failed("tree " + std::to_string(tree.id) + " refers to a missing template");
+
+    tinygltf::Model model;
+    model.asset.version = "2.0";
+    model.asset.generator = options.generator;
+    ForestWriter forest(options, model);
+
+    const size_t total = input.templates.size() + input.trees.size();
+    size_t done = 0;
+    auto progress = [&](size_t step) {
+        done += step;
+        if (options.progress)
+            options.progress(done, total);
+    };
+
+    // Only templates some tree uses are written.
+    std::vector<std::vector<const ExportPlacement*>> users(input.templates.size());
+    for (const ExportPlacement& tree : input.trees)
+        users[tree.templateIndex].push_back(&tree);
+    std::vector<TemplateMeshes> meshes(input.templates.size());
+    for (size_t k = 0; k < input.templates.size(); ++k) {
+        if (!users[k].empty())
+            meshes[k] = forest.addTemplate(input.templates[k]);
+        if (forest.bufferSize() > kMaxBufferBytes)
+            return failed("the export is larger than a glTF file can hold (4 GiB)");
+        progress(1);
+    }
+    if (forest.textureFailed)
+        return failed("cannot encode a texture as PNG");
+
+    tinygltf::Scene gltfScene;
+    gltfScene.name = "sylva";
+    // Roots in tree order; a template's instanced group sits where its first tree would.
+    std::vector<bool> grouped(input.templates.size(), false);
+    for (const ExportPlacement& tree : input.trees) {
+        const size_t k = tree.templateIndex;
+        forest.stats.trees++;
+        forest.stats.sceneTriangles += meshes[k].triangles;
+        if (options.instancing && users[k].size() > 1) {
+            if (!grouped[k]) {
+                grouped[k] = true;
+                gltfScene.nodes.push_back(forest.addInstancedGroup(input.templates[k], users[k], meshes[k]));
+                forest.stats.instancedGroups++;
+            }
+        } else {
+            gltfScene.nodes.push_back(forest.addPlainTree(tree, meshes[k]));
+        }
+        progress(1);
+    }
+    if (input.terrain && !input.terrain->indices.empty())
+        gltfScene.nodes.push_back(forest.addTerrain(*input.terrain));
+    if (forest.bufferSize() > kMaxBufferBytes)
+        return failed("the export is larger than a glTF file can hold (4 GiB)");
+    model.scenes.push_back(std::move(gltfScene));
+    model.defaultScene = 0;
+    if (forest.usedInstancing)
+        model.extensionsUsed.push_back(kInstancingExtension);
+
+    ExportResult result;
+    result.stats = forest.stats;
+    result.stats.meshes = model.meshes.size();
+    result.stats.nodes = model.nodes.size();
+
+    tinygltf::TinyGLTF gltf;
+    if (options.format == GltfFormat::Text) {
+        std::ostringstream stream;
+        if (!gltf.WriteGltfSceneToStream(&model, stream, true, false) || !stream)
+            return failed("tinygltf could not serialize the model");
+        model = {};
+        std::string text = std::move(stream).str();
+        result.bytes.assign(text.begin(), text.end());
+        result.ok = true;
+        return result;
+    }
+
+    // A GLB is assembled here rather than by tinygltf, which copies the binary chunk three times on its
+    // way out (a forest's buffer is hundreds of MB, and fresh pages cost more than the copy itself):
+    // tinygltf writes the JSON of a model whose buffer is empty, the buffer entry gets its real
+    // length, and the chunks are laid out once, in the final byte vector.
+    std::vector<unsigned char> bin;
+    bin.swap(model.buffers[0].data);
+    std::ostringstream stream;
+    if (!gltf.WriteGltfSceneToStream(&model, stream, false, false) || !stream)
+        return failed("tinygltf could not serialize the model");
+    model = {};
+    nlohmann::json document = nlohmann::json::parse(std::move(stream).str(), nullptr, false);
+    if (document.is_discarded() || !document.contains("buffers") || document["buffers"].size() != 1)
+        return failed("tinygltf wrote unexpected JSON");
+    document["buffers"][0] = nlohmann::json{{"byteLength", bin.size()}};
+    std::string json = document.dump();
+    json.resize((json.size() + 3) & ~size_t(3), ' ');
+    const size_t binChunk = (bin.size() + 3) & ~size_t(3);
+    const size_t fileSize = 12 + 8 + json.size() + 8 + binChunk;
+    if (fileSize > size_t(UINT32_MAX))
+        return failed("the export is larger than a GLB file can hold (4 GiB)");
+
+    std::vector<uint8_t>& out = result.bytes;
+    out.reserve(fileSize);
+    auto put32 = [&](uint32_t v) {
+        for (int i = 0; i < 4; ++i)
+            out.push_back(uint8_t(v >> (8 * i)));
+    };
+    put32(0x46546c67); // "glTF"
+    put32(2);
+    put32(uint32_t(fileSize));
+    put32(uint32_t(json.size()));
+    put32(0x4e4f534a); // "JSON"
+    out.insert(out.end(), json.begin(), json.end());
+    put32(uint32_t(binChunk));
+    put32(0x004e4942); // "BIN\0"
+    out.insert(out.end(), bin.begin(), bin.end());
+    out.resize(fileSize, 0);
+    result.ok = true;
+    return result;
+}
+
+ExportInput makeExportInput(const GrownScene& grown, const TerrainMesh* terrain)
+{
+    ExportInput input;
+    input.terrain = terrain;
+    const size_t none = grown.trees.size();
+    std::vector<size_t> firstTree(grown.results.size(), none);
+    for (size_t i = 0; i < grown.trees.size(); ++i)
+        if (firstTree[grown.resultOfTree[i]] == none)
+            firstTree[grown.resultOfTree[i]] = i;
+    for (size_t k = 0; k < grown.results.size(); ++k) {
+        ExportTemplate t;
+        t.tree = &grown.results[k];
+        if (firstTree[k] == none) {
+            t.name = "template " + std::to_string(k);
+        } else {
+            const scene::ExpandedTree& first = grown.trees[firstTree[k]];
+            t.species = first.species;
+            if (first.variant >= 0 && !first.species.empty())
+                t.name = first.species + " variant " + std::to_string(first.variant);
+            else
+                t.name = "tree " + std::to_string(first.id) + (first.species.empty() ? "" : " (" + first.species + ")");
+        }
+        scene::Vec3 color = scene::Bark{}.color;
+        if (const scene::Species* species = scene::findSpecies(grown.scene, t.species))
+            color = species->bark.color;
+        t.barkColor = glm::vec3(float(color[0]), float(color[1]), float(color[2]));
+        input.templates.push_back(std::move(t));
+    }
+    for (size_t i = 0; i < grown.trees.size(); ++i) {
+        const scene::ExpandedTree& tree = grown.trees[i];
+        ExportPlacement p;
+        p.id = tree.id;
+        p.species = tree.species;
+        p.templateIndex = grown.resultOfTree[i];
+        p.position = tree.position;
+        p.rotation = tree.rotation;
+        p.scale = tree.scale;
+        input.trees.push_back(std::move(p));
+    }
+    return input;
+}
+
+scene::WriteResult writeExportFile(const std::filesystem::path& path, std::span<const uint8_t> bytes,
+                                   const scene::AtomicWriteOptions& options)
+{
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+        return {false, "cannot write " + path.string() + ": not a regular file"};
+    std::string_view view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    return scene::writeFileAtomic(path, view, options);
+}
+
+} // namespace sylva

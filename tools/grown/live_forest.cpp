@@ -1,0 +1,196 @@
+#include "grown/live_forest.h"
+
+#include "grown/render_scene.h"
+
+#include "engine/lod.h"
+#include "growth/scene/expand.h"
+#include "growth/scene/scene_save.h"
+#include "growth/tree_builder.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace sylva {
+
+LiveForest::LiveForest(GrownScene& grown, engine::Renderer& renderer)
+    : grown_(grown), renderer_(renderer), versions_(grown.trees.size(), 0), shown_(grown.trees.size(), 0),
+      snapshot_(grown.scene)
+{
+    worker_ = std::thread([this] { work(); });
+}
+
+LiveForest::~LiveForest()
+{
+    {
+        std::lock_guard lock(mutex_);
+        stop_ = true;
+        queue_.clear();
+    }
+    wake_.notify_all();
+    worker_.join();
+}
+
+std::optional<size_t> LiveForest::indexOf(uint32_t id) const
+{
+    for (size_t i = 0; i < grown_.trees.size(); ++i)
+        if (grown_.trees[i].id == id)
+            return i;
+    return std::nullopt;
+}
+
+std::string LiveForest::apply(const scene::Command& command, bool replaceLast)
+{
+    if (frozen_)
+        return "exporting: edits wait until the export is written";
+    if (replaceLast && lastReplaceable_ && canUndo()) {
+        scene::HistoryStep undone = history_.undo(grown_.scene);
+        if (!undone.ok)
+            return undone.error.reason;
+    }
+    scene::ApplyResult r = history_.apply(grown_.scene, command);
+    if (!r.ok)
+        return r.error.reason;
+    lastReplaceable_ = true;
+    schedule(r.touched);
+    return {};
+}
+
+std::string LiveForest::undo()
+{
+    if (frozen_)
+        return "exporting: edits wait until the export is written";
+    scene::HistoryStep s = history_.undo(grown_.scene);
+    lastReplaceable_ = false;
+    if (!s.ok)
+        return s.error.reason;
+    schedule(s.touched);
+    return {};
+}
+
+std::string LiveForest::redo()
+{
+    if (frozen_)
+        return "exporting: edits wait until the export is written";
+    scene::HistoryStep s = history_.redo(grown_.scene);
+    lastReplaceable_ = false;
+    if (!s.ok)
+        return s.error.reason;
+    schedule(s.touched);
+    return {};
+}
+
+void LiveForest::schedule(const std::vector<uint32_t>& ids)
+{
+    std::lock_guard lock(mutex_);
+    snapshot_ = grown_.scene;
+    for (uint32_t id : ids) {
+        std::optional<size_t> i = indexOf(id);
+        if (!i)
+            continue; // added or deleted trees change the forest's shape: not regrown live
+        uint64_t version = ++versions_[*i];
+        // A newer version supersedes any queued job for the same tree.
+        std::erase_if(queue_, [&](const Job& j) { return j.id == id; });
+        queue_.push_back({id, version});
+    }
+    wake_.notify_one();
+}
+
+size_t LiveForest::pending() const
+{
+    std::lock_guard lock(mutex_);
+    return queue_.size() + running_;
+}
+
+void LiveForest::work()
+{
+    growth::TreeBuilder builder; // buffers reused across regrowths
+    for (;;) {
+        Job job;
+        scene::Scene document;
+        {
+            std::unique_lock lock(mutex_);
+            wake_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+            if (stop_)
+                return;
+            job = queue_.front();
+            queue_.pop_front();
+            document = snapshot_;
+            running_++;
+        }
+        if (double delay = jobDelay_.load(); delay > 0)
+            std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+        auto t0 = std::chrono::steady_clock::now();
+        scene::ExpandResult expanded = scene::expandTree(document, job.id, grown_.path);
+        Done done{job.id, job.version, {}, {}, {}, 0};
+        bool ok = expanded.errors.empty() && expanded.trees.size() == 1;
+        if (ok) {
+            done.tree = std::move(expanded.trees[0]);
+            builder.build(done.tree.spec, done.result);
+            engine::TreeMeshDesc mesh = meshDesc(done.result);
+            done.bark = engine::quickSimplifiedBark(mesh.vertices, mesh.indices);
+        }
+        done.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::lock_guard lock(mutex_);
+        running_--;
+        if (ok)
+            done_.push_back(std::move(done));
+    }
+}
+
+int LiveForest::update(double now, double settleSeconds)
+{
+    if (frozen_)
+        return 0;
+    std::vector<Done> finished;
+    {
+        std::lock_guard lock(mutex_);
+        finished.swap(done_);
+    }
+    // Newest first per tree, so one frame swaps each tree at most once.
+    std::stable_sort(finished.begin(), finished.end(), [](const Done& a, const Done& b) { return a.version > b.version; });
+    int swapped = 0;
+    bool rebuild = false;
+    for (Done& d : finished) {
+        std::optional<size_t> i = indexOf(d.id);
+        if (!i || d.version <= shown_[*i])
+            continue; // older than what is on screen
+        shown_[*i] = d.version;
+        size_t result = grown_.resultOfTree[*i];
+        bool shared = false;
+        for (size_t j = 0; j < grown_.trees.size(); ++j)
+            shared = shared || (j != *i && grown_.resultOfTree[j] == result);
+        if (shared) {
+            // The tree drew a shared template (a species variant) and is now unique: it needs its own
+            // mesh, which only a rebuild of the arenas gives.
+            grown_.resultOfTree[*i] = grown_.results.size();
+            grown_.results.push_back(std::move(d.result));
+            grown_.seconds.push_back(d.seconds);
+            grown_.trees[*i] = std::move(d.tree);
+            rebuild = true;
+            continue;
+        }
+        grown_.results[result] = std::move(d.result);
+        grown_.seconds[result] = d.seconds;
+        grown_.trees[*i] = std::move(d.tree);
+        if (!renderer_.updateTreeMesh(uint32_t(result), meshDesc(grown_.results[result]), d.bark))
+            rebuild = true;
+        ++swapped;
+        ++swaps_;
+        lastSwap_ = now;
+    }
+    if (rebuild) {
+        uploadScene(grown_, renderer_);
+        lastSwap_ = now;
+    }
+    if (renderer_.shadowsStale() && pending() == 0 && now - lastSwap_ >= settleSeconds)
+        renderer_.refreshShadowsAndImpostors();
+    return swapped;
+}
+
+std::string LiveForest::save(const std::string& path)
+{
+    scene::WriteResult w = scene::saveScene(grown_.scene, path);
+    return w.ok ? std::string() : w.error;
+}
+
+} // namespace sylva

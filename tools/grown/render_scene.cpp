@@ -1,0 +1,135 @@
+#include "grown/render_scene.h"
+
+#include "grown/terrain_mesh.h"
+
+#include "growth/scene/scene.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+namespace sylva {
+
+// growth's vertex and leaf layouts are the engine's, byte for byte: meshes go to the GPU uncopied.
+static_assert(sizeof(growth::BarkVertex) == sizeof(engine::MeshVertex));
+static_assert(offsetof(growth::BarkVertex, normal) == offsetof(engine::MeshVertex, normal));
+static_assert(offsetof(growth::BarkVertex, uv) == offsetof(engine::MeshVertex, uv));
+static_assert(sizeof(growth::LeafInstance) == sizeof(engine::LeafCard));
+static_assert(offsetof(growth::LeafInstance, orientation) == offsetof(engine::LeafCard, orientation));
+static_assert(offsetof(growth::LeafInstance, color) == offsetof(engine::LeafCard, color));
+
+namespace {
+
+engine::MeshVertex terrainVertex(glm::vec3 p, glm::vec3 n)
+{
+    engine::MeshVertex v;
+    v.position = p;
+    v.normal[0] = int8_t(std::lround(std::clamp(n.x, -1.0f, 1.0f) * 127.0f));
+    v.normal[1] = int8_t(std::lround(std::clamp(n.y, -1.0f, 1.0f) * 127.0f));
+    v.normal[2] = int8_t(std::lround(std::clamp(n.z, -1.0f, 1.0f) * 127.0f));
+    v.normal[3] = 0;
+    v.uv[0] = p.x;
+    v.uv[1] = p.z;
+    return v;
+}
+
+} // namespace
+
+engine::TreeMeshDesc meshDesc(const growth::TreeResult& r)
+{
+    // The renderer copies bytes; the layouts are asserted identical above.
+    engine::TreeMeshDesc m;
+    m.vertices = {reinterpret_cast<const engine::MeshVertex*>(r.bark.vertices.data()), r.bark.vertices.size()};
+    m.indices = r.bark.indices;
+    m.leaves = {reinterpret_cast<const engine::LeafCard*>(r.leaves.data()), r.leaves.size()};
+    m.boundsMin = r.boundsMin;
+    m.boundsMax = r.boundsMax;
+    return m;
+}
+
+void uploadScene(const GrownScene& grown, engine::Renderer& renderer)
+{
+    std::vector<engine::TreeMeshDesc> meshes(grown.results.size());
+    for (size_t i = 0; i < grown.results.size(); ++i)
+        meshes[i] = meshDesc(grown.results[i]);
+    renderer.setTreeMeshes(meshes);
+
+    renderer.setInstances(sceneInstances(grown));
+
+    // 2 m cells: the terrain's features are tens of metres, and lavapipe pays per triangle.
+    TerrainMeshOptions terrainOptions;
+    terrainOptions.cellSize = 2.0f;
+    TerrainMesh terrain = makeTerrainMesh(grown.scene, terrainOptions);
+    std::vector<engine::MeshVertex> vertices(terrain.positions.size());
+    for (size_t i = 0; i < vertices.size(); ++i)
+        vertices[i] = terrainVertex(terrain.positions[i], terrain.normals[i]);
+    renderer.setTerrain({vertices, terrain.indices});
+    renderer.setLighting(sceneLighting(grown));
+}
+
+std::vector<engine::TreeInstanceDesc> sceneInstances(const GrownScene& grown)
+{
+    std::vector<engine::TreeInstanceDesc> instances(grown.trees.size());
+    for (size_t i = 0; i < grown.trees.size(); ++i) {
+        const scene::ExpandedTree& t = grown.trees[i];
+        engine::TreeInstanceDesc& d = instances[i];
+        d.mesh = uint32_t(grown.resultOfTree[i]);
+        d.position = glm::vec3(t.position);
+        d.scale = t.scale;
+        d.rotation = {0, std::sin(0.5f * t.rotation), 0, std::cos(0.5f * t.rotation)};
+        if (const scene::Species* s = t.species.empty() ? nullptr : scene::findSpecies(grown.scene, t.species))
+            d.barkColor = glm::vec3(float(s->bark.color[0]), float(s->bark.color[1]), float(s->bark.color[2]));
+    }
+    return instances;
+}
+
+engine::Lighting sceneLighting(const GrownScene& grown)
+{
+    engine::Lighting l;
+    const scene::Vec3& d = grown.scene.light.direction;
+    l.sunDirection = glm::normalize(glm::vec3(float(d[0]), float(d[1]), float(d[2])));
+    return l;
+}
+
+std::optional<engine::Camera> sceneCamera(const GrownScene& grown, const std::string& name)
+{
+    engine::Camera cam;
+    const std::vector<scene::Camera>& cameras = grown.scene.cameras;
+    const scene::Camera* chosen = nullptr;
+    for (const scene::Camera& c : cameras)
+        if (name.empty() || c.name == name) {
+            chosen = &c;
+            break;
+        }
+    if (!name.empty() && !chosen)
+        return std::nullopt;
+    if (chosen) {
+        cam.position = glm::vec3(float(chosen->position[0]), float(chosen->position[1]), float(chosen->position[2]));
+        glm::vec3 target(float(chosen->target[0]), float(chosen->target[1]), float(chosen->target[2]));
+        cam.forward = glm::normalize(target - cam.position);
+        cam.fovY = float(chosen->fovY) * 3.14159265f / 180.0f;
+        return cam;
+    }
+    // No camera in the scene: look at the trees' bounds from the -z side, a little above.
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (size_t i = 0; i < grown.trees.size(); ++i) {
+        const growth::TreeResult& r = grown.results[grown.resultOfTree[i]];
+        glm::vec3 p(grown.trees[i].position);
+        lo = glm::min(lo, p + r.boundsMin * grown.trees[i].scale);
+        hi = glm::max(hi, p + r.boundsMax * grown.trees[i].scale);
+    }
+    if (lo.x > hi.x) {
+        lo = glm::vec3(-5, 0, -5);
+        hi = glm::vec3(5, 10, 5);
+    }
+    glm::vec3 centre = 0.5f * (lo + hi);
+    float radius = 0.5f * glm::length(hi - lo);
+    float distance = radius / std::tan(0.5f * cam.fovY) * 1.05f;
+    cam.position = centre + glm::vec3(0, 0.15f * radius, -distance);
+    cam.forward = glm::normalize(centre - cam.position);
+    return cam;
+}
+
+} // namespace sylva

@@ -1,0 +1,31 @@
+// The one layer that turns grown trees into the renderer's plain data (DESIGN.md section 1): tree
+// meshes and instances, the terrain, the light, and cameras from the scene.
+#pragma once
+
+#include "grown/grown_scene.h"
+
+#include "engine/render_types.h"
+#include "engine/renderer.h"
+
+#include <optional>
+#include <string>
+
+namespace sylva {
+
+// A grown tree as the renderer's mesh: spans over `tree`'s own arrays (the layouts are identical).
+engine::TreeMeshDesc meshDesc(const growth::TreeResult& tree);
+
+// Uploads every distinct grown tree as a mesh, every tree as an instance, the terrain and the light.
+void uploadScene(const GrownScene& grown, engine::Renderer& renderer);
+
+// One instance per tree (in grown.trees order), drawing its grown result.
+std::vector<engine::TreeInstanceDesc> sceneInstances(const GrownScene& grown);
+
+// The scene's camera called `name` (empty: its first camera, or a view that frames the whole scene
+// when it has none). Returns nullopt for an unknown name.
+std::optional<engine::Camera> sceneCamera(const GrownScene& grown, const std::string& name);
+
+// The renderer's lighting for the scene (sun toward the scene's light direction).
+engine::Lighting sceneLighting(const GrownScene& grown);
+
+} // namespace sylva

@@ -1,0 +1,201 @@
+#include "view/edit_panel.h"
+
+#include "grown/volume_edits.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sylva {
+
+namespace {
+
+double distance(const scene::Vec3& a, const scene::Vec3& b)
+{
+    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// Applies `command`; a change from the widget group already being dragged replaces the previous one
+// (one drag, one undo step).
+void applyFromWidget(LiveForest& live, const scene::Command& command, EditUiState& ui, const char* group)
+{
+    unsigned id = ImGui::GetID(group);
+    std::string error = live.apply(command, ui.activeWidget == id);
+    ui.activeWidget = id;
+    ui.status = error.empty() ? ui.status : error;
+}
+
+void drawHierarchy(const scene::Tree& tree, int v, EditUiState& ui)
+{
+    const scene::Volume& vol = tree.volumes[size_t(v)];
+    std::string label = "volume " + std::to_string(v) +
+                        (vol.name ? " \"" + *vol.name + "\"" : std::string()) +
+                        (vol.kind == scene::VolumeKind::Independent ? "  (independent)" : "");
+    ImGui::PushID(v);
+    if (ImGui::Selectable(label.c_str(), ui.volume == v))
+        ui.volume = v;
+    ImGui::PopID();
+    for (size_t c = 0; c < tree.volumes.size(); ++c)
+        if (tree.volumes[c].parent == v && tree.volumes[c].kind == scene::VolumeKind::Stacked) {
+            ImGui::Indent();
+            drawHierarchy(tree, int(c), ui);
+            ImGui::Unindent();
+        }
+    for (size_t c = 0; c < tree.volumes.size(); ++c)
+        if (tree.volumes[c].parent == v && tree.volumes[c].kind == scene::VolumeKind::Independent)
+            drawHierarchy(tree, int(c), ui);
+}
+
+} // namespace
+
+void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, const std::string& savePath,
+                   EditUiState& ui)
+{
+    const uint32_t id = grown.trees[treeIndex].id;
+    std::optional<scene::Tree> tree = documentTree(live.document(), id);
+    if (!tree || tree->volumes.empty())
+        return;
+    ui.volume = std::clamp(ui.volume, 0, int(tree->volumes.size()) - 1);
+
+    ImGui::SetNextWindowPos(ImVec2(10, 260), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Edit tree");
+    ImGui::Text("tree %u: %zu volumes%s", id, tree->volumes.size(), live.pending() ? "  (regrowing...)" : "");
+    // The hierarchy (Algorithm 2, right): a stacked volume under the one it sits on, an independent
+    // volume beside the stack it grows from.
+    drawHierarchy(*tree, 0, ui);
+    ImGui::Separator();
+
+    const scene::Volume& vol = tree->volumes[size_t(ui.volume)];
+    scene::Frustum f = frustumOf(vol);
+    float wb = float(f.wb), wt = float(f.wt);
+    float height = float(distance(f.ct, f.cb));
+    // Tilt: the axis's lean from vertical (degrees) and its azimuth about +Y.
+    double dx = f.ct[0] - f.cb[0], dy = f.ct[1] - f.cb[1], dz = f.ct[2] - f.cb[2];
+    float tilt = float(std::atan2(std::sqrt(dx * dx + dz * dz), dy) * 180.0 / 3.14159265358979);
+    float azimuth = float(std::atan2(dz, dx) * 180.0 / 3.14159265358979);
+    bool changed = ImGui::SliderFloat("bottom width (m)", &wb, 0.1f, 30.0f, "%.2f");
+    changed |= ImGui::SliderFloat("top width (m)", &wt, 0.0f, 30.0f, "%.2f");
+    changed |= ImGui::SliderFloat("height (m)", &height, 0.5f, 40.0f, "%.2f");
+    changed |= ImGui::SliderFloat("tilt (deg)", &tilt, 0.0f, 80.0f, "%.1f");
+    changed |= ImGui::SliderFloat("tilt azimuth (deg)", &azimuth, -180.0f, 180.0f, "%.0f");
+    if (changed) {
+        const double t = double(tilt) * 3.14159265358979 / 180.0, a = double(azimuth) * 3.14159265358979 / 180.0;
+        const double h = double(height);
+        scene::Vec3 ct = {f.cb[0] + h * std::sin(t) * std::cos(a), f.cb[1] + h * std::cos(t),
+                          f.cb[2] + h * std::sin(t) * std::sin(a)};
+        applyFromWidget(live, reshapeVolume(id, ui.volume, vol, wb, wt, ct), ui, "shape");
+    }
+
+    float gravitropism = float(vol.params.gravitropism.min), phototropism = float(vol.params.phototropism.min);
+    int firstBuds[2] = {vol.params.firstBuds.min, vol.params.firstBuds.max};
+    int secondBuds[2] = {vol.params.secondBuds.min, vol.params.secondBuds.max};
+    bool paramsChanged = ImGui::SliderFloat("gravitropism", &gravitropism, -1.0f, 1.0f, "%.2f");
+    paramsChanged |= ImGui::SliderFloat("phototropism", &phototropism, 0.0f, 1.0f, "%.2f");
+    paramsChanged |= ImGui::SliderInt2("first buds", firstBuds, 0, 40);
+    paramsChanged |= ImGui::SliderInt2("second buds", secondBuds, 0, 20);
+    if (paramsChanged) {
+        firstBuds[1] = std::max(firstBuds[0], firstBuds[1]);
+        secondBuds[1] = std::max(secondBuds[0], secondBuds[1]);
+        applyFromWidget(live,
+                        setTropismsAndBuds(id, ui.volume, vol, gravitropism, phototropism, firstBuds[0], firstBuds[1],
+                                           secondBuds[0], secondBuds[1]),
+                        ui, "params");
+    }
+    // Each volume's own leaves (Fig. 7: two trees in one).
+    float leafSize = float(vol.params.leaves.size);
+    float leafColor[3] = {float(vol.params.leaves.color[0]), float(vol.params.leaves.color[1]),
+                          float(vol.params.leaves.color[2])};
+    bool leavesChanged = ImGui::SliderFloat("leaf size (m)", &leafSize, 0.02f, 1.0f, "%.2f");
+    leavesChanged |= ImGui::ColorEdit3("leaf colour", leafColor);
+    if (leavesChanged) {
+        scene::SetVolumeParams c{id, ui.volume, vol.params, 0};
+        c.params.leaves.size = leafSize;
+        c.params.leaves.color = {leafColor[0], leafColor[1], leafColor[2]};
+        c.fields = scene::ParamField::LeavesSize | scene::ParamField::LeavesColor;
+        applyFromWidget(live, c, ui, "leaves");
+    }
+    if (!ImGui::IsAnyItemActive())
+        ui.activeWidget = 0;
+
+    // The top of the main stack, where a new stacked volume goes.
+    int top = 0;
+    for (bool found = true; found;) {
+        found = false;
+        for (size_t v = 0; v < tree->volumes.size(); ++v)
+            if (tree->volumes[v].kind == scene::VolumeKind::Stacked && tree->volumes[v].parent == top) {
+                top = int(v);
+                found = true;
+            }
+    }
+    // The paper's tools (also V and B): draw a volume as two lines.
+    if (ImGui::Button("draw stacked volume (V)"))
+        ui.toolRequest = 1;
+    ImGui::SameLine();
+    if (ImGui::Button("draw independent branch (B)"))
+        ui.toolRequest = 2;
+    if (ImGui::Button("add stacked")) {
+        ui.status = live.apply(addStackedVolume(id, *tree, top));
+        ui.activeWidget = 0;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("add independent")) {
+        ui.status = live.apply(addIndependentVolume(id, *tree, ui.volume));
+        ui.activeWidget = 0;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("delete") && ui.volume > 0) {
+        ui.status = live.apply(scene::DeleteVolume{id, ui.volume});
+        ui.volume = 0;
+        ui.activeWidget = 0;
+    }
+    ImGui::BeginDisabled(!live.canUndo());
+    if (ImGui::Button("undo (Ctrl+Z)"))
+        ui.status = live.undo();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!live.canRedo());
+    if (ImGui::Button("redo (Ctrl+Y)"))
+        ui.status = live.redo();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("save (Ctrl+S)")) {
+        std::string error = live.save(savePath);
+        ui.status = error.empty() ? "saved " + savePath : error;
+    }
+    ImGui::TextDisabled("[ ] top width, , . bottom width, Tab next volume");
+    if (!ui.status.empty())
+        ImGui::TextWrapped("%s", ui.status.c_str());
+    ImGui::End();
+}
+
+bool applyKeyEdit(LiveForest& live, const GrownScene& grown, size_t treeIndex, int key, EditUiState& ui)
+{
+    const uint32_t id = grown.trees[treeIndex].id;
+    std::optional<scene::Tree> tree = documentTree(live.document(), id);
+    if (!tree || tree->volumes.empty())
+        return false;
+    if (key == GLFW_KEY_TAB) {
+        ui.volume = (ui.volume + 1) % int(tree->volumes.size());
+        return false;
+    }
+    ui.volume = std::clamp(ui.volume, 0, int(tree->volumes.size()) - 1);
+    const scene::Volume& vol = tree->volumes[size_t(ui.volume)];
+    scene::Frustum f = frustumOf(vol);
+    double wb = f.wb, wt = f.wt;
+    switch (key) {
+    case GLFW_KEY_RIGHT_BRACKET: wt *= 1.1; break;
+    case GLFW_KEY_LEFT_BRACKET: wt /= 1.1; break;
+    case GLFW_KEY_PERIOD: wb *= 1.1; break;
+    case GLFW_KEY_COMMA: wb /= 1.1; break;
+    default: return false;
+    }
+    std::string error = live.apply(reshapeVolume(id, ui.volume, vol, wb, wt, f.ct));
+    ui.status = error;
+    ui.activeWidget = 0;
+    return error.empty();
+}
+
+} // namespace sylva

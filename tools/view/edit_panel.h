@@ -1,0 +1,26 @@
+// The window's editing panel: the selected tree's volumes, sliders that turn into scene commands,
+// add/delete volume, undo/redo and save (DESIGN.md section 1: every edit is a command).
+#pragma once
+
+#include "grown/live_forest.h"
+
+#include <string>
+
+namespace sylva {
+
+struct EditUiState {
+    int volume = 0;            // the selected volume of the selected tree
+    unsigned activeWidget = 0; // ImGui id of the widget being dragged: its edits replace each other
+    std::string status;        // the last message (an error, "saved ...")
+    int toolRequest = 0;       // set by the panel's tool buttons: 1 draw a stacked volume, 2 an independent one
+};
+
+// Draws the panel for tree `treeIndex` (into grown.trees) and applies what the user changes.
+void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, const std::string& savePath,
+                   EditUiState& ui);
+
+// Keyboard edits of the selected volume: [ and ] narrow and widen its top by 10%, , and . its bottom,
+// Tab selects the next volume. Returns true when something was applied.
+bool applyKeyEdit(LiveForest& live, const GrownScene& grown, size_t treeIndex, int key, EditUiState& ui);
+
+} // namespace sylva
