@@ -27,9 +27,18 @@ add_library(sylva_app STATIC
   bench/cmd_bench.cpp
   bench/cmd_bench_forest.cpp
   view/camera.cpp
+  view/picking.cpp
+  view/overlays.cpp
+  view/scene_panel.cpp
   view/edit_panel.cpp
+  view/select_tool.cpp
   view/volume_tool.cpp
-  view/handles.cpp
+  view/keyboard.cpp
+  view/key_bindings.cpp
+  view/reference_photo.cpp
+  view/export_job.cpp
+  view/grow_progress.cpp
+  view/view_app.cpp
   view/cmd_view.cpp
 )
 target_include_directories(sylva_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -70,6 +70,20 @@ scene::Command setTropismsAndBuds(uint32_t tree, int index, const scene::Volume&
     return c;
 }
 
+int stackTop(const scene::Tree& tree)
+{
+    int top = 0;
+    for (bool found = true; found;) {
+        found = false;
+        for (size_t v = 0; v < tree.volumes.size(); ++v)
+            if (tree.volumes[v].kind == scene::VolumeKind::Stacked && tree.volumes[v].parent == top) {
+                top = int(v);
+                found = true;
+            }
+    }
+    return top;
+}
+
 scene::Command addStackedVolume(uint32_t tree, const scene::Tree& t, int top)
 {
     const scene::Volume& below = t.volumes[size_t(top)];

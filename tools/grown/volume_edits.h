@@ -24,6 +24,9 @@ scene::Command reshapeVolume(uint32_t tree, int index, const scene::Volume& volu
 scene::Command setTropismsAndBuds(uint32_t tree, int index, const scene::Volume& volume, double gravitropism,
                                   double phototropism, int firstMin, int firstMax, int secondMin, int secondMax);
 
+// The top of the tree's main stack: the volume a new stacked volume sits on.
+int stackTop(const scene::Tree& tree);
+
 // An AddVolume stacked on `top` (the stack's highest volume): as wide at its bottom as `top` is at its
 // top, narrowing to 40%, 60% of `top`'s height tall.
 scene::Command addStackedVolume(uint32_t tree, const scene::Tree& t, int top);

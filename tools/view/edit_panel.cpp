@@ -120,16 +120,6 @@ void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, 
     if (!ImGui::IsAnyItemActive())
         ui.activeWidget = 0;
 
-    // The top of the main stack, where a new stacked volume goes.
-    int top = 0;
-    for (bool found = true; found;) {
-        found = false;
-        for (size_t v = 0; v < tree->volumes.size(); ++v)
-            if (tree->volumes[v].kind == scene::VolumeKind::Stacked && tree->volumes[v].parent == top) {
-                top = int(v);
-                found = true;
-            }
-    }
     // The paper's tools (also V and B): draw a volume as two lines.
     if (ImGui::Button("draw stacked volume (V)"))
         ui.toolRequest = 1;
@@ -137,7 +127,7 @@ void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, 
     if (ImGui::Button("draw independent branch (B)"))
         ui.toolRequest = 2;
     if (ImGui::Button("add stacked")) {
-        ui.status = live.apply(addStackedVolume(id, *tree, top));
+        ui.status = live.apply(addStackedVolume(id, *tree, stackTop(*tree)));
         ui.activeWidget = 0;
     }
     ImGui::SameLine();

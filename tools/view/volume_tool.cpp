@@ -1,6 +1,6 @@
 #include "view/volume_tool.h"
 
-#include "view/camera.h"
+#include "grown/volume_edits.h"
 
 #include <glm/geometric.hpp>
 
@@ -11,35 +11,27 @@ namespace sylva {
 
 namespace {
 
-uint32_t rgba(float r, float g, float b, float a)
-{
-    auto c = [](float v) { return uint32_t(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); };
-    return c(r) | (c(g) << 8) | (c(b) << 16) | (c(a) << 24);
-}
-
 scene::Vec3 toVec3(glm::vec3 p) { return {double(p.x), double(p.y), double(p.z)}; }
 
-// The top of the tree's main stack: the volume a new stacked volume sits on.
-int stackTop(const scene::Tree& tree)
+// The drawn lines in tree-local coordinates, with the plane normal turned into the tree's frame.
+scene::Lines localLines(const scene::ExpandedTree& tree, const std::vector<glm::vec3>& points, glm::vec3 normal)
 {
-    int top = 0;
-    for (bool found = true; found;) {
-        found = false;
-        for (size_t v = 0; v < tree.volumes.size(); ++v)
-            if (tree.volumes[v].kind == scene::VolumeKind::Stacked && tree.volumes[v].parent == top) {
-                top = int(v);
-                found = true;
-            }
-    }
-    return top;
+    scene::Lines lines;
+    lines.bottom = {toVec3(worldToTree(tree, points[0])), toVec3(worldToTree(tree, points[1]))};
+    lines.top = {toVec3(worldToTree(tree, points[2])), toVec3(worldToTree(tree, points[3]))};
+    lines.planeNormal = toVec3(worldDirectionToTree(tree, normal));
+    return lines;
 }
 
 } // namespace
 
-void VolumeTool::setActive(bool active, Mode mode)
+const char* VolumeTool::name() const
 {
-    active_ = active;
-    mode_ = mode;
+    return mode_ == Mode::Stacked ? "draw stacked volume" : "draw independent branch";
+}
+
+void VolumeTool::reset()
+{
     dragging_ = false;
     attach_.reset();
     points_.clear();
@@ -47,126 +39,125 @@ void VolumeTool::setActive(bool active, Mode mode)
 
 const char* VolumeTool::prompt() const
 {
-    if (!active_)
-        return "";
     if (mode_ == Mode::Independent && !attach_)
         return "independent branch: click the trunk where it starts";
     return points_.empty() ? "drag the bottom line" : "drag the top line";
 }
 
-std::optional<glm::vec3> VolumeTool::onPlane(float x, float y, float w, float h, const engine::Camera& camera) const
+std::optional<glm::vec3> VolumeTool::onPlane(const PickRay& ray) const
 {
-    glm::vec3 origin, dir;
-    viewRay(camera, x, y, w, h, origin, dir);
-    float denom = glm::dot(dir, planeNormal_);
+    float denom = glm::dot(ray.dir, planeNormal_);
     if (std::fabs(denom) < 1e-6f)
         return std::nullopt;
-    float t = glm::dot(planePoint_ - origin, planeNormal_) / denom;
+    float t = glm::dot(planePoint_ - ray.origin, planeNormal_) / denom;
     if (t <= 0)
         return std::nullopt;
-    return origin + t * dir;
+    return ray.origin + t * ray.dir;
 }
 
-std::optional<scene::Command> VolumeTool::update(bool leftDown, float x, float y, float w, float h,
-                                                 const engine::Camera& camera, const GrownScene& grown,
-                                                 size_t treeIndex, const scene::Tree& documentTree)
+void VolumeTool::pickAttachPoint(const PointerEvent& event, const ToolContext& context)
 {
-    if (!active_)
-        return std::nullopt;
-    const scene::ExpandedTree& tree = grown.trees[treeIndex];
-    if (mode_ == Mode::Independent && !attach_) {
-        // Algorithm 2 starts from a point the user chooses on the trunk.
-        if (leftDown && !dragging_) {
-            dragging_ = true;
-        } else if (!leftDown && dragging_) {
-            dragging_ = false;
-            std::optional<TrunkHit> hit = pickTrunk(grown, treeIndex, camera, x, y, w, h);
-            if (hit) {
-                attach_ = hit->point;
-                host_ = hit->volume;
-            }
+    if (event.leftDown && !dragging_) {
+        dragging_ = true;
+    } else if (!event.leftDown && dragging_) {
+        dragging_ = false;
+        if (std::optional<TrunkHit> hit = pickTrunk(context.grown, *context.selected, event.ray)) {
+            attach_ = hit->point;
+            host_ = hit->volume;
         }
-        return std::nullopt;
     }
-    if (points_.empty() && !dragging_ && leftDown) {
-        // The drawing plane: vertical, through the tree's base, facing the camera (DESIGN.md section 2).
-        glm::vec3 toViewer = -camera.forward;
+}
+
+void VolumeTool::pointer(const PointerEvent& event, ToolContext& context)
+{
+    if (!context.selected)
+        return;
+    const scene::ExpandedTree& tree = context.grown.trees[*context.selected];
+    std::optional<scene::Tree> document = documentTree(context.live.document(), tree.id);
+    if (!document)
+        return;
+    if (mode_ == Mode::Independent && !attach_) {
+        pickAttachPoint(event, context); // Algorithm 2 starts from a point the user chooses on the trunk
+        return;
+    }
+    if (points_.empty() && !dragging_ && event.leftDown) {
+        // The drawing plane: vertical, through the tree's base, facing the camera (docs/growth_model.md).
+        glm::vec3 toViewer = -event.camera.forward;
         toViewer.y = 0;
         if (glm::length(toViewer) < 1e-4f)
-            return std::nullopt; // looking straight down: no vertical plane faces the camera
+            return; // looking straight down: no vertical plane faces the camera
         planeNormal_ = glm::normalize(toViewer);
         planePoint_ = attach_ ? treeToWorld(tree, *attach_) : glm::vec3(tree.position);
     }
-    std::optional<glm::vec3> p = onPlane(x, y, w, h, camera);
+    std::optional<glm::vec3> p = onPlane(event.ray);
     if (!p)
-        return std::nullopt;
-    if (leftDown && !dragging_) {
-        dragging_ = true;
-        dragStart_ = dragEnd_ = *p;
-    } else if (leftDown) {
+        return;
+    if (event.leftDown) {
+        dragStart_ = dragging_ ? dragStart_ : *p;
         dragEnd_ = *p;
+        dragging_ = true;
     } else if (dragging_) {
         dragging_ = false;
         dragEnd_ = *p;
-        if (glm::length(dragEnd_ - dragStart_) < 0.05f)
-            return std::nullopt; // a click, not a line
-        points_.push_back(dragStart_);
-        points_.push_back(dragEnd_);
-        if (points_.size() == 4) {
-            scene::Lines lines;
-            lines.bottom = {toVec3(worldToTree(tree, points_[0])), toVec3(worldToTree(tree, points_[1]))};
-            lines.top = {toVec3(worldToTree(tree, points_[2])), toVec3(worldToTree(tree, points_[3]))};
-            // The plane normal in the tree's frame (a direction: rotate, do not translate or scale).
-            glm::vec3 n = glm::normalize(worldToTree(tree, glm::vec3(tree.position) + planeNormal_) -
-                                         worldToTree(tree, glm::vec3(tree.position)));
-            lines.planeNormal = toVec3(n);
-            scene::Volume v;
-            if (mode_ == Mode::Independent && attach_) {
-                v.kind = scene::VolumeKind::Independent;
-                v.parent = std::clamp(host_, 0, int(documentTree.volumes.size()) - 1);
-                v.attach = toVec3(*attach_);
-            } else {
-                v.kind = scene::VolumeKind::Stacked;
-                v.parent = stackTop(documentTree);
-            }
-            v.params = documentTree.volumes[size_t(v.parent)].params;
-            v.shape = lines;
-            lastDrawn_ = points_;
-            points_.clear();
-            attach_.reset();
-            return scene::AddVolume{tree.id, v};
+        if (std::optional<scene::Command> made = finishLine(context, *document)) {
+            context.ui.status = context.live.apply(*made);
+            context.report.drawnVolumes++;
         }
     }
-    return std::nullopt;
 }
 
-void VolumeTool::appendOverlay(const GrownScene& grown, size_t treeIndex, std::vector<engine::LineVertex>& out) const
+std::optional<scene::Command> VolumeTool::finishLine(const ToolContext& context, const scene::Tree& documentTree)
 {
-    if (!active_)
+    if (glm::length(dragEnd_ - dragStart_) < 0.05f)
+        return std::nullopt; // a click, not a line
+    points_.push_back(dragStart_);
+    points_.push_back(dragEnd_);
+    if (points_.size() < 4)
+        return std::nullopt;
+    const scene::ExpandedTree& tree = context.grown.trees[*context.selected];
+    scene::Volume v;
+    if (mode_ == Mode::Independent && attach_) {
+        v.kind = scene::VolumeKind::Independent;
+        v.parent = std::clamp(host_, 0, int(documentTree.volumes.size()) - 1);
+        v.attach = toVec3(*attach_);
+    } else {
+        v.kind = scene::VolumeKind::Stacked;
+        v.parent = stackTop(documentTree);
+    }
+    v.params = documentTree.volumes[size_t(v.parent)].params;
+    v.shape = localLines(tree, points_, planeNormal_);
+    context.report.lastDrawn = points_;
+    points_.clear();
+    attach_.reset();
+    return scene::AddVolume{tree.id, v};
+}
+
+void VolumeTool::appendOverlay(const ToolContext& context, const engine::Camera&,
+                               std::vector<engine::LineVertex>& out) const
+{
+    if (!context.selected)
         return;
-    const uint32_t drawn = rgba(1, 1, 0.2f, 1), rubber = rgba(1, 1, 1, 1), ray = rgba(0.3f, 0.8f, 1, 1),
-                   movement = rgba(1, 0.3f, 1, 1);
+    const uint32_t drawn = lineColor(1, 1, 0.2f), rubber = lineColor(1, 1, 1), movement = lineColor(1, 0.3f, 1);
     for (size_t i = 0; i + 1 < points_.size(); i += 2) {
         out.push_back({points_[i], drawn});
         out.push_back({points_[i + 1], drawn});
     }
-    if (dragging_) {
+    if (dragging_ && (mode_ == Mode::Stacked || attach_)) {
         out.push_back({dragStart_, rubber});
         out.push_back({dragEnd_, rubber});
     }
-    const scene::ExpandedTree& tree = grown.trees[treeIndex];
-    if (attach_) {
-        // The attach point as a small cross.
-        glm::vec3 a = treeToWorld(tree, *attach_);
-        for (glm::vec3 axis : {glm::vec3(0.3f, 0, 0), glm::vec3(0, 0.3f, 0), glm::vec3(0, 0, 0.3f)}) {
-            out.push_back({a - axis, movement});
-            out.push_back({a + axis, movement});
-        }
-    }
-    if (mode_ == Mode::Independent || tree.spec.volumes.empty())
-        return;
-    // Fig. 2b: the ray from the volume below through its top centre, and the movement from where the
-    // new bottom centre will be moved (that top centre) to where it is drawn.
+    const scene::ExpandedTree& tree = context.grown.trees[*context.selected];
+    if (attach_)
+        appendCross(treeToWorld(tree, *attach_), 0.3f, movement, out);
+    if (mode_ == Mode::Stacked && !tree.spec.volumes.empty())
+        appendStackGuide(tree, out);
+}
+
+// Fig. 2b: the ray from the volume below through its top centre, and the movement from where the new
+// bottom centre will be moved (that top centre) to where it is drawn.
+void VolumeTool::appendStackGuide(const scene::ExpandedTree& tree, std::vector<engine::LineVertex>& out) const
+{
+    const uint32_t ray = lineColor(0.3f, 0.8f, 1), movement = lineColor(1, 0.3f, 1);
     int top = 0;
     for (size_t v = 1; v < tree.spec.volumes.size(); ++v)
         if (tree.spec.volumes[v].kind == growth::VolumeKind::Stacked)

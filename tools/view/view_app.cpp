@@ -1,0 +1,259 @@
+#include "view/view_app.h"
+
+#include "view/key_bindings.h"
+#include "view/overlays.h"
+#include "view/scene_panel.h"
+#include "grown/render_scene.h"
+
+#include "engine/textures/texture_gen.h"
+#include "growth/scene/atomic_file.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace sylva {
+
+namespace {
+
+// Uploads the instances again with `selected` highlighted.
+void uploadInstances(const GrownScene& grown, engine::Renderer& renderer, std::optional<uint32_t> selected)
+{
+    std::vector<engine::TreeInstanceDesc> instances = sceneInstances(grown);
+    if (selected)
+        instances[*selected].highlighted = true;
+    renderer.setInstances(instances);
+}
+
+} // namespace
+
+ViewApp::ViewApp(engine::Window& window, engine::Renderer& renderer, GrownScene& grown, const ViewOptions& options)
+    : window_(window), renderer_(renderer), grown_(grown), options_(options), live_(grown, renderer),
+      camera_(sceneCamera(grown, options.camera).value_or(engine::Camera{})), lighting_(sceneLighting(grown)),
+      showUi_(options.showUi), reference_(renderer)
+{
+    if (!options.reference.empty()) {
+        reference_.load(options.reference);
+        reference_.place(grown_, selected_, camera_.camera());
+        showReference_ = true;
+    }
+    lastTime_ = glfwGetTime();
+}
+
+void ViewApp::run()
+{
+    while (!window_.shouldClose())
+        frame();
+}
+
+ViewReport ViewApp::report() const
+{
+    ViewReport r;
+    r.camera = camera_.camera();
+    r.yaw = camera_.yaw();
+    r.pitch = camera_.pitch();
+    r.frames = frames_;
+    if (selected_)
+        r.selectedId = grown_.trees[*selected_].id;
+    r.regrown = live_.swaps();
+    r.tools = toolReport_;
+    r.saved = saved_;
+    r.exported = exportJob_.exported();
+    return r;
+}
+
+void ViewApp::frame()
+{
+    engine::Window::Frame frame;
+    if (!window_.beginFrame(frame)) {
+        glfwWaitEventsTimeout(0.05);
+        return;
+    }
+    double now = glfwGetTime();
+    float dt = std::min(float(now - lastTime_), 0.1f);
+    frameMs_ = 0.9 * frameMs_ + 0.1 * 1000.0 * dt;
+    lastTime_ = now;
+
+    handleKeys(dt);
+    handlePointer();
+    finishJobs();
+    drawOverlays(frame.slot);
+    window_.beginUi();
+    if (showUi_)
+        drawUi();
+    stats_ = renderer_.record(frame.cmd, frame.target, camera_.camera(), frame.slot);
+    std::vector<uint8_t> pixels;
+    const bool shot = screenshotRequested_;
+    screenshotRequested_ = false;
+    window_.endFrame(frame, showUi_, shot ? &pixels : nullptr);
+    if (shot)
+        saveScreenshot(pixels);
+    ++frames_;
+}
+
+// Keys go through the table; held keys (flying) add to the frame's movement.
+void ViewApp::handleKeys(float dt)
+{
+    keys_.sample(window_.handle());
+    move_ = glm::vec3(0);
+    if (!ImGui::GetIO().WantCaptureKeyboard)
+        for (const KeyBinding& b : keyBindings()) {
+            if (!b.run || b.modifiers != keys_.modifiers())
+                continue;
+            bool fire = b.trigger == Trigger::Hold ? keys_.held(b.key) : keys_.pressed(b.key);
+            if (fire)
+                b.run(*this);
+        }
+    camera_.fly(glm::clamp(move_, glm::vec3(-1), glm::vec3(1)), dt);
+    // A tool request from the edit panel's buttons.
+    if (editUi_.toolRequest != 0)
+        toggleTool(editUi_.toolRequest == 1 ? Tool::DrawStacked : Tool::DrawIndependent);
+    editUi_.toolRequest = 0;
+}
+
+ToolContext ViewApp::toolContext()
+{
+    return ToolContext{grown_, live_, editUi_, selected_, toolReport_, showUi_};
+}
+
+void ViewApp::handlePointer()
+{
+    GLFWwindow* w = window_.handle();
+    glm::dvec2 cursor;
+    glfwGetCursorPos(w, &cursor.x, &cursor.y);
+    int winW = 0, winH = 0;
+    glfwGetWindowSize(w, &winW, &winH);
+    PointerEvent e;
+    e.position = glm::vec2(cursor);
+    e.delta = glm::vec2(cursor - lastCursor_);
+    e.windowSize = glm::vec2(float(std::max(winW, 1)), float(std::max(winH, 1)));
+    e.leftDown = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    e.leftPressed = e.leftDown && !leftWasDown_;
+    e.leftReleased = !e.leftDown && leftWasDown_;
+    e.rightDown = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+    e.modifiers = keys_.modifiers();
+    e.camera = camera_.camera();
+    e.ray = viewRay(e.camera, e.position, e.windowSize);
+    lastCursor_ = cursor;
+    leftWasDown_ = e.leftDown;
+
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureMouse)
+        return;
+    if (e.rightDown)
+        camera_.look(e.delta.x, e.delta.y);
+    if (io.MouseWheel != 0)
+        camera_.changeSpeed(io.MouseWheel);
+    InteractionTool& active = tool(activeTool_);
+    if (active.needsSelection() && !selected_)
+        return;
+    const std::optional<uint32_t> before = selected_;
+    ToolContext context = toolContext();
+    active.pointer(e, context);
+    if (selected_ != before)
+        uploadInstances(grown_, renderer_, selected_);
+}
+
+void ViewApp::finishJobs()
+{
+    if (std::optional<std::string> message = exportJob_.poll(live_)) {
+        editUi_.status = *message;
+        std::fprintf(stderr, "%s\n", message->c_str());
+    }
+    // Regrown trees replace their old meshes between frames; the renderer never waits for them.
+    if (live_.update(glfwGetTime()) > 0 && selected_)
+        uploadInstances(grown_, renderer_, selected_);
+}
+
+void ViewApp::drawOverlays(uint32_t slot)
+{
+    std::vector<engine::LineVertex> lines;
+    if (selected_) {
+        appendTreeOverlay(grown_, *selected_, editUi_.volume, lines);
+        ToolContext context = toolContext();
+        tool(activeTool_).appendOverlay(context, camera_.camera(), lines);
+    }
+    renderer_.setLines(slot, lines);
+    renderer_.setOverlaysVisible(showUi_);
+}
+
+void ViewApp::drawUi()
+{
+    drawScenePanel({grown_, window_.device(), stats_, frameMs_, camera_, selected_, &showHelp_, &showReference_});
+    InteractionTool& active = tool(activeTool_);
+    if (*active.prompt()) {
+        ImGui::SetNextWindowPos(ImVec2(400, 60), ImGuiCond_Always);
+        ImGui::Begin("Tool", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoTitleBar);
+        ImGui::Text("%s: %s (its key again to leave)", active.name(), active.prompt());
+        ImGui::End();
+    }
+    if (showReference_)
+        reference_.drawPanel(&showReference_, grown_, selected_, camera_.camera());
+    if (showHelp_)
+        drawKeyHelp(&showHelp_);
+    exportJob_.drawProgress();
+    if (selected_)
+        drawEditPanel(live_, grown_, *selected_, options_.savePath, editUi_);
+}
+
+InteractionTool& ViewApp::tool(Tool which)
+{
+    switch (which) {
+    case Tool::DrawStacked: return stackedTool_;
+    case Tool::DrawIndependent: return independentTool_;
+    case Tool::Select: break;
+    }
+    return selectTool_;
+}
+
+void ViewApp::toggleTool(Tool which)
+{
+    Tool next = activeTool_ == which ? Tool::Select : which;
+    if (tool(next).needsSelection() && !selected_)
+        return;
+    tool(activeTool_).reset();
+    activeTool_ = next;
+    tool(activeTool_).reset();
+}
+
+void ViewApp::frameSelection()
+{
+    if (selected_)
+        camera_.frame(treeBounds(grown_, *selected_));
+}
+
+void ViewApp::toggleShadows()
+{
+    lighting_.shadows = !lighting_.shadows;
+    renderer_.setLighting(lighting_);
+}
+
+void ViewApp::save()
+{
+    std::string error = live_.save(options_.savePath);
+    editUi_.status = error.empty() ? "saved " + options_.savePath : error;
+    if (error.empty())
+        saved_ = options_.savePath;
+    else
+        std::fprintf(stderr, "save failed: %s\n", error.c_str());
+}
+
+void ViewApp::editVolume(int key)
+{
+    if (selected_)
+        applyKeyEdit(live_, grown_, *selected_, key, editUi_);
+}
+
+void ViewApp::saveScreenshot(const std::vector<uint8_t>& pixels)
+{
+    std::string file = options_.screenshotDir + "/sylva-screenshot-" + std::to_string(++screenshots_) + ".png";
+    std::vector<uint8_t> png = engine::encodePng({int(window_.width()), int(window_.height()), pixels});
+    scene::WriteResult written =
+        scene::writeFileAtomic(file, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()), {});
+    std::fprintf(stderr, written.ok ? "screenshot: %s\n" : "screenshot failed: %s\n",
+                 written.ok ? file.c_str() : written.error.c_str());
+}
+
+} // namespace sylva

@@ -1,0 +1,120 @@
+// The window application behind `sylva view`: one object owns the window's state (camera, selection,
+// the live forest, the interaction tools, panels, background jobs) and runs the frame loop. Keys reach
+// it through the key table (view/key_bindings.h) as the actions below; the pointer goes to the active
+// InteractionTool.
+#pragma once
+
+#include "view/camera.h"
+#include "view/edit_panel.h"
+#include "view/export_job.h"
+#include "view/interaction_tool.h"
+#include "view/keyboard.h"
+#include "view/reference_photo.h"
+#include "view/select_tool.h"
+#include "view/volume_tool.h"
+
+#include "grown/live_forest.h"
+
+#include "engine/renderer.h"
+#include "engine/window/window.h"
+
+#include <glm/vec3.hpp>
+
+#include <optional>
+#include <string>
+
+namespace sylva {
+
+struct ViewOptions {
+    std::string scene;          // the scene file
+    std::string camera;         // a camera of the scene, empty for its first
+    std::string savePath;       // where Ctrl+S saves
+    std::string exportPath;     // where X exports
+    std::string screenshotDir;  // where P saves
+    std::string reference;      // a reference photo to load, empty for none
+    bool showUi = true;
+};
+
+// What the session did, printed as JSON on exit (tests read it).
+struct ViewReport {
+    engine::Camera camera;
+    float yaw = 0, pitch = 0;
+    int frames = 0;
+    std::optional<uint32_t> selectedId;
+    uint64_t regrown = 0;
+    ToolReport tools;
+    std::string saved, exported; // empty when nothing was
+};
+
+class ViewApp {
+public:
+    enum class Tool { Select, DrawStacked, DrawIndependent };
+
+    // `grown` is the grown scene, which the renderer already shows (uploadScene).
+    ViewApp(engine::Window& window, engine::Renderer& renderer, GrownScene& grown, const ViewOptions& options);
+
+    // Runs frames until the window closes.
+    void run();
+    ViewReport report() const;
+
+    // The actions the key table binds.
+    void fly(glm::vec3 direction) { move_ += direction; }
+    void toggleUi() { showUi_ = !showUi_; }
+    void toggleHelp() { showHelp_ = !showHelp_; }
+    void toggleReferencePanel() { showReference_ = !showReference_; }
+    void frameSelection();
+    void quit() { window_.requestClose(); }
+    void screenshot() { screenshotRequested_ = true; }
+    void toggleTool(Tool tool);
+    void toggleShadows();
+    void exportForest() { exportJob_.start(live_, grown_, options_.exportPath); }
+    void undo() { editUi_.status = live_.undo(); }
+    void redo() { editUi_.status = live_.redo(); }
+    void save();
+    // A keyboard edit of the selected volume (a GLFW key: [ ] , . Tab; see applyKeyEdit).
+    void editVolume(int key);
+
+private:
+    void frame();
+    void handleKeys(float dt);
+    void handlePointer();
+    void finishJobs();
+    void drawOverlays(uint32_t slot);
+    void drawUi();
+    void saveScreenshot(const std::vector<uint8_t>& pixels);
+    InteractionTool& tool(Tool which);
+    ToolContext toolContext();
+
+    engine::Window& window_;
+    engine::Renderer& renderer_;
+    GrownScene& grown_;
+    const ViewOptions& options_;
+    LiveForest live_;
+    FlyCamera camera_;
+    engine::Lighting lighting_;
+
+    EditUiState editUi_;
+    std::optional<uint32_t> selected_;
+    SelectTool selectTool_;
+    VolumeTool stackedTool_{VolumeTool::Mode::Stacked};
+    VolumeTool independentTool_{VolumeTool::Mode::Independent};
+    Tool activeTool_ = Tool::Select;
+    ToolReport toolReport_;
+
+    Keyboard keys_;
+    glm::vec3 move_{0};
+    glm::dvec2 lastCursor_{0};
+    bool leftWasDown_ = false;
+    bool showUi_ = true, showHelp_ = false, showReference_ = false;
+
+    ReferencePhoto reference_;
+    ExportJob exportJob_;
+    std::string saved_;
+    bool screenshotRequested_ = false;
+    int screenshots_ = 0;
+    int frames_ = 0;
+    double lastTime_ = 0, frameMs_ = 0;
+    engine::FrameStats stats_;
+};
+
+} // namespace sylva
