@@ -8,6 +8,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(sylva_app STATIC
   cli/cli_args.cpp
+  cli/command_table.cpp
   cli/grow_report.cpp
   cli/cmd_grow.cpp
   cli/cmd_validate.cpp
@@ -17,6 +18,7 @@ add_library(sylva_app STATIC
   grown/terrain_mesh.cpp
   grown/volume_edits.cpp
   grown/live_forest.cpp
+  render/render_session.cpp
   render/cmd_render.cpp
   export/gltf_export.cpp
   export/cmd_export.cpp
@@ -24,8 +26,12 @@ add_library(sylva_app STATIC
   fit/volume_fit.cpp
   fit/cmd_fit.cpp
   bench/bench_stats.cpp
+  bench/bench_scene.cpp
+  bench/bench_grow.cpp
+  bench/bench_forest.cpp
+  bench/bench_edit.cpp
+  bench/bench_render.cpp
   bench/cmd_bench.cpp
-  bench/cmd_bench_forest.cpp
   view/camera.cpp
   view/picking.cpp
   view/overlays.cpp

@@ -1,36 +1,36 @@
-// sylva: grow, check and (as the engine arrives) view and render growth-volume trees and forests.
+// sylva: grow, check, render, export, edit and fly through growth-volume trees and forests. The
+// commands live in cli/command_table.cpp; this file picks one and turns what escapes it into an exit
+// code: 2 for bad input, 1 for an internal error (a Vulkan error names the call and its result).
 #include "cli/cli_args.h"
-#include "cli/commands.h"
+#include "cli/command_table.h"
 
 #include "engine/vk/vk_check.h"
 #include "engine/window/window.h"
 
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <string>
 
 namespace {
 
-const char* kUsage = R"(usage: sylva [--help] [--version] <command> [options]
+const char* kUsageHead = R"(usage: sylva [--help] [--version] <command> [options]
 
 Sylva grows trees and forests from growth volumes (Kim 2013).
 
 commands:
-  validate FILE...      check scene and species files; one line per problem
-  view [SCENE]          fly through a scene in a window and select trees
-  grow SCENE            grow a scene's trees in parallel and report each one
-  render SCENE -o PNG   render a scene headless into a PNG
-  export SCENE -o GLB   export trees or a forest to glTF 2.0 (.glb or .gltf)
-  replay SCENE SCRIPT   apply a script of edit commands headlessly (-o OUT.json saves the result)
-  fit PHOTO             propose stacked growth volumes from a tree's silhouette (-o SCENE.json)
-  bench NAME            measure speed: grow, forest, edit or render
+)";
 
+const char* kUsageTail = R"(
 With no command, sylva opens the default forest (scenes/forest.json) in a window, or, when there is
 no display, renders it headless into sylva-forest.png and prints where it went.
 Run 'sylva <command> --help' for a command's options. Exit codes: 0 ok, 2 bad input, 1 internal error.
 )";
+
+void printUsage(std::FILE* to)
+{
+    std::fprintf(to, "%s%s%s", kUsageHead, sylva::commandList(sylva::commandTable()).c_str(), kUsageTail);
+}
 
 int runDefault()
 {
@@ -49,40 +49,32 @@ int runDefault()
     return rc;
 }
 
+int dispatch(int argc, char** argv)
+{
+    if (argc < 2)
+        return runDefault();
+    const std::string name = argv[1];
+    if (name == "--help" || name == "-h" || name == "help") {
+        printUsage(stdout);
+        return 0;
+    }
+    if (name == "--version") {
+        std::printf("sylva %s\n", SYLVA_VERSION);
+        return 0;
+    }
+    if (const sylva::CommandEntry* command = sylva::findCommand(sylva::commandTable(), name))
+        return command->run(argc - 1, argv + 1);
+    std::fprintf(stderr, "sylva: unknown command '%s'\n\n", name.c_str());
+    printUsage(stderr);
+    return 2;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
     try {
-        if (argc < 2)
-            return runDefault();
-        std::string command = argv[1];
-        if (command == "--help" || command == "-h" || command == "help") {
-            std::fputs(kUsage, stdout);
-            return 0;
-        }
-        if (command == "--version") {
-            std::printf("sylva %s\n", SYLVA_VERSION);
-            return 0;
-        }
-        if (command == "validate")
-            return sylva::runValidate(argc - 1, argv + 1);
-        if (command == "grow")
-            return sylva::runGrow(argc - 1, argv + 1);
-        if (command == "bench")
-            return sylva::runBench(argc - 1, argv + 1);
-        if (command == "view")
-            return sylva::runView(argc - 1, argv + 1);
-        if (command == "render")
-            return sylva::runRender(argc - 1, argv + 1);
-        if (command == "export")
-            return sylva::runExport(argc - 1, argv + 1);
-        if (command == "replay")
-            return sylva::runReplay(argc - 1, argv + 1);
-        if (command == "fit")
-            return sylva::runFit(argc - 1, argv + 1);
-        std::fprintf(stderr, "sylva: unknown command '%s'\n\n%s", command.c_str(), kUsage);
-        return 2;
+        return dispatch(argc, argv);
     } catch (const engine::VulkanError& e) {
         std::fprintf(stderr, "sylva: Vulkan error: %s\n", e.what());
         return 1;

@@ -1,7 +1,7 @@
 // sylva grow: grows a scene's trees in parallel (one oneTBB task per distinct tree, results merged by
 // tree id) and reports each one.
 #include "cli/cli_args.h"
-#include "cli/commands.h"
+#include "cli/command_table.h"
 #include "cli/grow_report.h"
 
 #include "grown/grown_scene.h"

@@ -2,7 +2,7 @@
 // the window uses (growth/scene/edit_command.h), and reports the trees it touched.
 #include "cli/cli_args.h"
 #include "bench/bench_stats.h"
-#include "cli/commands.h"
+#include "cli/command_table.h"
 #include "cli/grow_report.h"
 
 #include "growth/scene/command_json.h"

@@ -1,6 +1,6 @@
 // sylva validate: checks scene and species files with the strict loader and reports every problem.
 #include "cli/cli_args.h"
-#include "cli/commands.h"
+#include "cli/command_table.h"
 
 #include "growth/scene/scene_load.h"
 

@@ -2,7 +2,7 @@
 // them as one glTF 2.0 file (gltf_export.h), atomically: the destination holds all of the new file or
 // is left as it was.
 #include "cli/cli_args.h"
-#include "cli/commands.h"
+#include "cli/command_table.h"
 #include "export/gltf_export.h"
 #include "cli/grow_report.h"
 #include "grown/grown_scene.h"

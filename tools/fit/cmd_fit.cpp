@@ -2,7 +2,7 @@
 // volume_fit.h) and writes them as a scene the user then edits (beyond Kim 2013, where the user traces
 // volumes over a photo, Fig. 8).
 #include "cli/cli_args.h"
-#include "cli/commands.h"
+#include "cli/command_table.h"
 #include "fit/silhouette.h"
 #include "fit/volume_fit.h"
 

@@ -2,7 +2,7 @@
 // forest behind a progress bar, runs the window application (view/view_app.h) and, on exit, prints
 // what the session did as one JSON line (tests read it).
 #include "cli/cli_args.h"
-#include "cli/commands.h"
+#include "cli/command_table.h"
 #include "view/grow_progress.h"
 #include "view/key_bindings.h"
 #include "view/view_app.h"
