@@ -1,11 +1,13 @@
 // The crown takes its volume's shape, and each knob moves it the way the paper says.
 #include "growth/grower.h"
+#include "growth/tree_builder.h"
 
 #include "test_trees.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace growth;
@@ -13,14 +15,22 @@ using growth::testing::oneVolumeTree;
 
 namespace {
 
+// Calls visit(spec, skeleton) for the tree of `spec` grown with seeds 1 to 4.
+template <class Visit>
+void forEachSeed(TreeSpec spec, Visit visit)
+{
+    for (uint64_t seed = 1; seed <= 4; ++seed) {
+        spec.seed = seed;
+        visit(spec, growSkeleton(spec));
+    }
+}
+
 // Mean elevation (radians above horizontal) of every branch internode below the trunks, over seeds.
-float meanElevation(TreeSpec spec)
+float meanElevation(const TreeSpec& spec)
 {
     double sum = 0;
     size_t count = 0;
-    for (uint64_t seed = 1; seed <= 4; ++seed) {
-        spec.seed = seed;
-        Skeleton sk = growSkeleton(spec);
+    forEachSeed(spec, [&](const TreeSpec&, const Skeleton& sk) {
         for (const Branch& b : sk.branches) {
             if (b.trunk)
                 continue;
@@ -30,26 +40,32 @@ float meanElevation(TreeSpec spec)
                 ++count;
             }
         }
-    }
+    });
     return float(sum / double(count));
 }
 
 // How far the trunk's children attached in the top third of the volume reach from the axis (their tips'
 // mean distance), over seeds: what a wider top must widen.
-float topBranchReach(TreeSpec spec)
+float topBranchReach(const TreeSpec& spec)
 {
     double sum = 0;
     int count = 0;
-    for (uint64_t seed = 1; seed <= 4; ++seed) {
-        spec.seed = seed;
-        Skeleton sk = growSkeleton(spec);
+    forEachSeed(spec, [&](const TreeSpec& s, const Skeleton& sk) {
         for (const Branch& b : sk.branches)
-            if (b.parent == 0 && sk.begin(b)->position.y > spec.volumes[0].height * 0.66f) {
-                sum += axialCoords(spec.volumes[0], (sk.end(b) - 1)->position).radial;
+            if (b.parent == 0 && sk.begin(b)->position.y > s.volumes[0].height * 0.66f) {
+                sum += axialCoords(s.volumes[0], (sk.end(b) - 1)->position).radial;
                 ++count;
             }
-    }
+    });
     return float(sum / count);
+}
+
+size_t terminalBranches(const Skeleton& sk)
+{
+    size_t n = 0;
+    for (const Branch& b : sk.branches)
+        n += (b.childCount == 0 && b.level > 0 && b.nodeCount >= 2) ? 1 : 0;
+    return n;
 }
 
 } // namespace
@@ -125,7 +141,37 @@ TEST(Shape, PhototropismAloneBendsBranchesTowardTheLight)
 
 TEST(Shape, ADefaultTreeHasAFewHundredBranchesAndThousandsOfLeaves)
 {
-    Skeleton sk = growSkeleton(oneVolumeTree(1));
-    EXPECT_GT(sk.branches.size(), 150u);
-    EXPECT_LT(sk.branches.size(), 1500u);
+    const TreeSpec spec = oneVolumeTree(1);
+    const Volume& v = spec.volumes[0];
+    const LeafParams& lp = v.params.leaves;
+    TreeResult tree;
+    TreeBuilder().build(spec, tree);
+    EXPECT_GT(tree.skeleton.branches.size(), 150u);
+    EXPECT_LT(tree.skeleton.branches.size(), 1500u);
+
+    // Every terminal branch carries perBranch leaves: thousands of them.
+    EXPECT_EQ(tree.leaves.size(), size_t(lp.perBranch) * terminalBranches(tree.skeleton));
+    EXPECT_GE(tree.leaves.size(), 2000u);
+    EXPECT_LT(tree.leaves.size(), 20000u);
+
+    // They hang in the crown: inside the volume (but for the last internodes' overshoot) and above the
+    // bare trunk, spread over its height, each with the volume's size give or take 20%.
+    size_t outside = 0;
+    float lowest = v.height, highest = 0;
+    for (const LeafInstance& leaf : tree.leaves) {
+        ASSERT_TRUE(contains(v, leaf.position, 1.0f)) << "a leaf far outside its volume";
+        outside += contains(v, leaf.position, 0.1f) ? 0 : 1;
+        AxialCoords c = axialCoords(v, leaf.position);
+        lowest = std::min(lowest, c.s * v.height);
+        highest = std::max(highest, c.s * v.height);
+        ASSERT_GE(leaf.size, 0.8f * lp.size - 1e-6f);
+        ASSERT_LE(leaf.size, 1.2f * lp.size + 1e-6f);
+        for (int k = 0; k < 3; ++k) {
+            ASSERT_GE(leaf.position[k], tree.boundsMin[k]);
+            ASSERT_LE(leaf.position[k], tree.boundsMax[k]);
+        }
+    }
+    EXPECT_LT(outside, tree.leaves.size() / 20) << "most leaves lie within 10 cm of the volume";
+    EXPECT_GT(lowest, v.params.crownStart * v.height * 0.8f) << "no leaves on the bare trunk";
+    EXPECT_GT(highest - lowest, 0.5f * v.height) << "leaves fill the crown's height";
 }
