@@ -1,9 +1,9 @@
 // Render tests: scenes rendered on lavapipe under the validation layer, compared with golden PNGs.
 // Zero validation errors are required, during the renders and at device teardown.
 #include "image_compare.h"
-#include "live_forest.h"
-#include "render_scene.h"
-#include "volume_edits.h"
+#include "grown/live_forest.h"
+#include "grown/render_scene.h"
+#include "grown/volume_edits.h"
 
 #include "engine/headless.h"
 #include "engine/lod.h"
@@ -48,6 +48,8 @@ VulkanEnvironment* gVulkan = nullptr;
 
 std::string sourcePath(const std::string& relative) { return std::string(SYLVA_SOURCE_DIR) + "/" + relative; }
 
+// The scene at scenePath grown, uploaded and drawn from its first camera at kWidth x kHeight. A scene
+// that does not grow or has no camera fails the test and gives an empty image (never a crash).
 RgbaImage renderScene(const std::string& scenePath, int threads = 0, bool shadows = true, int forcedLod = -1)
 {
     GrownScene grown;
@@ -55,7 +57,15 @@ RgbaImage renderScene(const std::string& scenePath, int threads = 0, bool shadow
     GrowSceneOptions options;
     options.threads = threads;
     options.progress = false;
-    EXPECT_TRUE(growScene(sourcePath(scenePath), options, grown, errors)) << (errors.empty() ? "" : errors[0]);
+    if (!growScene(sourcePath(scenePath), options, grown, errors)) {
+        ADD_FAILURE() << scenePath << " does not grow: " << (errors.empty() ? "" : errors[0]);
+        return {};
+    }
+    std::optional<engine::Camera> camera = sceneCamera(grown, "");
+    if (!camera) {
+        ADD_FAILURE() << scenePath << " has no camera";
+        return {};
+    }
     engine::RendererOptions rendererOptions;
     rendererOptions.framesInFlight = 1;
     engine::Renderer renderer(gVulkan->device, rendererOptions);
@@ -65,8 +75,6 @@ RgbaImage renderScene(const std::string& scenePath, int threads = 0, bool shadow
     renderer.setLighting(lighting);
     renderer.forceLod(forcedLod);
     engine::OffscreenTarget target(gVulkan->device, kWidth, kHeight);
-    std::optional<engine::Camera> camera = sceneCamera(grown, "");
-    EXPECT_TRUE(camera.has_value());
     target.renderFrame(renderer, *camera, true);
     RgbaImage image;
     image.width = int(kWidth);
@@ -107,7 +115,7 @@ TEST_P(Golden, MatchesItsGoldenImage)
     }
 }
 
-// Lavapipe renders bit-identically run to run (TOOLCHAIN.md), so the tolerances only absorb a
+// Lavapipe renders bit-identically run to run (docs/build.md), so the tolerances only absorb a
 // handful of pixels a Mesa update might move.
 INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
                          ::testing::Values(GoldenCase{"fig3_two_line", "scenes/paper/fig3_two_line.json", {2, 0.0005}},
@@ -120,6 +128,7 @@ TEST(Render, TheSameSceneTwiceIsBitIdentical)
 {
     RgbaImage a = renderScene("tests/scenes/render_forest.json");
     RgbaImage b = renderScene("tests/scenes/render_forest.json");
+    ASSERT_FALSE(a.pixels.empty());
     EXPECT_TRUE(a.pixels == b.pixels);
 }
 
@@ -127,6 +136,7 @@ TEST(Render, OneAndTwoGrowthThreadsRenderTheSameImage)
 {
     RgbaImage one = renderScene("tests/scenes/render_forest.json", 1);
     RgbaImage two = renderScene("tests/scenes/render_forest.json", 2);
+    ASSERT_FALSE(one.pixels.empty());
     EXPECT_TRUE(one.pixels == two.pixels);
 }
 
@@ -168,32 +178,44 @@ TEST(Render, LevelsOfDetailLeaveNoHoles)
     EXPECT_GT(skyPixels(full), 0.2) << "the view must show sky for the test to mean anything";
 }
 
-// The Fig. 3 tree grown, uploaded and rendered once at 320x180: what the live tests start from.
+// The Fig. 3 tree grown, uploaded and rendered once at 320x180: what the live tests start from. When
+// the scene does not grow or has no camera, ready is false (and the test has failed): ASSERT on it.
 struct Fig3View {
     GrownScene grown;
     std::unique_ptr<engine::Renderer> renderer;
     std::unique_ptr<engine::OffscreenTarget> target;
     engine::Camera camera;
+    bool ready = false;
 
     Fig3View()
     {
         std::vector<std::string> errors;
         GrowSceneOptions options;
         options.progress = false;
-        EXPECT_TRUE(growScene(sourcePath("scenes/paper/fig3_two_line.json"), options, grown, errors));
+        if (!growScene(sourcePath("scenes/paper/fig3_two_line.json"), options, grown, errors)) {
+            ADD_FAILURE() << "the Fig. 3 scene does not grow: " << (errors.empty() ? "" : errors[0]);
+            return;
+        }
+        std::optional<engine::Camera> sceneView = sceneCamera(grown, "");
+        if (!sceneView) {
+            ADD_FAILURE() << "the Fig. 3 scene has no camera";
+            return;
+        }
+        camera = *sceneView;
         engine::RendererOptions rendererOptions;
         rendererOptions.framesInFlight = 1;
         renderer = std::make_unique<engine::Renderer>(gVulkan->device, rendererOptions);
         uploadScene(grown, *renderer);
         target = std::make_unique<engine::OffscreenTarget>(gVulkan->device, 320, 180);
-        camera = *sceneCamera(grown, "");
         target->renderFrame(*renderer, camera, true);
+        ready = true;
     }
 };
 
 TEST(Render, AReferencePhotoShowsBehindTheTree)
 {
     Fig3View view;
+    ASSERT_TRUE(view.ready);
     engine::Renderer& renderer = *view.renderer;
     engine::OffscreenTarget& target = *view.target;
     const engine::Camera& camera = view.camera;
@@ -224,6 +246,7 @@ TEST(Render, ARegrowingTreeKeepsItsOldMeshUntilOneSwap)
     // An artificially slow regrowth job: frames keep coming with the old tree, then the new mesh is
     // swapped in once, between frames.
     Fig3View view;
+    ASSERT_TRUE(view.ready);
     GrownScene& grown = view.grown;
     engine::Renderer& renderer = *view.renderer;
     engine::OffscreenTarget& target = *view.target;
@@ -264,6 +287,7 @@ TEST(Render, AnUpdatedMeshDrawsLikeTheSameMeshUploadedWhole)
     // indices it must not overwrite): the Fig. 3 tree swapped for another draws exactly as a renderer
     // given that tree from the start.
     Fig3View swapped;
+    ASSERT_TRUE(swapped.ready);
     const std::vector<uint8_t> original = swapped.target->pixels();
     growth::TreeSpec spec = swapped.grown.trees[0].spec;
     spec.seed += 1;
@@ -276,6 +300,7 @@ TEST(Render, AnUpdatedMeshDrawsLikeTheSameMeshUploadedWhole)
     swapped.target->renderFrame(*swapped.renderer, swapped.camera, true);
 
     Fig3View whole;
+    ASSERT_TRUE(whole.ready);
     ASSERT_EQ(whole.grown.resultOfTree[0], 0u);
     whole.grown.results[0] = regrown;
     uploadScene(whole.grown, *whole.renderer);
