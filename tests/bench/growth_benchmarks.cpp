@@ -1,7 +1,8 @@
 // Per-phase timings of one default tree: growth, pipe radii, bark meshing, leaves, the whole build.
 #include "growth/tree_builder.h"
 #include "growth/tree_hash.h"
-#include "growth/two_line.h"
+
+#include "tests/growth/test_trees.h"
 
 #include <benchmark/benchmark.h>
 
@@ -9,17 +10,8 @@ using namespace growth;
 
 namespace {
 
-TreeSpec benchTree(uint64_t seed)
-{
-    TreeSpec spec;
-    spec.seed = seed;
-    spec.volumes.push_back(makeVolume({0, 0, 0}, {0, 5, 0}, 7, 6));
-    Volume upper = makeVolume({0, 5, 0}, {-1, 10, 0}, 6, 2);
-    upper.parent = 0;
-    stackOn(upper, spec.volumes[0]);
-    spec.volumes.push_back(upper);
-    return spec;
-}
+// The stacked two-volume test tree, its upper volume a little lower and straighter.
+TreeSpec benchTree(uint64_t seed) { return growth::testing::twoVolumeTree(seed, {-1, 10, 0}); }
 
 void BM_Grow(benchmark::State& state)
 {

@@ -35,6 +35,16 @@ void expectValidMesh(const TreeResult& r)
     }
 }
 
+// The one-volume tree without branches: a bare trunk, whose mesh counts follow from its ring count.
+TreeResult trunkOnlyTree()
+{
+    TreeSpec spec = oneVolumeTree(3);
+    spec.volumes[0].params.firstBuds = {0, 0};
+    TreeResult r;
+    TreeBuilder().build(spec, r);
+    return r;
+}
+
 } // namespace
 
 TEST(BarkMesher, MeshesAreValidForEveryTestTree)
@@ -51,11 +61,7 @@ TEST(BarkMesher, MeshesAreValidForEveryTestTree)
 
 TEST(BarkMesher, TrunkOnlyTreeHasExactCounts)
 {
-    TreeSpec spec = oneVolumeTree(3);
-    spec.volumes[0].params.firstBuds = {0, 0};
-    TreeBuilder builder;
-    TreeResult r;
-    builder.build(spec, r);
+    const TreeResult r = trunkOnlyTree();
     ASSERT_EQ(r.skeleton.branches.size(), 1u);
     const Branch& trunk = r.skeleton.branches[0];
     const uint32_t S = trunk.nodeCount - 1u;
@@ -72,13 +78,11 @@ TEST(BarkMesher, TrunkOnlyTreeHasExactCounts)
 
 TEST(BarkMesher, RingsAreClosedAndCircular)
 {
-    TreeSpec spec = oneVolumeTree(3);
-    spec.volumes[0].params.firstBuds = {0, 0};
-    TreeBuilder builder;
-    TreeResult r;
-    builder.build(spec, r);
+    const TreeResult r = trunkOnlyTree();
     const Skeleton& sk = r.skeleton;
     const uint32_t R = 16;
+    ASSERT_EQ(sk.branches.size(), 1u);
+    ASSERT_GE(r.bark.vertices.size(), size_t(sk.branches[0].nodeCount) * (R + 1));
     for (uint32_t ring = 0; ring < sk.branches[0].nodeCount; ++ring) {
         const BarkVertex* v = r.bark.vertices.data() + ring * (R + 1);
         EXPECT_NEAR(glm::length(v[0].position - v[R].position), 0.0f, 1e-5f) << "seam of ring " << ring;

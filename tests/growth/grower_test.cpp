@@ -7,6 +7,7 @@
 
 using namespace growth;
 using growth::testing::independentTree;
+using growth::testing::independentVolume;
 using growth::testing::oneVolumeTree;
 using growth::testing::twoVolumeTree;
 
@@ -156,10 +157,7 @@ TEST(Grower, OverlappingVolumesGrowSubTrees)
     // A second volume overlapping the crown: trunk buds inside it take it (last in document order),
     // and their children inherit it (parent priority).
     TreeSpec spec = oneVolumeTree(6);
-    Volume overlap = makeVolume({0, 5, 0}, {3, 8, 0}, 3, 3);
-    overlap.kind = VolumeKind::Independent;
-    overlap.parent = 0;
-    overlap.attach = {0, 5, 0};
+    Volume overlap = independentVolume({0, 5, 0}, {3, 8, 0}, 3, 3, {0, 5, 0});
     overlap.params.secondBuds = {2, 2};
     spec.volumes.push_back(overlap);
     Skeleton sk = growSkeleton(spec);
