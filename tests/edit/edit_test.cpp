@@ -6,6 +6,8 @@
 #include "growth/scene/scene_save.h"
 #include "growth/tree_hash.h"
 
+#include "edit_test_util.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,14 +20,9 @@
 
 namespace {
 
-std::filesystem::path source(const std::string& rel) { return std::filesystem::path(SYLVA_SOURCE_DIR) / rel; }
-
-scene::Scene loadFile(const std::string& rel)
-{
-    scene::LoadResult r = scene::loadScene(source(rel));
-    EXPECT_TRUE(r.scene) << (r.errors.empty() ? "" : scene::formatError(r.errors[0]));
-    return r.scene ? *r.scene : scene::Scene{};
-}
+using sylva::edit_testing::grownHashes;
+using sylva::edit_testing::loadFile;
+using sylva::edit_testing::source;
 
 scene::Scene parse(const std::string& text)
 {
@@ -40,20 +37,6 @@ scene::Scene smallDefaultForest()
     scene::Scene s = loadFile("scenes/forest.json");
     s.scatter[0].count = 30;
     return s;
-}
-
-std::map<uint32_t, uint64_t> grownHashes(const scene::Scene& s)
-{
-    scene::ExpandResult e = scene::expandScene(s);
-    EXPECT_TRUE(e.errors.empty()) << (e.errors.empty() ? "" : scene::formatError(e.errors[0]));
-    std::map<uint32_t, uint64_t> out;
-    growth::TreeBuilder builder;
-    growth::TreeResult result;
-    for (const scene::ExpandedTree& t : e.trees) {
-        builder.build(t.spec, result);
-        out[t.id] = growth::hashTree(result);
-    }
-    return out;
 }
 
 uint64_t grownHash(const scene::Scene& s, uint32_t id)

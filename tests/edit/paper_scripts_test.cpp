@@ -6,6 +6,8 @@
 #include "growth/scene/scene_load.h"
 #include "growth/tree_hash.h"
 
+#include "edit_test_util.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,28 +16,9 @@
 
 namespace {
 
-std::filesystem::path source(const std::string& rel) { return std::filesystem::path(SYLVA_SOURCE_DIR) / rel; }
-
-scene::Scene loadFile(const std::string& rel)
-{
-    scene::LoadResult r = scene::loadScene(source(rel));
-    EXPECT_TRUE(r.scene) << (r.errors.empty() ? "" : scene::formatError(r.errors[0]));
-    return r.scene ? *r.scene : scene::Scene{};
-}
-
-std::map<uint32_t, uint64_t> grownHashes(const scene::Scene& s)
-{
-    scene::ExpandResult e = scene::expandScene(s);
-    EXPECT_TRUE(e.errors.empty()) << (e.errors.empty() ? "" : scene::formatError(e.errors[0]));
-    std::map<uint32_t, uint64_t> out;
-    growth::TreeBuilder builder;
-    growth::TreeResult result;
-    for (const scene::ExpandedTree& t : e.trees) {
-        builder.build(t.spec, result);
-        out[t.id] = growth::hashTree(result);
-    }
-    return out;
-}
+using sylva::edit_testing::grownHashes;
+using sylva::edit_testing::loadFile;
+using sylva::edit_testing::source;
 
 // Replays `script` on `empty` as `sylva replay` does; returns the edited Document.
 scene::Scene replayed(const std::string& empty, const std::string& script)
