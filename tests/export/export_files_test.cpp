@@ -67,10 +67,8 @@ TEST(WriteExportFile, WritesTheBytesAndTinyGltfLoadsTheFile)
     EXPECT_EQ(readFile(path), result.bytes);
     EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"forest.glb"});
 
-    tinygltf::TinyGLTF loader;
     tinygltf::Model model;
-    std::string error, warning;
-    ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &error, &warning, path.string())) << error;
+    ASSERT_TRUE(loadModel(readFile(path), sylva::GltfFormat::Binary, model));
     EXPECT_EQ(model.meshes.size(), result.stats.meshes);
     EXPECT_EQ(model.nodes.size(), result.stats.nodes);
 }
@@ -85,10 +83,9 @@ TEST(WriteExportFile, GltfTextIsOneSelfContainedFile)
     fs::path path = dir.path() / "forest.gltf";
     ASSERT_TRUE(sylva::writeExportFile(path, result.bytes).ok);
     EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"forest.gltf"});
-    tinygltf::TinyGLTF loader;
+    // Read from memory with no folder to look in: it must need no other file.
     tinygltf::Model model;
-    std::string error, warning;
-    ASSERT_TRUE(loader.LoadASCIIFromFile(&model, &error, &warning, path.string())) << error;
+    ASSERT_TRUE(loadModel(readFile(path), sylva::GltfFormat::Text, model));
     EXPECT_EQ(model.meshes.size(), result.stats.meshes);
 }
 

@@ -129,65 +129,73 @@ TEST(PaperScenes, AllThreeAreExported)
     EXPECT_EQ(paperScenes().size(), 3u);
 }
 
-TEST(SmallForest, RepeatedTemplatesAreInstanced)
+// The small forest, grown once for the tests that only export it (growing is the slow part).
+class SmallForest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() { grown_ = growScene(smallForest()); }
+    static void TearDownTestSuite() { grown_.reset(); }
+
+    static const Grown& grown() { return *grown_; }
+
+    // The forest exported with `options` (and the terrain when `terrain`), passed through checkExport.
+    static Exported checkedExport(const sylva::ExportOptions& options, bool terrain = false)
+    {
+        Exported exported = exportGrown(*grown_, options, terrain);
+        if (exported.result.ok)
+            checkExport(*grown_, options, exported, terrain);
+        return exported;
+    }
+
+private:
+    static inline std::unique_ptr<Grown> grown_;
+};
+
+TEST_F(SmallForest, RepeatedTemplatesAreInstanced)
 {
-    auto grown = growScene(smallForest());
-    ASSERT_GE(grown->trees.size(), 6u);
+    ASSERT_GE(grown().trees.size(), 6u);
     // The scene is built so that instancing is exercised: some template is shared.
-    ASSERT_LT(grown->results.size(), grown->trees.size());
-    sylva::ExportOptions options;
-    Exported exported = exportGrown(*grown, options);
+    ASSERT_LT(grown().results.size(), grown().trees.size());
+    Exported exported = checkedExport({});
     ASSERT_TRUE(exported.result.ok);
     EXPECT_GE(exported.result.stats.instancedGroups, 1u);
-    checkExport(*grown, options, exported, false);
     size_t sceneTriangles = 0;
-    for (size_t k : grown->resultOfTree)
-        sceneTriangles += growth::statsOf(grown->results[k]).triangles;
+    for (size_t k : grown().resultOfTree)
+        sceneTriangles += growth::statsOf(grown().results[k]).triangles;
     EXPECT_EQ(exported.result.stats.sceneTriangles, sceneTriangles);
 }
 
-TEST(SmallForest, NoInstancingWritesPlainNodesSharingMeshes)
+TEST_F(SmallForest, NoInstancingWritesPlainNodesSharingMeshes)
 {
-    auto grown = growScene(smallForest());
-    sylva::ExportOptions options;
-    options.instancing = false;
-    Exported exported = exportGrown(*grown, options);
+    Exported exported = checkedExport({.instancing = false, .progress = {}});
     ASSERT_TRUE(exported.result.ok);
+    ASSERT_EQ(exported.model.scenes.size(), 1u);
     EXPECT_EQ(exported.result.stats.instancedGroups, 0u);
     EXPECT_TRUE(exported.model.extensionsUsed.empty());
-    EXPECT_EQ(exported.model.scenes[0].nodes.size(), grown->trees.size());
-    EXPECT_EQ(exported.model.meshes.size(), 2 * grown->results.size());
-    checkExport(*grown, options, exported, false);
+    EXPECT_EQ(exported.model.scenes[0].nodes.size(), grown().trees.size());
+    EXPECT_EQ(exported.model.meshes.size(), 2 * grown().results.size());
 }
 
-TEST(SmallForest, NoLeavesWritesBarkOnly)
+TEST_F(SmallForest, NoLeavesWritesBarkOnly)
 {
-    auto grown = growScene(smallForest());
-    sylva::ExportOptions options;
-    options.leaves = false;
-    Exported exported = exportGrown(*grown, options);
+    Exported exported = checkedExport({.leaves = false, .progress = {}});
     ASSERT_TRUE(exported.result.ok);
-    EXPECT_EQ(exported.model.meshes.size(), grown->results.size());
+    EXPECT_EQ(exported.model.meshes.size(), grown().results.size());
     for (const tinygltf::Material& m : exported.model.materials)
         EXPECT_NE(m.name, "leaves");
-    checkExport(*grown, options, exported, false);
 }
 
-TEST(SmallForest, TerrainAndTreesShareTheGround)
+TEST_F(SmallForest, TerrainAndTreesShareTheGround)
 {
-    auto grown = growScene(smallForest());
-    sylva::ExportOptions options;
-    Exported exported = exportGrown(*grown, options, true);
+    Exported exported = checkedExport({}, true);
     ASSERT_TRUE(exported.result.ok);
-    checkExport(*grown, options, exported, true);
     // Trees stand on the terrain: each base is within a cell's height change of the mesh's ground.
-    for (const scene::ExpandedTree& t : grown->trees) {
-        float ground = scene::terrainHeight(grown->scene, float(t.position.x), float(t.position.z));
+    for (const scene::ExpandedTree& t : grown().trees) {
+        float ground = scene::terrainHeight(grown().scene, float(t.position.x), float(t.position.z));
         EXPECT_NEAR(t.position.y, ground, 1e-4) << t.id;
     }
 }
 
-TEST(SmallForest, OneTreeByIdIsAPlainNode)
+TEST_F(SmallForest, OneTreeByIdIsAPlainNode)
 {
     auto grown = growScene(smallForest(), 12);
     ASSERT_EQ(grown->trees.size(), 1u);
@@ -200,7 +208,7 @@ TEST(SmallForest, OneTreeByIdIsAPlainNode)
     checkExport(*grown, options, exported, false);
 }
 
-TEST(SmallForest, ExportIsDeterministic)
+TEST_F(SmallForest, ExportIsDeterministic)
 {
     auto a = growScene(smallForest());
     auto b = growScene(smallForest());

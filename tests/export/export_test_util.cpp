@@ -130,6 +130,31 @@ void checkUnitNormals(const std::vector<glm::vec3>& normals, const std::string& 
     EXPECT_EQ(bad, 0u) << what << ": normals that are not unit";
 }
 
+// The checks every exported primitive passes: unit normals, accessor bounds, valid triangles.
+void checkPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& p, const std::vector<glm::vec3>& positions,
+                    const std::vector<glm::vec3>& normals, const std::vector<uint32_t>& indices, const std::string& what)
+{
+    checkUnitNormals(normals, what);
+    checkBounds(model, p.attributes.at("POSITION"), positions, what);
+    checkTriangles(positions, indices, what);
+}
+
+// What the exported primitives add up to, and the box around one tree's.
+struct Tally {
+    size_t vertices = 0, triangles = 0;
+    glm::vec3 lo{INFINITY}, hi{-INFINITY};
+
+    void add(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices)
+    {
+        vertices += positions.size();
+        triangles += indices.size() / 3;
+        for (const glm::vec3& q : positions) {
+            lo = glm::min(lo, q);
+            hi = glm::max(hi, q);
+        }
+    }
+};
+
 // A node's local transform applied to the origin and its rotation/scale, for plain tree nodes.
 void checkPlainNode(const tinygltf::Node& node, const sylva::ExportPlacement& tree)
 {
@@ -209,7 +234,8 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
     // Meshes: each template once, equal to the grown data.
     std::vector<sylva::ExportTemplate> templates = templatesOf(grown);
     ASSERT_EQ(templates.size(), grown.results.size());
-    size_t vertices = 0, triangles = 0, expectedVertices = 0, expectedTriangles = 0, expectedMeshes = 0;
+    Tally tally;
+    size_t expectedVertices = 0, expectedTriangles = 0, expectedMeshes = 0;
     std::set<std::string> names;
     for (size_t k = 0; k < templates.size(); ++k) {
         const growth::TreeResult& tree = grown.results[k];
@@ -221,7 +247,8 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
 
         const tinygltf::Mesh* bark = findMesh(model, name + " bark");
         ASSERT_EQ(bark != nullptr, !tree.bark.indices.empty()) << name;
-        glm::vec3 lo(INFINITY), hi(-INFINITY);
+        tally.lo = glm::vec3(INFINITY);
+        tally.hi = glm::vec3(-INFINITY);
         if (bark) {
             expectedMeshes++;
             ASSERT_EQ(bark->primitives.size(), 1u);
@@ -246,16 +273,9 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
             }
             EXPECT_EQ(mismatched, 0u) << name;
             EXPECT_EQ(badNormals, 0u) << name;
-            checkUnitNormals(normals, name + " bark");
             EXPECT_EQ(indices, tree.bark.indices) << name;
-            checkBounds(model, p.attributes.at("POSITION"), positions, name + " bark");
-            checkTriangles(positions, indices, name + " bark");
-            vertices += positions.size();
-            triangles += indices.size() / 3;
-            for (const glm::vec3& q : positions) {
-                lo = glm::min(lo, q);
-                hi = glm::max(hi, q);
-            }
+            checkPrimitive(model, p, positions, normals, indices, name + " bark");
+            tally.add(positions, indices);
             const tinygltf::Material& m = model.materials[size_t(p.material)];
             EXPECT_EQ(m.name.rfind("bark", 0), 0u) << m.name;
             EXPECT_EQ(m.alphaMode, "OPAQUE");
@@ -287,15 +307,8 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
             }
             EXPECT_EQ(badColors, 0u) << name;
             EXPECT_EQ(badUvs, 0u) << name;
-            checkUnitNormals(normals, name + " leaves");
-            checkBounds(model, p.attributes.at("POSITION"), positions, name + " leaves");
-            checkTriangles(positions, indices, name + " leaves");
-            vertices += positions.size();
-            triangles += indices.size() / 3;
-            for (const glm::vec3& q : positions) {
-                lo = glm::min(lo, q);
-                hi = glm::max(hi, q);
-            }
+            checkPrimitive(model, p, positions, normals, indices, name + " leaves");
+            tally.add(positions, indices);
             const tinygltf::Material& m = model.materials[size_t(p.material)];
             EXPECT_EQ(m.name, "leaves");
             EXPECT_EQ(m.alphaMode, "MASK");
@@ -306,18 +319,18 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
         // The file's geometry lies inside the tree's bounds. TreeResult pads each leaf's stalk point by
         // its size, but a card corner lies up to size * sqrt(1.25) from it (half the width across, the
         // full length along), so the growth bounds can fall short by 0.118 * size.
-        if (lo.x <= hi.x) {
+        if (tally.lo.x <= tally.hi.x) {
             float slack = 1e-5f;
             for (const growth::LeafInstance& leaf : tree.leaves)
                 slack = std::max(slack, (std::sqrt(1.25f) - 1.0f) * leaf.size + 1e-5f);
             for (int c = 0; c < 3; ++c) {
-                EXPECT_GE(lo[c], tree.boundsMin[c] - slack) << name;
-                EXPECT_LE(hi[c], tree.boundsMax[c] + slack) << name;
+                EXPECT_GE(tally.lo[c], tree.boundsMin[c] - slack) << name;
+                EXPECT_LE(tally.hi[c], tree.boundsMax[c] + slack) << name;
             }
         }
     }
-    EXPECT_EQ(vertices, expectedVertices);
-    EXPECT_EQ(triangles, expectedTriangles);
+    EXPECT_EQ(tally.vertices, expectedVertices);
+    EXPECT_EQ(tally.triangles, expectedTriangles);
     EXPECT_EQ(fileGeometryHash(grown, model, options.leaves), expectedGeometryHash(grown, options.leaves));
 
     // Terrain.
@@ -331,15 +344,12 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
         auto indices = readAccessor<uint32_t>(model, p.indices);
         EXPECT_EQ(positions, grown.terrain.positions);
         EXPECT_EQ(indices, grown.terrain.indices);
-        checkUnitNormals(normals, "terrain");
-        checkBounds(model, p.attributes.at("POSITION"), positions, "terrain");
-        checkTriangles(positions, indices, "terrain");
-        vertices += positions.size();
-        triangles += indices.size() / 3;
+        checkPrimitive(model, p, positions, normals, indices, "terrain");
+        tally.add(positions, indices);
     }
     EXPECT_EQ(model.meshes.size(), expectedMeshes);
-    EXPECT_EQ(stats.vertices, vertices);
-    EXPECT_EQ(stats.triangles, triangles);
+    EXPECT_EQ(stats.vertices, tally.vertices);
+    EXPECT_EQ(stats.triangles, tally.triangles);
 
     // Placements: every tree exactly once, as a plain node or one instance.
     sylva::ExportInput input = sylva::makeExportInput(grown, nullptr);
