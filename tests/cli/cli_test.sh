@@ -3,28 +3,7 @@
 # other tools read (`sylva grow --json`, `sylva bench grow --json`).
 set -uo pipefail
 sylva=$1
-failures=0
-passes=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-check() { # check NAME EXPECTED_RC CMD...
-  local name=$1 expected=$2
-  shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  if [ "$rc" -ne "$expected" ]; then
-    echo "FAIL $name: exit $rc, expected $expected"; sed 's/^/  | /' "$tmp/out" "$tmp/err" | head -20
-    failures=$((failures + 1))
-  else
-    passes=$((passes + 1))
-  fi
-}
-expect() { # expect NAME CONDITION-COMMAND...
-  local name=$1
-  shift
-  if "$@" >/dev/null; then passes=$((passes + 1)); else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
+. "$(dirname "$0")/../lib/checks.sh"
 
 check help 0 "$sylva" --help
 expect help-lists-grow grep -q "grow SCENE" "$tmp/out"
@@ -123,5 +102,4 @@ check fit-not-an-image 2 "$sylva" fit "$tmp/text.png"
 check fit-bad-height 2 "$sylva" fit tests/golden/fig7_tropisms.png --height -1
 check fit-bad-volumes 2 "$sylva" fit tests/golden/fig7_tropisms.png --volumes 0
 
-echo "cli: $passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish cli

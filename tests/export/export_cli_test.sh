@@ -3,30 +3,10 @@
 # written, the --json contract, exit codes, and no file left behind by any failure.
 set -uo pipefail
 sylva=$1
-failures=0
-passes=0
-tmp=$(mktemp -d)
-trap 'chmod -R u+w "$tmp" 2>/dev/null; rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/../lib/checks.sh"
 forest=tests/export/scenes/small_forest.json
 paper=scenes/paper/fig3_two_line.json
 
-check() { # check NAME EXPECTED_RC CMD...
-  local name=$1 expected=$2
-  shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  if [ "$rc" -ne "$expected" ]; then
-    echo "FAIL $name: exit $rc, expected $expected"; sed 's/^/  | /' "$tmp/out" "$tmp/err" | head -20
-    failures=$((failures + 1))
-  else
-    passes=$((passes + 1))
-  fi
-}
-expect() { # expect NAME CONDITION-COMMAND...
-  local name=$1
-  shift
-  if "$@"; then passes=$((passes + 1)); else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
 json_field() { # json_field FILE KEY: the value of a top-level number or string field
   jq -er ".$2" "$1"
 }
@@ -110,5 +90,4 @@ if [ "$(id -u)" -eq 0 ] && mkdir -p "$tmp/small" && mount -t tmpfs -o size=64k t
 fi
 expect outputs-intact only_entries "$tmp/out.d" forest.glb forest.gltf tree.glb lod0.glb
 
-echo "export cli: $passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish "export cli"
