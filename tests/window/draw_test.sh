@@ -6,22 +6,12 @@
 # (projected back to within a pixel), a fourth, independent volume attached on the trunk where it was
 # clicked, that the tree's hash changed, and that there were no validation errors.
 set -uo pipefail
-sylva=$(readlink -f "$1")
-for tool in xvfb-run xdotool jq awk; do
-  command -v "$tool" >/dev/null || { echo "skip: $tool is not installed"; exit 77; }
-done
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/harness.sh"
+window_test_setup "$1" xdotool jq awk
 cp scenes/paper/fig3_two_line.json "$tmp/scene.json"
-export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva SYLVA_HARNESS="$(dirname "$0")/harness.sh"
-. "$SYLVA_HARNESS"
 # The mouse strokes (window pixels): bottom line, then top line, above the tree's crown.
 export B0="240 70" B1="420 64" T0="300 22" T1="380 16"
-
-xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
-  set -u
-  . "$SYLVA_HARNESS"
-  tmp=$SYLVA_TEST_TMP
+in_xvfb '
   start_view "$tmp/scene.json" --hide-ui --validate --width 640 --height 360 --save "$tmp/saved.json"
   xdotool mousemove 330 120 sleep 0.3 click 1 sleep 0.5
   xdotool key v; sleep 0.4
@@ -38,9 +28,8 @@ xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
   xdotool key ctrl+s; sleep 0.5
   quit_view
 '
-expect exit-code test "$(cat "$tmp/rc" 2>/dev/null)" = 0
+expect_clean_exit
 expect two-volumes-drawn jq -e '.drawn_volumes == 2' "$tmp/out.json"
-expect no-validation-errors jq -e '.validation_errors == 0' "$tmp/out.json"
 expect four-volumes jq -e '.trees[0].volumes | length == 4' "$tmp/saved.json"
 expect independent-on-the-trunk jq -e '.trees[0].volumes[3] | .kind == "independent" and
   ((.attach[0] - 0.3) | fabs) < 0.35 and ((.attach[1] - 2.0) | fabs) < 0.35 and (.attach[2] | fabs) < 0.35' "$tmp/saved.json"
@@ -74,11 +63,9 @@ expect end-points-where-the-mouse-went awk -v cam="$cam" -v px="$B0 $B1 $T0 $T1"
     print "worst end-point error " worst " px" > "/dev/stderr"
     exit !(worst <= 1.5)
   }'
-h0=$("$sylva" grow "$tmp/scene.json" --json | jq -r '.trees[0].hash')
-h1=$("$sylva" grow "$tmp/saved.json" --json 2>/dev/null | jq -r '.trees[0].hash')
-expect hash-changed test "$h0" != "$h1"
+expect hash-changed test "$(tree_hash "$tmp/scene.json")" != "$(tree_hash "$tmp/saved.json")"
 if [ "$failures" -ne 0 ]; then
-  echo "stderr:"; sed 's/^/  | /' "$tmp/err.log" | tail -20; echo "stdout:"; cat "$tmp/out.json"
+  show_view_output
   jq -c '.trees[0].volumes[2]' "$tmp/saved.json" 2>/dev/null
 fi
 report draw

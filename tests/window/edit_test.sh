@@ -4,22 +4,11 @@
 # quit; then check the saved document holds the new width, the tree's hash changed, the screenshot
 # changed where the tree stands, and there were no validation errors.
 set -uo pipefail
-sylva=$(readlink -f "$1")
-for tool in xvfb-run xdotool import compare jq; do
-  command -v "$tool" >/dev/null || { echo "skip: $tool is not installed"; exit 77; }
-done
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/harness.sh"
+window_test_setup "$1" xdotool import compare jq
 cp scenes/paper/fig3_two_line.json "$tmp/scene.json"
-export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva SYLVA_HARNESS="$(dirname "$0")/harness.sh"
-. "$SYLVA_HARNESS"
-
-xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
-  set -u
-  . "$SYLVA_HARNESS"
-  tmp=$SYLVA_TEST_TMP
+in_xvfb '
   start_view "$tmp/scene.json" --hide-ui --validate --width 640 --height 360 --save "$tmp/saved.json"
-  shot() { import -window root -crop 640x360+0+0 "$tmp/$1.png"; }
   xdotool mousemove 330 120 sleep 0.3 click 1 sleep 0.5
   shot before
   for i in 1 2 3; do xdotool key bracketright; sleep 0.4; done
@@ -32,23 +21,21 @@ xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
 top_width() { # length of volume 0's top line
   jq '.trees[0].volumes[0].lines.top | ((.[1][0] - .[0][0]) * (.[1][0] - .[0][0]) + (.[1][1] - .[0][1]) * (.[1][1] - .[0][1]) + (.[1][2] - .[0][2]) * (.[1][2] - .[0][2])) | sqrt' "$1"
 }
-expect exit-code test "$(cat "$tmp/rc" 2>/dev/null)" = 0
+expect_clean_exit
 expect selected jq -e '.selected == 0' "$tmp/out.json"
 expect regrown jq -e '.regrown >= 1' "$tmp/out.json"
 expect saved jq -e '.saved | type == "string"' "$tmp/out.json"
-expect no-validation-errors jq -e '.validation_errors == 0' "$tmp/out.json"
 expect saved-file-validates "$sylva" validate "$tmp/saved.json"
 old=$(top_width "$tmp/scene.json"); new=$(top_width "$tmp/saved.json" 2>/dev/null || echo 0)
 expect width-widened-by-1.331 awk -v a="$old" -v b="$new" 'BEGIN { r = b / a; exit !(r > 1.32 && r < 1.34) }'
-h0=$("$sylva" grow "$tmp/scene.json" --json | jq -r '.trees[0].hash')
-h1=$("$sylva" grow "$tmp/saved.json" --json 2>/dev/null | jq -r '.trees[0].hash')
+h0=$(tree_hash "$tmp/scene.json"); h1=$(tree_hash "$tmp/saved.json")
 expect hash-changed test "$h0" != "$h1"
 # The crown around the edited volume's top (the middle band of the image) changed.
 changed=$(compare -metric AE -extract 640x160+0+60 "$tmp/before.png" "$tmp/after.png" null: 2>&1)
 expect screenshot-changed-where-the-tree-stands test "${changed%%.*}" -gt 500
 if [ "$failures" -ne 0 ]; then
-  echo "stderr:"; sed 's/^/  | /' "$tmp/err.log" | tail -20; echo "stdout:"; cat "$tmp/out.json"
+  show_view_output
   echo "widths: $old -> $new; hashes $h0 -> $h1; changed pixels $changed"
-  mkdir -p "${SYLVA_TEST_KEEP:-/tmp}/sylva-edit-test" && cp "$tmp"/*.png "${SYLVA_TEST_KEEP:-/tmp}/sylva-edit-test/"
+  keep_screenshots sylva-edit-test
 fi
 report edit

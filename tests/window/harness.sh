@@ -1,8 +1,37 @@
 # Sourced by the window tests: starting `sylva view` under Xvfb, quitting it, and counting checks.
-# Inside the Xvfb shell: start_view ARGS... launches $SYLVA_BIN view ARGS with stdout in
-# $SYLVA_TEST_TMP/out.json and stderr in err.log, waits for its window and focuses it; quit_view
-# presses Esc, waits up to 20 s for the process and writes its exit code to rc.
-# Outside: expect NAME CMD... runs a check quietly; report NAME prints the tally and fails if any did.
+#
+# Outside Xvfb:
+#   window_test_setup SYLVA TOOL...  skips the test (exit 77) unless every TOOL is installed; sets
+#                                    $sylva (absolute) and $tmp (removed on exit) and exports what the
+#                                    shell under Xvfb needs
+#   in_xvfb SCRIPT                   runs SCRIPT under Xvfb with this file sourced and $tmp set
+#   expect NAME CMD...               runs a check quietly; report NAME prints the tally and fails if any did
+#   expect_clean_exit                the view exited with 0 and reported no validation errors
+#   tree_hash SCENE                  the hash `sylva grow` gives the scene's first tree
+#   show_view_output                 prints the view's stderr (tail) and stdout, for a failed test
+#   keep_screenshots NAME            copies the screenshots to ${SYLVA_TEST_KEEP:-/tmp}/NAME
+# Inside Xvfb:
+#   start_view ARGS...               launches $SYLVA_BIN view ARGS with stdout in $SYLVA_TEST_TMP/out.json
+#                                    and stderr in err.log, waits for its window and focuses it
+#   quit_view                        presses Esc, waits up to 20 s for the process and writes its exit
+#                                    code to rc
+#   shot NAME                        saves the 640x360 view at the screen's corner as $tmp/NAME.png
+
+window_test_setup() {
+  sylva=$(readlink -f "$1")
+  shift
+  local tool
+  for tool in xvfb-run "$@"; do
+    command -v "$tool" >/dev/null || { echo "skip: $tool is not installed"; exit 77; }
+  done
+  tmp=$(mktemp -d)
+  trap 'rm -rf "$tmp"' EXIT
+  export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva SYLVA_HARNESS="${BASH_SOURCE[0]}"
+}
+
+in_xvfb() {
+  xvfb-run -a -s "-screen 0 1024x768x24" bash -c "set -u; . \"\$SYLVA_HARNESS\"; tmp=\$SYLVA_TEST_TMP; $1"
+}
 
 start_view() {
   "$SYLVA_BIN" view "$@" >"$SYLVA_TEST_TMP/out.json" 2>"$SYLVA_TEST_TMP/err.log" &
@@ -26,12 +55,31 @@ quit_view() {
   echo $? >"$SYLVA_TEST_TMP/rc"
 }
 
+shot() { import -window root -crop 640x360+0+0 "$SYLVA_TEST_TMP/$1.png"; }
+
 passes=0
 failures=0
 expect() {
   local name=$1
   shift
   if "$@" >/dev/null 2>&1; then passes=$((passes + 1)); else echo "FAIL $name"; failures=$((failures + 1)); fi
+}
+
+expect_clean_exit() {
+  expect exit-code test "$(cat "$tmp/rc" 2>/dev/null)" = 0
+  expect no-validation-errors jq -e '.validation_errors == 0' "$tmp/out.json"
+}
+
+tree_hash() { "$sylva" grow "$1" --json 2>/dev/null | jq -r '.trees[0].hash'; }
+
+show_view_output() {
+  echo "stderr of sylva view:"; sed 's/^/  | /' "$tmp/err.log" | tail -20
+  echo "stdout:"; cat "$tmp/out.json"
+}
+
+keep_screenshots() {
+  local dir="${SYLVA_TEST_KEEP:-/tmp}/$1"
+  mkdir -p "$dir" && cp "$tmp"/*.png "$dir/"
 }
 
 report() {

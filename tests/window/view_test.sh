@@ -3,21 +3,10 @@
 # Xvfb with the UI hidden, flies forward with W, clicks the tree to select it, looks right with a
 # right-button drag, resizes the window to 0x0 and back, quits with Esc, and checks what happened.
 set -uo pipefail
-sylva=$(readlink -f "$1")
-for tool in xvfb-run xdotool import convert jq; do
-  command -v "$tool" >/dev/null || { echo "skip: $tool is not installed"; exit 77; }
-done
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva SYLVA_HARNESS="$(dirname "$0")/harness.sh"
-. "$SYLVA_HARNESS"
-
-xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
-  set -u
-  . "$SYLVA_HARNESS"
-  tmp=$SYLVA_TEST_TMP
+. "$(dirname "$0")/harness.sh"
+window_test_setup "$1" xdotool import convert jq
+in_xvfb '
   start_view scenes/paper/fig3_two_line.json --hide-ui --validate --width 640 --height 360
-  shot() { import -window root -crop 640x360+0+0 "$tmp/$1.png"; }
   shot before
   xdotool keydown w; sleep 1.5; xdotool keyup w; sleep 0.5
   shot forward
@@ -29,18 +18,11 @@ xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
   xdotool windowsize "$VIEW_WINDOW" 640 360; sleep 1
   quit_view
 '
-failures=0
-passes=0
-expect() { # NAME CONDITION...
-  local name=$1; shift
-  if "$@" >/dev/null 2>&1; then passes=$((passes + 1)); else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
 sky_fraction() { # the share of sky-blue pixels in the image's upper half
   convert "$1" -crop 640x180+0+0 -fx '(b > r + 0.06) ? 1 : 0' -format '%[fx:mean]' info:
 }
-expect exit-code test "$(cat "$tmp/rc" 2>/dev/null)" = 0
+expect_clean_exit
 expect pose-printed jq -e '.camera.position | length == 3' "$tmp/out.json"
-expect no-validation-errors jq -e '.validation_errors == 0' "$tmp/out.json"
 expect frames-drawn jq -e '.frames > 10' "$tmp/out.json"
 expect click-selects-the-tree jq -e '.selected == 0' "$tmp/out.json"
 # The scene's camera: moving forward is along (target - position); turning right is toward its right.
@@ -57,9 +39,8 @@ before=$(sky_fraction "$tmp/before.png"); forward=$(sky_fraction "$tmp/forward.p
 expect tree-grows-in-view awk -v a="$before" -v b="$forward" 'BEGIN { exit !(b < a - 0.02) }'
 expect turned-view-changed test "$(compare -metric AE "$tmp/forward.png" "$tmp/turned.png" null: 2>&1)" -gt 1000
 if [ "$failures" -ne 0 ]; then
-  echo "stderr of sylva view:"; sed 's/^/  | /' "$tmp/err.log" | tail -20
-  echo "stdout:"; cat "$tmp/out.json"
+  show_view_output
   echo "sky fraction before $before, after flying forward $forward"
-  mkdir -p "${SYLVA_TEST_KEEP:-/tmp}/sylva-view-test" && cp "$tmp"/*.png "${SYLVA_TEST_KEEP:-/tmp}/sylva-view-test/"
+  keep_screenshots sylva-view-test
 fi
 report window
