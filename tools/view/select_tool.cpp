@@ -11,8 +11,7 @@ namespace sylva {
 
 namespace {
 
-constexpr float kHandlePixels = 10.0f;     // how close a press must come to a handle
-constexpr unsigned kDragGroup = 0xffffffffu; // EditUiState::activeWidget while a handle is dragged
+constexpr float kHandlePixels = 10.0f; // how close a press must come to a handle
 
 glm::vec3 toGlm(const scene::Vec3& v) { return glm::vec3(float(v[0]), float(v[1]), float(v[2])); }
 scene::Vec3 toVec3(glm::vec3 p) { return {double(p.x), double(p.y), double(p.z)}; }
@@ -63,6 +62,7 @@ scene::Command dragCommand(uint32_t tree, int index, const scene::Volume& v, int
 void SelectTool::reset()
 {
     dragging_ = false;
+    applied_ = false;
     handle_ = -1;
     start_.reset();
 }
@@ -96,6 +96,7 @@ bool SelectTool::press(const PointerEvent& event, ToolContext& context, const sc
         std::optional<glm::vec2> pixel = projectToWindow(event.camera, event.windowSize, world);
         if (pixel && glm::length(*pixel - event.position) < kHandlePixels) {
             dragging_ = true;
+            applied_ = false;
             handle_ = k;
             start_ = volume;
             grabWorld_ = world;
@@ -129,8 +130,8 @@ void SelectTool::drag(const PointerEvent& event, ToolContext& context)
     scene::Command command =
         dragCommand(t.id, context.ui.volume, *start_, handle_, local, local - worldToTree(t, grabWorld_));
     // Replace the drag's previous command: one drag, one undo step.
-    std::string error = context.live.apply(command, context.ui.activeWidget == kDragGroup);
-    context.ui.activeWidget = kDragGroup;
+    std::string error = context.live.apply(command, applied_);
+    applied_ = applied_ || error.empty();
     if (!error.empty())
         context.ui.status = error;
 }

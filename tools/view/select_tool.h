@@ -29,6 +29,7 @@ private:
     void drag(const PointerEvent& event, ToolContext& context);
 
     bool dragging_ = false;
+    bool applied_ = false;                           // the drag has a command in the history to replace
     int handle_ = -1;                                // 0-3 end or rim points, 4 the centre
     glm::vec3 planePoint_{0}, planeNormal_{0, 0, 1}; // world
     glm::vec3 grabWorld_{0};
