@@ -1,4 +1,4 @@
-// Bark meshing: every branch of a skeleton as a tube of rings (DESIGN.md sections 2 and 3).
+// Bark meshing: every branch of a skeleton as a tube of rings (docs/growth_model.md, "Bark mesh").
 //
 // Rings are oriented by parallel transport along the branch; an internode that turns sharply gets
 // extra rings on a Hermite curve through its nodes (ring count by curvature); a branch's side count

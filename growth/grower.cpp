@@ -1,6 +1,6 @@
 // Growth-volume growth: Kim 2013, Algorithm 1 (growth information by bud position), Eq. 1 (candidate
 // buds under external forces), Algorithm 2 (independent branches), with the step, ownership and length
-// rules of DESIGN.md section 2. Comments marked (ours) are choices the paper leaves open.
+// rules of docs/growth_model.md. Comments marked (ours) are choices the paper leaves open.
 #include "grower.h"
 
 #include "frame_math.h"
@@ -199,7 +199,7 @@ void TreeGrower::plan(int b)
 
 int TreeGrower::ownerOfTrunkChild(int trunk, glm::vec3 p) const
 {
-    // DESIGN.md section 2: a branch put out by a trunk takes the last volume, in document order, that
+    // docs/growth_model.md, bud ownership: a branch put out by a trunk takes the last volume, in document order, that
     // contains its attach point, so overlapping volumes grow sub-trees.
     for (size_t i = spec_.volumes.size(); i-- > 0;)
         if (contains(spec_.volumes[i], p, 1e-4f))
@@ -422,7 +422,7 @@ TreeGrower::Grew TreeGrower::growInternode(int b)
     } else if (c.s < 0.0f) {
         return Grew::Stopped;
     } else if (c.s > 1.0f) {
-        // A shoot that reaches the top cap slides along it (ours; DESIGN.md stops it there): a wide
+        // A shoot that reaches the top cap slides along it (ours; a first plan stopped it there): a wide
         // top then fills out instead of ending in stubs, and the shortness rule below still stops it.
         pnew -= v->axis * ((c.s - kCapClamp) * v->height);
         c = axialCoords(*v, pnew);

@@ -1,4 +1,4 @@
-// The growth-volume grower (Kim 2013, Algorithm 1 and Eq. 1, Algorithm 2; DESIGN.md section 2).
+// The growth-volume grower (Kim 2013, Algorithm 1 and Eq. 1, Algorithm 2; docs/growth_model.md).
 //
 // Growth runs in steps: in each step every growing branch, in creation order, adds one internode;
 // children whose attach internode exists sprout at the end of the step and grow from the next one.

@@ -1,4 +1,4 @@
-// Leaf placement: instances on the outer 70% of terminal branches (DESIGN.md section 2).
+// Leaf placement: instances on the outer 70% of terminal branches (docs/growth_model.md, "Leaves").
 #pragma once
 
 #include "skeleton.h"

@@ -69,7 +69,7 @@ StackAlignment stackOn(Volume& v, const Volume& below)
     StackAlignment a = alignOnStack(below, v.cb);
     v.cb = a.movedBottom;
     refreshDerived(v);
-    // Kim 2013, Eq. 1: e_g from the user's offset and the change of inclination (DESIGN.md section 2).
+    // Kim 2013, Eq. 1: e_g from the user's offset and the change of inclination (docs/growth_model.md).
     v.offsetForce = v.params.offsetForce * a.movement / v.height +
                     v.params.inclinationForce * (v.axis - below.axis);
     return a;

@@ -1,4 +1,4 @@
-// Two-line volume construction and stacked alignment (Kim 2013, Sec. 3.2, Fig. 2; DESIGN.md section 2).
+// Two-line volume construction and stacked alignment (Kim 2013, Sec. 3.2, Fig. 2; docs/growth_model.md).
 //
 // A user draws a volume as two line segments, its bottom and top diameters, on a vertical plane through
 // the tree's base that faces the camera. These pure functions turn the drawn lines into the internal
@@ -16,7 +16,7 @@ struct DrawnLines {
     glm::vec3 top[2];    // end points of the top diameter
     // Horizontal unit normal of the drawing plane, pointing from the plane toward the viewer (the
     // negated camera forward vector projected on the ground). side = cross(axis, planeNormal) is then
-    // the viewer's right. (ours: DESIGN.md leaves the sign open.)
+    // the viewer's right. (ours: the paper leaves the sign open.)
     glm::vec3 planeNormal;
 };
 

@@ -19,7 +19,7 @@ void refreshDerived(Volume& v)
     assert(v.height > 0.0f);
     v.axis = d / v.height;
 
-    // Kim 2013, Eq. 1: e_s, the external force from the volume's inclination (DESIGN.md section 2).
+    // Kim 2013, Eq. 1: e_s, the external force from the volume's inclination (docs/growth_model.md).
     v.slopeForce = v.params.slopeForce * (v.axis - kUp);
     if (v.lineTilt != 0.0f) {
         glm::vec3 side = glm::cross(v.axis, v.planeNormal);

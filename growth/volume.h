@@ -1,4 +1,4 @@
-// Growth volumes (Kim 2013, Sec. 3.1-3.2; DESIGN.md section 2): a frustum that gives a tree its shape
+// Growth volumes (Kim 2013, Sec. 3.1-3.2; docs/growth_model.md): a frustum that gives a tree its shape
 // and the growth parameters of the buds it owns.
 //
 // Units: metres, Y up, angles in radians (the scene format stores degrees). A Volume is a plain value:
@@ -30,7 +30,7 @@ struct LeafParams {
     float colorJitter = 0.15f;                 // relative brightness jitter per leaf, [0, 1]
 };
 
-// Every growth parameter a volume carries, with DESIGN.md section 2's defaults.
+// Every growth parameter a volume carries, with its default (docs/growth_model.md; scenes/README.md lists them).
 struct VolumeParams {
     IntRange firstBuds = {8, 16};     // branches the trunk puts out inside this volume
     IntRange secondBuds = {4, 10};    // children of each first-level branch

@@ -1,8 +1,8 @@
-// The living forest (DESIGN.md sections 1 and 4): the window's document, its edit history, and the
-// background regrowth of edited trees. Edits go through scene commands; each touched tree gets a new
+// The living forest (docs/forest.md, "Live regrowth in the window"): the window's document, its edit
+// history, and the background regrowth of edited trees. Edits go through scene commands; each touched tree gets a new
 // version and a regrowth job on a worker thread; a queued job is superseded by a newer one for the
-// same tree; a finished result is swapped in when it is newer than what is shown (ours: DESIGN.md
-// drops everything older than the current version, which shows nothing while edits arrive every
+// same tree; a finished result is swapped in when it is newer than what is shown (ours: dropping
+// everything older than the current version would show nothing while edits arrive every
 // frame) and dropped otherwise; the frame loop swaps between frames and never waits for a job.
 #pragma once
 

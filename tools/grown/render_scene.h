@@ -1,4 +1,4 @@
-// The one layer that turns grown trees into the renderer's plain data (DESIGN.md section 1): tree
+// The one layer that turns grown trees into the renderer's plain data (docs/architecture.md, "Data flow"): tree
 // meshes and instances, the terrain, the light, and cameras from the scene.
 #pragma once
 

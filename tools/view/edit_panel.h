@@ -1,5 +1,5 @@
 // The window's editing panel: the selected tree's volumes, sliders that turn into scene commands,
-// add/delete volume, undo/redo and save (DESIGN.md section 1: every edit is a command).
+// add/delete volume, undo/redo and save (every edit is a command: docs/architecture.md).
 #pragma once
 
 #include "grown/live_forest.h"
