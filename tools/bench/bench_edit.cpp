@@ -100,20 +100,21 @@ bool timeEdit(scene::Scene& doc, double wb, int i, EditFigures& f, growth::TreeB
 void print(const EditFigures& f, bool json)
 {
     if (json) {
-        nlohmann::ordered_json out;
-        out["benchmark"] = "edit";
-        out["tree"] = f.tree;
-        out["species"] = f.species;
-        out["edits"] = f.edits;
-        out["triangles"] = f.triangles;
-        out["median_ms"] = median(f.total);
-        out["p95_ms"] = percentile(f.total, 0.95);
-        out["first_edit_ms"] = f.total[0];
-        out["apply_ms"] = median(f.apply);
-        out["expand_ms"] = median(f.expand);
-        out["build_ms"] = median(f.build);
-        out["build_p95_ms"] = percentile(f.build, 0.95);
-        out["lod_ms"] = median(f.lod);
+        const nlohmann::ordered_json out = {
+            {"benchmark", "edit"},
+            {"tree", f.tree},
+            {"species", f.species},
+            {"edits", f.edits},
+            {"triangles", f.triangles},
+            {"median_ms", median(f.total)},
+            {"p95_ms", percentile(f.total, 0.95)},
+            {"first_edit_ms", f.total[0]},
+            {"apply_ms", median(f.apply)},
+            {"expand_ms", median(f.expand)},
+            {"build_ms", median(f.build)},
+            {"build_p95_ms", percentile(f.build, 0.95)},
+            {"lod_ms", median(f.lod)},
+        };
         std::printf("%s\n", out.dump(2).c_str());
         return;
     }

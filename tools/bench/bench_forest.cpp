@@ -116,28 +116,29 @@ void measure(const std::vector<growth::TreeSpec>& specs, ForestFigures& f)
 void printJson(const ForestFigures& f)
 {
     const double n = double(f.trees), oneS = median(f.oneThread), twoS = median(f.twoThreads);
-    nlohmann::ordered_json out;
-    out["benchmark"] = "forest";
-    out["tree_count"] = f.trees;
-    out["threads"] = f.threads;
-    out["seconds"] = f.coldSeconds;
-    out["triangles"] = f.triangles;
-    out["bark_triangles"] = f.barkTriangles;
-    out["leaves"] = f.leaves;
-    out["triangles_per_tree"] = double(f.triangles) / n;
-    out["bytes_per_tree"] = double(f.bytes) / n;
-    out["page_faults"] = f.pageFaults;
-    out["page_fault_bytes"] = double(f.pageFaults) * 4096.0;
-    out["expand_seconds"] = f.expandSeconds;
-    out["runs"] = f.runs;
-    out["seconds_1_thread"] = oneS;
-    out["seconds_2_threads"] = twoS;
-    out["speedup_2_threads"] = oneS / twoS;
-    out["growth_ms"] = 1000 * f.phases.growth;
-    out["meshing_ms"] = 1000 * f.phases.meshing;
-    out["leaves_ms"] = 1000 * f.phases.leaves;
-    out["median_ms"] = 1000 * twoS;
-    out["p95_ms"] = 1000 * percentile(f.twoThreads, 0.95);
+    const nlohmann::ordered_json out = {
+        {"benchmark", "forest"},
+        {"tree_count", f.trees},
+        {"threads", f.threads},
+        {"seconds", f.coldSeconds},
+        {"triangles", f.triangles},
+        {"bark_triangles", f.barkTriangles},
+        {"leaves", f.leaves},
+        {"triangles_per_tree", double(f.triangles) / n},
+        {"bytes_per_tree", double(f.bytes) / n},
+        {"page_faults", f.pageFaults},
+        {"page_fault_bytes", double(f.pageFaults) * 4096.0},
+        {"expand_seconds", f.expandSeconds},
+        {"runs", f.runs},
+        {"seconds_1_thread", oneS},
+        {"seconds_2_threads", twoS},
+        {"speedup_2_threads", oneS / twoS},
+        {"growth_ms", 1000 * f.phases.growth},
+        {"meshing_ms", 1000 * f.phases.meshing},
+        {"leaves_ms", 1000 * f.phases.leaves},
+        {"median_ms", 1000 * twoS},
+        {"p95_ms", 1000 * percentile(f.twoThreads, 0.95)},
+    };
     std::printf("%s\n", out.dump(2).c_str());
 }
 

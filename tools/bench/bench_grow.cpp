@@ -97,24 +97,25 @@ void print(const GrowFigures& f, bool json)
     const double growMs = 1000.0 * f.phases.growth / n, meshMs = 1000.0 * f.phases.meshing / n,
                  leafMs = 1000.0 * f.phases.leaves / n;
     if (json) {
-        nlohmann::ordered_json out;
-        out["benchmark"] = "grow";
-        out["species"] = f.species;
-        out["trees"] = f.trees;
-        out["threads"] = f.threads;
-        out["runs"] = f.runs;
-        out["trees_per_second"] = treesPerSecond;
-        out["median_ms"] = median(f.treeMs);
-        out["p95_ms"] = percentile(f.treeMs, 0.95);
-        out["triangles_per_tree"] = double(f.triangles) / n;
-        out["triangles_per_second"] = trianglesPerSecond;
-        out["triangles_per_second_per_thread"] = trianglesPerSecond / f.threads;
-        out["meshing_triangles_per_second"] = meshTps;
-        out["first_tree_ms"] = f.firstTreeMs;
-        out["growth_ms_per_tree"] = growMs;
-        out["meshing_ms_per_tree"] = meshMs;
-        out["leaves_ms_per_tree"] = leafMs;
-        out["run_seconds"] = f.runSeconds;
+        const nlohmann::ordered_json out = {
+            {"benchmark", "grow"},
+            {"species", f.species},
+            {"trees", f.trees},
+            {"threads", f.threads},
+            {"runs", f.runs},
+            {"trees_per_second", treesPerSecond},
+            {"median_ms", median(f.treeMs)},
+            {"p95_ms", percentile(f.treeMs, 0.95)},
+            {"triangles_per_tree", double(f.triangles) / n},
+            {"triangles_per_second", trianglesPerSecond},
+            {"triangles_per_second_per_thread", trianglesPerSecond / f.threads},
+            {"meshing_triangles_per_second", meshTps},
+            {"first_tree_ms", f.firstTreeMs},
+            {"growth_ms_per_tree", growMs},
+            {"meshing_ms_per_tree", meshMs},
+            {"leaves_ms_per_tree", leafMs},
+            {"run_seconds", f.runSeconds},
+        };
         std::printf("%s\n", out.dump(2).c_str());
         return;
     }

@@ -44,11 +44,24 @@ Exit codes: 0 ok, 2 bad input (a bad scene or script, a command that does not ap
 
 using Clock = std::chrono::steady_clock;
 
-
 struct EditTiming {
     std::string command; // "addVolume", "undo", ...
     size_t trees = 0;    // trees regrown
     double ms = 0;       // expand + grow + mesh + leaves of those trees
+};
+
+struct ReplayRequest {
+    std::string scenePath, scriptPath;
+    std::optional<std::string> outPath;
+    bool timings = false, json = false;
+};
+
+// What replaying did: the trees it touched, each as it now grows, and per-edit timings.
+struct Replayed {
+    size_t commands = 0;
+    std::set<uint32_t> touched;
+    std::vector<EditTiming> edits;
+    nlohmann::ordered_json trees = nlohmann::ordered_json::array();
 };
 
 bool sameFile(const std::string& a, const std::string& b)
@@ -59,166 +72,201 @@ bool sameFile(const std::string& a, const std::string& b)
     return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
 }
 
-} // namespace
-
-int runReplay(int argc, char** argv)
+// Parses the options: nothing to go on, else the exit code.
+std::optional<int> parseRequest(int argc, char** argv, ReplayRequest& r)
 {
     CliArgs args(argc, argv, {"o"}, {"json", "in-place", "timings", "help"});
-    if (args.flag("help")) {
-        std::fputs(kReplayUsage, stdout);
-        return 0;
-    }
-    if (!args.ok() || args.positional().size() != 2) {
-        std::fprintf(stderr, "sylva replay: %s\n\n%s", args.ok() ? "expected SCENE and SCRIPT" : args.error().c_str(),
-                     kReplayUsage);
-        return 2;
-    }
-    const std::string scenePath = args.positional()[0];
-    const std::string scriptPath = args.positional()[1];
-    std::optional<std::string> outPath = args.value("o");
-    if (args.flag("in-place") && !outPath) {
+    if (args.flag("help"))
+        return printHelp(kReplayUsage);
+    if (!args.ok() || args.positional().size() != 2)
+        return usageError("replay", args.ok() ? "expected SCENE and SCRIPT" : args.error(), kReplayUsage);
+    r.scenePath = args.positional()[0];
+    r.scriptPath = args.positional()[1];
+    r.outPath = args.value("o");
+    r.timings = args.flag("timings");
+    r.json = args.flag("json");
+    if (args.flag("in-place") && !r.outPath) {
         std::fprintf(stderr, "sylva replay: --in-place needs -o SCENE\n");
         return 2;
     }
-    if (outPath && sameFile(*outPath, scenePath) && !args.flag("in-place")) {
+    if (r.outPath && sameFile(*r.outPath, r.scenePath) && !args.flag("in-place")) {
         std::fprintf(stderr, "sylva replay: -o %s would overwrite the input scene; add --in-place to allow it\n",
-                     outPath->c_str());
+                     r.outPath->c_str());
         return 2;
     }
+    return std::nullopt;
+}
 
-    scene::LoadResult loaded = scene::loadScene(scenePath);
-    if (!loaded.scene) {
-        for (const scene::LoadError& e : loaded.errors)
-            std::fprintf(stderr, "%s\n", scene::formatError(e).c_str());
-        return 2;
-    }
-    scene::Scene doc = std::move(*loaded.scene);
-    scene::ScriptLoadResult script = scene::loadScript(scriptPath, doc);
-    if (!script.script) {
-        for (const scene::LoadError& e : script.errors)
-            std::fprintf(stderr, "%s\n", scene::formatError(e).c_str());
-        return 2;
-    }
-
-    const bool timings = args.flag("timings");
-    std::vector<EditTiming> edits;
+// Expands and grows tree `id` into `result`; prints the errors and returns false when it cannot.
+struct TreeGrowing {
     growth::TreeBuilder builder;
     growth::TreeResult result;
+};
 
+bool growTree(const scene::Scene& doc, uint32_t id, const ReplayRequest& r, TreeGrowing& g,
+              std::string* species = nullptr)
+{
+    scene::ExpandResult e = scene::expandTree(doc, id, r.scenePath);
+    for (const scene::LoadError& err : e.errors)
+        std::fprintf(stderr, "%s\n", scene::formatError(err).c_str());
+    if (!e.errors.empty())
+        return false;
+    g.builder.build(e.trees[0].spec, g.result);
+    if (species)
+        *species = e.trees[0].species;
+    return true;
+}
+
+// One script step through the history; the trees it touched, or nothing after printing the error.
+std::optional<std::vector<uint32_t>> applyStep(scene::Scene& doc, scene::EditHistory& history,
+                                               const scene::ScriptStep& step, const ReplayRequest& r)
+{
+    const scene::ApplyOptions where{.file = r.scriptPath, .pointer = step.pointer};
+    bool ok = false;
+    scene::LoadError error;
+    std::vector<uint32_t> ids;
+    if (step.kind == scene::ScriptStep::Kind::Apply) {
+        scene::ApplyResult a = history.apply(doc, step.command, where);
+        ok = a.ok, error = a.error, ids = a.touched;
+    } else {
+        scene::HistoryStep h =
+            step.kind == scene::ScriptStep::Kind::Undo ? history.undo(doc, where) : history.redo(doc, where);
+        ok = h.ok, error = h.error, ids = h.touched;
+    }
+    if (!ok) {
+        std::fprintf(stderr, "%s\n", scene::formatError(error).c_str());
+        return std::nullopt;
+    }
+    return ids;
+}
+
+// Applies every step; with --timings regrows each step's trees and times it (the paper's Table 1).
+bool replaySteps(scene::Scene& doc, const scene::Script& script, const ReplayRequest& r, Replayed& out)
+{
     scene::EditHistory history;
-    std::set<uint32_t> touched;
-    for (const scene::ScriptStep& step : script.script->steps) {
-        const scene::ApplyOptions where{.file = scriptPath, .pointer = step.pointer};
-        bool ok = false;
-        scene::LoadError error;
-        std::vector<uint32_t> ids;
-        if (step.kind == scene::ScriptStep::Kind::Apply) {
-            scene::ApplyResult r = history.apply(doc, step.command, where);
-            ok = r.ok;
-            error = r.error;
-            ids = r.touched;
-        } else {
-            scene::HistoryStep r = step.kind == scene::ScriptStep::Kind::Undo ? history.undo(doc, where)
-                                                                              : history.redo(doc, where);
-            ok = r.ok;
-            error = r.error;
-            ids = r.touched;
-        }
-        if (!ok) {
-            std::fprintf(stderr, "%s\n", scene::formatError(error).c_str());
-            return 2;
-        }
-        touched.insert(ids.begin(), ids.end());
-        if (!timings)
+    TreeGrowing growing;
+    out.commands = script.steps.size();
+    for (const scene::ScriptStep& step : script.steps) {
+        std::optional<std::vector<uint32_t>> ids = applyStep(doc, history, step, r);
+        if (!ids)
+            return false;
+        out.touched.insert(ids->begin(), ids->end());
+        if (!r.timings)
             continue;
         EditTiming timing;
         timing.command = step.kind == scene::ScriptStep::Kind::Apply ? scene::commandName(step.command)
                          : step.kind == scene::ScriptStep::Kind::Undo ? "undo"
                                                                        : "redo";
         const Clock::time_point t0 = Clock::now();
-        for (uint32_t id : ids) {
+        for (uint32_t id : *ids) {
             if (!scene::hasTree(doc, id))
                 continue;
-            scene::ExpandResult e = scene::expandTree(doc, id, scenePath);
-            if (!e.errors.empty()) {
-                for (const scene::LoadError& err : e.errors)
-                    std::fprintf(stderr, "%s\n", scene::formatError(err).c_str());
-                return 2;
-            }
-            builder.build(e.trees[0].spec, result);
+            if (!growTree(doc, id, r, growing))
+                return false;
             ++timing.trees;
         }
         timing.ms = 1000.0 * std::chrono::duration<double>(Clock::now() - t0).count();
-        edits.push_back(std::move(timing));
+        out.edits.push_back(std::move(timing));
     }
-    std::vector<double> editMs;
-    for (const EditTiming& t : edits)
-        editMs.push_back(t.ms);
+    return true;
+}
 
-    if (outPath) {
-        scene::WriteResult w = scene::saveScene(doc, *outPath);
-        if (!w.ok) {
-            std::fprintf(stderr, "sylva replay: cannot write %s: %s\n", outPath->c_str(), w.error.c_str());
-            return 1;
-        }
-    }
-
-    nlohmann::ordered_json trees = nlohmann::ordered_json::array();
-    for (uint32_t id : touched) {
+// Each touched tree as it now grows (its hash is what `sylva grow --json` prints), or deleted.
+bool describeTrees(const scene::Scene& doc, const ReplayRequest& r, Replayed& out)
+{
+    TreeGrowing growing;
+    for (uint32_t id : out.touched) {
         nlohmann::ordered_json t;
         t["id"] = id;
         if (!scene::hasTree(doc, id)) {
             t["deleted"] = true;
-            trees.push_back(std::move(t));
+            out.trees.push_back(std::move(t));
             continue;
         }
-        scene::ExpandResult e = scene::expandTree(doc, id, scenePath);
-        if (!e.errors.empty()) {
-            for (const scene::LoadError& err : e.errors)
-                std::fprintf(stderr, "%s\n", scene::formatError(err).c_str());
-            return 2;
-        }
-        builder.build(e.trees[0].spec, result);
-        growth::TreeStats stats = growth::statsOf(result);
-        t["hash"] = hexHash(growth::hashTree(result));
-        t["species"] = e.trees[0].species;
+        std::string species;
+        if (!growTree(doc, id, r, growing, &species))
+            return false;
+        growth::TreeStats stats = growth::statsOf(growing.result);
+        t["hash"] = hexHash(growth::hashTree(growing.result));
+        t["species"] = species;
         t["branches"] = stats.branches;
         t["leaves"] = stats.leaves;
         t["triangles"] = stats.triangles;
-        trees.push_back(std::move(t));
+        out.trees.push_back(std::move(t));
     }
+    return true;
+}
 
-    if (args.flag("json")) {
-        nlohmann::ordered_json out;
-        out["trees"] = std::move(trees);
-        out["commands"] = script.script->steps.size();
-        out["file"] = outPath ? nlohmann::ordered_json(*outPath) : nlohmann::ordered_json(nullptr);
-        if (timings) {
-            nlohmann::ordered_json list = nlohmann::ordered_json::array();
-            for (const EditTiming& t : edits)
-                list.push_back({{"command", t.command}, {"trees", t.trees}, {"ms", t.ms}});
-            out["edits"] = std::move(list);
-            out["edit_ms"] = {{"median", percentile(editMs, 0.5)}, {"p95", percentile(editMs, 0.95)}};
-        }
-        std::printf("%s\n", out.dump(2).c_str());
-        return 0;
+void printJson(const ReplayRequest& r, Replayed& out, const std::vector<double>& editMs)
+{
+    nlohmann::ordered_json json;
+    json["trees"] = std::move(out.trees);
+    json["commands"] = out.commands;
+    json["file"] = r.outPath ? nlohmann::ordered_json(*r.outPath) : nlohmann::ordered_json(nullptr);
+    if (r.timings) {
+        nlohmann::ordered_json list = nlohmann::ordered_json::array();
+        for (const EditTiming& t : out.edits)
+            list.push_back({{"command", t.command}, {"trees", t.trees}, {"ms", t.ms}});
+        json["edits"] = std::move(list);
+        json["edit_ms"] = {{"median", percentile(editMs, 0.5)}, {"p95", percentile(editMs, 0.95)}};
     }
-    std::printf("replayed %zu commands of %s on %s%s%s\n", script.script->steps.size(), scriptPath.c_str(),
-                scenePath.c_str(), outPath ? ", wrote " : "", outPath ? outPath->c_str() : "");
-    for (const nlohmann::ordered_json& t : trees) {
+    std::printf("%s\n", json.dump(2).c_str());
+}
+
+void printText(const ReplayRequest& r, const Replayed& out, const std::vector<double>& editMs)
+{
+    std::printf("replayed %zu commands of %s on %s%s%s\n", out.commands, r.scriptPath.c_str(), r.scenePath.c_str(),
+                r.outPath ? ", wrote " : "", r.outPath ? r.outPath->c_str() : "");
+    for (const nlohmann::ordered_json& t : out.trees) {
         if (t.contains("deleted"))
             std::printf("  tree %u: deleted\n", t["id"].get<uint32_t>());
         else
             std::printf("  tree %u: hash %s, %zu branches, %zu triangles\n", t["id"].get<uint32_t>(),
                         t["hash"].get<std::string>().c_str(), t["branches"].get<size_t>(), t["triangles"].get<size_t>());
     }
-    if (timings) {
-        std::printf("growth and modeling per edit (expand, grow, mesh, leaves):\n");
-        for (size_t i = 0; i < edits.size(); ++i)
-            std::printf("  %zu %-16s %8.2f ms\n", i + 1, edits[i].command.c_str(), edits[i].ms);
-        std::printf("  median %.2f ms, p95 %.2f ms over %zu edits\n", percentile(editMs, 0.5), percentile(editMs, 0.95),
-                    edits.size());
+    if (!r.timings)
+        return;
+    std::printf("growth and modeling per edit (expand, grow, mesh, leaves):\n");
+    for (size_t i = 0; i < out.edits.size(); ++i)
+        std::printf("  %zu %-16s %8.2f ms\n", i + 1, out.edits[i].command.c_str(), out.edits[i].ms);
+    std::printf("  median %.2f ms, p95 %.2f ms over %zu edits\n", percentile(editMs, 0.5), percentile(editMs, 0.95),
+                out.edits.size());
+}
+
+} // namespace
+
+int runReplay(int argc, char** argv)
+{
+    ReplayRequest r;
+    if (std::optional<int> rc = parseRequest(argc, argv, r))
+        return *rc;
+    scene::LoadResult loaded = scene::loadScene(r.scenePath);
+    for (const scene::LoadError& e : loaded.errors)
+        std::fprintf(stderr, "%s\n", scene::formatError(e).c_str());
+    if (!loaded.scene)
+        return 2;
+    scene::Scene doc = std::move(*loaded.scene);
+    scene::ScriptLoadResult script = scene::loadScript(r.scriptPath, doc);
+    for (const scene::LoadError& e : script.errors)
+        std::fprintf(stderr, "%s\n", scene::formatError(e).c_str());
+    if (!script.script)
+        return 2;
+    Replayed out;
+    if (!replaySteps(doc, *script.script, r, out))
+        return 2;
+    if (r.outPath) {
+        scene::WriteResult w = scene::saveScene(doc, *r.outPath);
+        if (!w.ok) {
+            std::fprintf(stderr, "sylva replay: cannot write %s: %s\n", r.outPath->c_str(), w.error.c_str());
+            return 1;
+        }
     }
+    if (!describeTrees(doc, r, out))
+        return 2;
+    std::vector<double> editMs;
+    for (const EditTiming& t : out.edits)
+        editMs.push_back(t.ms);
+    r.json ? printJson(r, out, editMs) : printText(r, out, editMs);
     return 0;
 }
 

@@ -55,23 +55,15 @@ std::string LiveForest::apply(const scene::Command& command, bool replaceLast)
     return {};
 }
 
-std::string LiveForest::undo()
-{
-    if (frozen_)
-        return "exporting: edits wait until the export is written";
-    scene::HistoryStep s = history_.undo(grown_.scene);
-    lastReplaceable_ = false;
-    if (!s.ok)
-        return s.error.reason;
-    schedule(s.touched);
-    return {};
-}
+std::string LiveForest::undo() { return step(true); }
 
-std::string LiveForest::redo()
+std::string LiveForest::redo() { return step(false); }
+
+std::string LiveForest::step(bool back)
 {
     if (frozen_)
         return "exporting: edits wait until the export is written";
-    scene::HistoryStep s = history_.redo(grown_.scene);
+    scene::HistoryStep s = back ? history_.undo(grown_.scene) : history_.redo(grown_.scene);
     lastReplaceable_ = false;
     if (!s.ok)
         return s.error.reason;

@@ -73,6 +73,7 @@ private:
         double seconds;
     };
 
+    std::string step(bool back); // undo (back) or redo
     void schedule(const std::vector<uint32_t>& ids);
     void work();
 
