@@ -20,6 +20,8 @@ find_package(meshoptimizer REQUIRED)
 find_package(TBB 2021 CONFIG REQUIRED)
 target_link_libraries(sylva_engine PUBLIC Vulkan::Vulkan glm::glm PRIVATE sylva_textures sylva_shaders
                       meshoptimizer::meshoptimizer TBB::tbb)
+# VK_CHECK's messages name the file from the repository's root (vk/vk_check.cpp).
+set_source_files_properties(vk/vk_check.cpp PROPERTIES COMPILE_DEFINITIONS SYLVA_SOURCE_PREFIX="${PROJECT_SOURCE_DIR}/")
 # Vulkan structs are written `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};`, zeroing the rest on purpose.
 target_compile_options(sylva_engine PRIVATE -Wno-missing-field-initializers)
 

@@ -25,7 +25,7 @@ OffscreenTarget::OffscreenTarget(const Device& device, uint32_t width, uint32_t 
 
 OffscreenTarget::~OffscreenTarget()
 {
-    vkDeviceWaitIdle(device_.device);
+    VK_CHECK_TEARDOWN(vkDeviceWaitIdle(device_.device));
     vkDestroyFence(device_.device, fence_, nullptr);
     vkFreeCommandBuffers(device_.device, device_.commandPool, 1, &cmd_);
     destroyBuffer(device_, readback_);

@@ -196,7 +196,7 @@ void Renderer::placeBackdrop(const glm::vec3 corners[4], float opacity)
 Renderer::~Renderer()
 {
     VkDevice dev = device_.device;
-    vkDeviceWaitIdle(dev);
+    VK_CHECK_TEARDOWN(vkDeviceWaitIdle(dev));
     for (VkPipeline p : {barkPipeline_, barkShadowPipeline_, leafPipeline_, leafShadowPipeline_, barkCapturePipeline_,
                          leafCapturePipeline_, terrainPipeline_, skyPipeline_, linePipeline_, impostorPipeline_,
                          backdropPipeline_})

@@ -150,7 +150,7 @@ Window::Window(const WindowOptions& options)
 
 Window::~Window()
 {
-    vkDeviceWaitIdle(device_.device);
+    VK_CHECK_TEARDOWN(vkDeviceWaitIdle(device_.device));
     ImGui_ImplVulkan_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
