@@ -5,6 +5,7 @@ add_subdirectory(textures)
 find_package(Vulkan REQUIRED)
 add_library(sylva_engine STATIC
   vk/vk_check.cpp
+  vk/device_choice.cpp
   vk/device.cpp
   vk/resources.cpp
   vk/pipeline.cpp

@@ -1,5 +1,6 @@
 #include "device.h"
 
+#include "device_choice.h"
 #include "vk_check.h"
 
 #include <algorithm>
@@ -97,11 +98,10 @@ std::vector<std::string> listDevices(VkInstance instance)
     return names;
 }
 
-Device createDevice(const DeviceOptions& options)
-{
-    Device dev;
-    dev.validation = options.validation;
+namespace {
 
+void createInstance(const DeviceOptions& options, Device& dev)
+{
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = "sylva";
     app.pEngineName = "sylva";
@@ -135,55 +135,54 @@ Device createDevice(const DeviceOptions& options)
     if (options.validation) {
         auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(dev.instance, "vkCreateDebugUtilsMessengerEXT"));
+        if (!create)
+            throw VulkanError("vkCreateDebugUtilsMessengerEXT is missing although " VK_EXT_DEBUG_UTILS_EXTENSION_NAME
+                              " is enabled");
         VK_CHECK(create(dev.instance, &debugInfo, nullptr, &dev.messenger));
     }
+}
 
+// The explicit choice (chooseDevice: an index, "lavapipe" or a name), or else the best type with
+// Vulkan 1.3 (never simply devices[0]).
+VkPhysicalDevice pickPhysicalDevice(VkInstance instance, const std::string& choice)
+{
     uint32_t count = 0;
-    VK_CHECK(vkEnumeratePhysicalDevices(dev.instance, &count, nullptr));
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
     std::vector<VkPhysicalDevice> devices(count);
-    VK_CHECK(vkEnumeratePhysicalDevices(dev.instance, &count, devices.data()));
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
 
-    // The explicit choice: a device index, "lavapipe", or a substring of the name; otherwise the
-    // best type with Vulkan 1.3 (never simply devices[0]).
-    int chosen = -1;
-    std::string choice = options.choice;
-    for (size_t i = 0; i < devices.size() && !choice.empty(); ++i) {
-        VkPhysicalDeviceProperties p;
-        vkGetPhysicalDeviceProperties(devices[i], &p);
-        bool match = choice == std::to_string(i) || (choice == "lavapipe" && isLavapipe(devices[i])) ||
-                     std::string(p.deviceName).find(choice) != std::string::npos;
-        if (match) {
-            chosen = int(i);
-            break;
-        }
-    }
-    if (!choice.empty() && chosen < 0) {
-        std::string names;
-        for (size_t i = 0; i < devices.size(); ++i)
-            names += "\n  " + std::to_string(i) + ": " + listDevices(dev.instance)[i];
-        destroyDevice(dev);
-        throw VulkanError("no Vulkan device matches '" + choice + "'; devices:" + names);
-    }
-    if (chosen < 0) {
-        int best = -1;
-        for (size_t i = 0; i < devices.size(); ++i) {
-            if (!supportsVulkan13(devices[i]))
-                continue;
+    const char* missing = "dynamic rendering, synchronization2 and multi-draw indirect";
+    if (!choice.empty()) {
+        std::vector<DeviceCandidate> candidates;
+        for (VkPhysicalDevice d : devices) {
             VkPhysicalDeviceProperties p;
-            vkGetPhysicalDeviceProperties(devices[i], &p);
-            if (typeScore(p.deviceType) > best) {
-                best = typeScore(p.deviceType);
-                chosen = int(i);
-            }
+            vkGetPhysicalDeviceProperties(d, &p);
+            candidates.push_back({p.deviceName, isLavapipe(d)});
+        }
+        const size_t chosen = chooseDevice(choice, candidates);
+        if (!supportsVulkan13(devices[chosen]))
+            throw VulkanError("Vulkan device " + std::to_string(chosen) + " (" + candidates[chosen].name +
+                              ") lacks Vulkan 1.3 with " + missing);
+        return devices[chosen];
+    }
+    VkPhysicalDevice best = VK_NULL_HANDLE;
+    int bestScore = -1;
+    for (VkPhysicalDevice d : devices) {
+        VkPhysicalDeviceProperties p;
+        vkGetPhysicalDeviceProperties(d, &p);
+        if (supportsVulkan13(d) && typeScore(p.deviceType) > bestScore) {
+            bestScore = typeScore(p.deviceType);
+            best = d;
         }
     }
-    if (chosen < 0 || !supportsVulkan13(devices[size_t(chosen)])) {
-        destroyDevice(dev);
-        throw VulkanError("no Vulkan 1.3 device with dynamic rendering, synchronization2 and multi-draw indirect "
-                          "(install Mesa's lavapipe: Debian mesa-vulkan-drivers)");
-    }
-    dev.physical = devices[size_t(chosen)];
+    if (!best)
+        throw VulkanError(std::string("no Vulkan 1.3 device with ") + missing +
+                          " (install Mesa's lavapipe: Debian mesa-vulkan-drivers)");
+    return best;
+}
 
+void describePhysicalDevice(Device& dev)
+{
     VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
     VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
     vkGetPhysicalDeviceProperties2(dev.physical, &props2);
@@ -202,11 +201,12 @@ Device createDevice(const DeviceOptions& options)
             dev.queueFamily = i;
             break;
         }
-    if (dev.queueFamily == UINT32_MAX) {
-        destroyDevice(dev);
+    if (dev.queueFamily == UINT32_MAX)
         throw VulkanError("the chosen Vulkan device has no graphics queue");
-    }
+}
 
+void createLogicalDevice(const DeviceOptions& options, Device& dev)
+{
     float priority = 1.0f;
     VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
     queueInfo.queueFamilyIndex = dev.queueFamily;
@@ -235,6 +235,23 @@ Device createDevice(const DeviceOptions& options)
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     poolInfo.queueFamilyIndex = dev.queueFamily;
     VK_CHECK(vkCreateCommandPool(dev.device, &poolInfo, nullptr, &dev.commandPool));
+}
+
+} // namespace
+
+Device createDevice(const DeviceOptions& options)
+{
+    Device dev;
+    dev.validation = options.validation;
+    try {
+        createInstance(options, dev);
+        dev.physical = pickPhysicalDevice(dev.instance, options.choice);
+        describePhysicalDevice(dev);
+        createLogicalDevice(options, dev);
+    } catch (...) {
+        destroyDevice(dev); // what was created so far
+        throw;
+    }
     return dev;
 }
 

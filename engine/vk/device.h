@@ -1,7 +1,9 @@
-// Vulkan instance and device: Vulkan 1.3 with dynamic rendering and synchronization2, an explicit
-// device choice (a discrete GPU first, lavapipe as the fallback), and the validation layer with
-// synchronization validation and a messenger that counts errors.
+// Vulkan instance and device: Vulkan 1.3 with dynamic rendering and synchronization2, the device the
+// user chose (device_choice.h) or else the best one (a discrete GPU first, lavapipe as the fallback),
+// and the validation layer with synchronization validation and a messenger that counts errors.
 #pragma once
+
+#include "device_choice.h"
 
 #include <vulkan/vulkan.h>
 
@@ -13,7 +15,7 @@ namespace engine {
 
 struct DeviceOptions {
     bool validation = false;                     // VK_LAYER_KHRONOS_validation + sync validation
-    std::string choice;                          // "" = best, "lavapipe", an index, or a name substring
+    std::string choice;                          // "" = the best; else chooseDevice (device_choice.h)
     std::vector<const char*> instanceExtensions; // e.g. GLFW's surface extensions
     bool swapchain = false;                      // enable VK_KHR_swapchain on the device
 };
@@ -33,8 +35,9 @@ struct Device {
     bool validation = false;
 };
 
-// Creates the instance and device. Throws engine::VulkanError (no device, missing features, a choice
-// that matches nothing: the message lists the devices).
+// Creates the instance and device. A choice that names no device throws DeviceChoiceError
+// (device_choice.h: bad input, whose message lists the devices); anything else that fails (no
+// suitable device, missing features or layers, a failed call) throws VulkanError.
 Device createDevice(const DeviceOptions& options);
 void destroyDevice(Device& device);
 
