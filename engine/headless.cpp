@@ -14,13 +14,8 @@ OffscreenTarget::OffscreenTarget(const Device& device, uint32_t width, uint32_t 
     depth_ = createImage(device_, {width, height, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, 1});
     readback_ = createBuffer(device_, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                              MemoryUse::Readback);
-    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    alloc.commandPool = device_.commandPool;
-    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    alloc.commandBufferCount = 1;
-    VK_CHECK(vkAllocateCommandBuffers(device_.device, &alloc, &cmd_));
-    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VK_CHECK(vkCreateFence(device_.device, &fenceInfo, nullptr, &fence_));
+    allocateCommandBuffers(device_, 1, &cmd_);
+    fence_ = createFence(device_, false);
 }
 
 OffscreenTarget::~OffscreenTarget()
@@ -35,10 +30,7 @@ OffscreenTarget::~OffscreenTarget()
 
 FrameStats OffscreenTarget::renderFrame(Renderer& renderer, const Camera& camera, bool readback)
 {
-    VK_CHECK(vkResetCommandBuffer(cmd_, 0));
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+    beginCommands(cmd_);
 
     RenderTarget target;
     target.color = color_.image;
@@ -71,12 +63,7 @@ FrameStats OffscreenTarget::renderFrame(Renderer& renderer, const Camera& camera
     }
     VK_CHECK(vkEndCommandBuffer(cmd_));
 
-    VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    cmdInfo.commandBuffer = cmd_;
-    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    submit.commandBufferInfoCount = 1;
-    submit.pCommandBufferInfos = &cmdInfo;
-    VK_CHECK(vkQueueSubmit2(device_.queue, 1, &submit, fence_));
+    submitCommands(device_, cmd_, fence_);
     VK_CHECK(vkWaitForFences(device_.device, 1, &fence_, VK_TRUE, UINT64_MAX));
     VK_CHECK(vkResetFences(device_.device, 1, &fence_));
 

@@ -271,32 +271,59 @@ void destroyDevice(Device& dev)
     dev = Device{};
 }
 
-VkCommandBuffer beginOneOff(const Device& device)
+void allocateCommandBuffers(const Device& device, uint32_t count, VkCommandBuffer* buffers)
 {
     VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
     alloc.commandPool = device.commandPool;
     alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    alloc.commandBufferCount = 1;
-    VkCommandBuffer cmd;
-    VK_CHECK(vkAllocateCommandBuffers(device.device, &alloc, &cmd));
+    alloc.commandBufferCount = count;
+    VK_CHECK(vkAllocateCommandBuffers(device.device, &alloc, buffers));
+}
+
+VkFence createFence(const Device& device, bool signaled)
+{
+    VkFenceCreateInfo info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    info.flags = signaled ? VK_FENCE_CREATE_SIGNALED_BIT : 0;
+    VkFence fence;
+    VK_CHECK(vkCreateFence(device.device, &info, nullptr, &fence));
+    return fence;
+}
+
+void beginCommands(VkCommandBuffer cmd)
+{
+    VK_CHECK(vkResetCommandBuffer(cmd, 0));
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+}
+
+void submitCommands(const Device& device, VkCommandBuffer cmd, VkFence fence, const SubmitSemaphores& semaphores)
+{
+    VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cmdInfo.commandBuffer = cmd;
+    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    submit.waitSemaphoreInfoCount = semaphores.wait ? 1 : 0;
+    submit.pWaitSemaphoreInfos = semaphores.wait;
+    submit.commandBufferInfoCount = 1;
+    submit.pCommandBufferInfos = &cmdInfo;
+    submit.signalSemaphoreInfoCount = semaphores.signal ? 1 : 0;
+    submit.pSignalSemaphoreInfos = semaphores.signal;
+    VK_CHECK(vkQueueSubmit2(device.queue, 1, &submit, fence));
+}
+
+VkCommandBuffer beginOneOff(const Device& device)
+{
+    VkCommandBuffer cmd;
+    allocateCommandBuffers(device, 1, &cmd);
+    beginCommands(cmd);
     return cmd;
 }
 
 void endOneOffAndWait(const Device& device, VkCommandBuffer cmd)
 {
     VK_CHECK(vkEndCommandBuffer(cmd));
-    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VkFence fence;
-    VK_CHECK(vkCreateFence(device.device, &fenceInfo, nullptr, &fence));
-    VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    cmdInfo.commandBuffer = cmd;
-    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    submit.commandBufferInfoCount = 1;
-    submit.pCommandBufferInfos = &cmdInfo;
-    VK_CHECK(vkQueueSubmit2(device.queue, 1, &submit, fence));
+    VkFence fence = createFence(device, false);
+    submitCommands(device, cmd, fence);
     VK_CHECK(vkWaitForFences(device.device, 1, &fence, VK_TRUE, UINT64_MAX));
     vkDestroyFence(device.device, fence, nullptr);
     vkFreeCommandBuffers(device.device, device.commandPool, 1, &cmd);

@@ -49,6 +49,20 @@ std::vector<std::string> listDevices(VkInstance instance);
 uint32_t validationErrorCount();
 void resetValidationErrorCount();
 
+// Primary command buffers from the device's pool, and fences.
+void allocateCommandBuffers(const Device& device, uint32_t count, VkCommandBuffer* buffers);
+VkFence createFence(const Device& device, bool signaled);
+// Resets `cmd` and begins it for one submission.
+void beginCommands(VkCommandBuffer cmd);
+
+// Semaphores a submission waits on and signals (either may be null).
+struct SubmitSemaphores {
+    const VkSemaphoreSubmitInfo* wait = nullptr;
+    const VkSemaphoreSubmitInfo* signal = nullptr;
+};
+// Submits one recorded command buffer to the device's queue, signalling `fence` (may be null).
+void submitCommands(const Device& device, VkCommandBuffer cmd, VkFence fence, const SubmitSemaphores& semaphores = {});
+
 // Runs `record` on a one-off command buffer and waits for it to finish.
 template <typename F>
 void submitAndWait(const Device& device, F&& record);

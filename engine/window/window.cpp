@@ -69,15 +69,9 @@ Window::Window(const WindowOptions& options)
         throw VulkanError("the chosen device cannot present to this window (" + device_.name + ")");
     format_ = chooseSwapchainFormat(device_, surface_);
 
-    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    alloc.commandPool = device_.commandPool;
-    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    alloc.commandBufferCount = kFramesInFlight;
-    VK_CHECK(vkAllocateCommandBuffers(device_.device, &alloc, cmds_));
+    allocateCommandBuffers(device_, kFramesInFlight, cmds_);
     for (uint32_t i = 0; i < kFramesInFlight; ++i) {
-        VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        fence.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-        VK_CHECK(vkCreateFence(device_.device, &fence, nullptr, &fences_[i]));
+        fences_[i] = createFence(device_, true);
         VkSemaphoreCreateInfo sem{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
         VK_CHECK(vkCreateSemaphore(device_.device, &sem, nullptr, &acquired_[i]));
     }
@@ -246,10 +240,7 @@ bool Window::beginFrame(Frame& frame)
     VK_CHECK(vkResetFences(device_.device, 1, &fences_[slot_]));
 
     VkCommandBuffer cmd = cmds_[slot_];
-    VK_CHECK(vkResetCommandBuffer(cmd, 0));
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+    beginCommands(cmd);
 
     frame.cmd = cmd;
     frame.slot = slot_;
@@ -317,16 +308,7 @@ void Window::endFrame(Frame& frame, bool drawUi, std::vector<uint8_t>* screensho
     VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
     signal.semaphore = rendered_[frame.imageIndex];
     signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    cmdInfo.commandBuffer = cmd;
-    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    submit.waitSemaphoreInfoCount = 1;
-    submit.pWaitSemaphoreInfos = &wait;
-    submit.commandBufferInfoCount = 1;
-    submit.pCommandBufferInfos = &cmdInfo;
-    submit.signalSemaphoreInfoCount = 1;
-    submit.pSignalSemaphoreInfos = &signal;
-    VK_CHECK(vkQueueSubmit2(device_.queue, 1, &submit, fences_[slot_]));
+    submitCommands(device_, cmd, fences_[slot_], {&wait, &signal});
 
     VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
     present.waitSemaphoreCount = 1;
