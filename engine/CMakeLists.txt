@@ -9,6 +9,7 @@ add_library(sylva_engine STATIC
   vk/device.cpp
   vk/resources.cpp
   vk/pipeline.cpp
+  vk/rendering.cpp
   renderer.cpp
   renderer_frame.cpp
   renderer_impostors.cpp

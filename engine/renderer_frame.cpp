@@ -256,22 +256,10 @@ void Renderer::renderShadowMap(VkCommandBuffer cmd, uint32_t slot)
         VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
     pipelineBarrier(cmd, &toWrite, 1);
 
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = shadowMap_.view;
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    depth.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    info.renderArea = {{0, 0}, {shadowMap_.width, shadowMap_.height}};
-    info.layerCount = 1;
-    info.pDepthAttachment = &depth;
-    vkCmdBeginRendering(cmd, &info);
+    const VkExtent2D extent{shadowMap_.width, shadowMap_.height};
+    beginRendering(cmd, {.depth = shadowMap_.view, .storeDepth = true, .extent = extent});
     if (lighting_.shadows) {
-        VkViewport vp{0, 0, float(shadowMap_.width), float(shadowMap_.height), 0, 1};
-        VkRect2D scissor{{0, 0}, {shadowMap_.width, shadowMap_.height}};
-        vkCmdSetViewport(cmd, 0, 1, &vp);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        setViewportAndScissor(cmd, {{0, 0}, extent});
         vkCmdSetDepthBias(cmd, 1.5f, 0.0f, 2.0f);
         drawTrees(cmd, sb.shadowBarkCommands.buffer, sb.shadowBarkCount, sb.shadowLeafCommands.buffer,
                   sb.shadowLeafCount, shader::kPassShadow);
@@ -360,30 +348,10 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL)};
     pipelineBarrier(cmd, before, 2);
 
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = target.colorView;
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     // No colour clear: the sky's grid covers every pixel the scene leaves at the far plane.
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = target.depthView;
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    depth.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    info.renderArea = {{0, 0}, {target.width, target.height}};
-    info.layerCount = 1;
-    info.colorAttachmentCount = 1;
-    info.pColorAttachments = &color;
-    info.pDepthAttachment = &depth;
-    vkCmdBeginRendering(cmd, &info);
-
-    VkViewport vp{0, 0, float(target.width), float(target.height), 0, 1};
-    VkRect2D scissor{{0, 0}, {target.width, target.height}};
-    vkCmdSetViewport(cmd, 0, 1, &vp);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    const VkExtent2D extent{target.width, target.height};
+    beginRendering(cmd, {.color = target.colorView, .depth = target.depthView, .extent = extent});
+    setViewportAndScissor(cmd, {{0, 0}, extent});
 
     shader::DrawConstants constants{shader::kPassMain, 0, 0, 0, glm::mat4(1)};
     vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(constants), &constants);

@@ -40,25 +40,8 @@ void Renderer::captureImpostors()
                          kFragmentTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                          VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL)};
         pipelineBarrier(cmd, before, 2);
-        VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        color.imageView = impostorAtlas_.view;
-        color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-        color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        color.clearValue.color = {{0, 0, 0, 0}};
-        VkRenderingAttachmentInfo depthInfo{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        depthInfo.imageView = depth.view;
-        depthInfo.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-        depthInfo.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        depthInfo.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-        depthInfo.clearValue.depthStencil = {1.0f, 0};
-        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        info.renderArea = {{0, 0}, {impostorAtlas_.width, impostorAtlas_.height}};
-        info.layerCount = 1;
-        info.colorAttachmentCount = 1;
-        info.pColorAttachments = &color;
-        info.pDepthAttachment = &depthInfo;
-        vkCmdBeginRendering(cmd, &info);
+        beginRendering(cmd, {.color = impostorAtlas_.view, .clearColor = true, .depth = depth.view,
+                             .extent = {impostorAtlas_.width, impostorAtlas_.height}});
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &sets_[captureSet], 0,
                                 nullptr);
         VkDeviceSize offset = 0;
@@ -68,10 +51,7 @@ void Renderer::captureImpostors()
             if (r.impostorCell < 0)
                 continue;
             uint32_t col = uint32_t(r.impostorCell) % atlasPerRow_, row = uint32_t(r.impostorCell) / atlasPerRow_;
-            VkViewport vp{float(col * cellWidth_), float(row * cellHeight_), float(cellWidth_), float(cellHeight_), 0, 1};
-            VkRect2D scissor{{int32_t(col * cellWidth_), int32_t(row * cellHeight_)}, {cellWidth_, cellHeight_}};
-            vkCmdSetViewport(cmd, 0, 1, &vp);
-            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            setViewportAndScissor(cmd, {{int32_t(col * cellWidth_), int32_t(row * cellHeight_)}, {cellWidth_, cellHeight_}});
             // The same framing the impostor card uses: centred on the bounds, as wide as the wider
             // horizontal extent, from the base to the top; seen from -z.
             float halfWidth = 0.5f * std::max(r.boundsMax.x - r.boundsMin.x, r.boundsMax.z - r.boundsMin.z);
@@ -87,8 +67,7 @@ void Renderer::captureImpostors()
             if (r.indexCount[kReducedBark] > 0)
                 vkCmdDrawIndexed(cmd, r.indexCount[kReducedBark], 1, r.firstIndex[kReducedBark], r.vertexOffset, 0);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, leafCapturePipeline_);
-            if (r.leafCount[1] > 0)
-                {
+            if (r.leafCount[1] > 0) {
                 VkDrawIndexedIndirectCommand quads = leafCommand(r, r.leafCount[1], 1, 0);
                 vkCmdDrawIndexed(cmd, quads.indexCount, 1, quads.firstIndex, quads.vertexOffset, 0);
             }

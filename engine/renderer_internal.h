@@ -4,6 +4,7 @@
 
 #include "renderer.h"
 #include "lod.h"
+#include "vk/rendering.h"
 #include "vk/vk_check.h"
 
 #include <glm/geometric.hpp>
