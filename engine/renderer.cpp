@@ -197,10 +197,7 @@ Renderer::~Renderer()
 {
     VkDevice dev = device_.device;
     VK_CHECK_TEARDOWN(vkDeviceWaitIdle(dev));
-    for (VkPipeline p : {barkPipeline_, barkShadowPipeline_, leafPipeline_, leafShadowPipeline_, barkCapturePipeline_,
-                         leafCapturePipeline_, terrainPipeline_, skyPipeline_, linePipeline_, impostorPipeline_,
-                         backdropPipeline_})
-        vkDestroyPipeline(dev, p, nullptr);
+    destroyPipelines();
     for (Buffer* b : {&barkVertices_, &barkIndices_, &leafCards_, &meshInfos_, &captureUniforms_, &captureInstance_,
                       &terrainVertices_, &terrainIndices_})
         destroyBuffer(device_, *b);

@@ -147,7 +147,16 @@ private:
         VkDeviceSize offset;
     };
 
+    // The graphics pipelines, one per kind of draw and target (main, impostor capture, shadow map).
+    enum PipelineId : uint32_t {
+        kBarkPipeline, kBarkCapturePipeline, kBarkShadowPipeline,
+        kLeafPipeline, kLeafCapturePipeline, kLeafShadowPipeline,
+        kTerrainPipeline, kImpostorPipeline, kSkyPipeline, kLinePipeline, kBackdropPipeline,
+        kPipelineCount
+    };
     void createPipelines();
+    void destroyPipelines();
+    void bindPipeline(VkCommandBuffer cmd, PipelineId id) const;
     void writeDescriptors(uint32_t set, const Buffer& uniforms, const Buffer& instances);
     void writeAllDescriptors();
     void updateSceneBounds();
@@ -171,11 +180,7 @@ private:
     VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
     VkDescriptorPool descriptorPool_ = VK_NULL_HANDLE;
     std::vector<VkDescriptorSet> sets_; // main per slot, shadow per slot, then impostor capture
-    VkPipeline barkPipeline_ = VK_NULL_HANDLE, barkShadowPipeline_ = VK_NULL_HANDLE;
-    VkPipeline leafPipeline_ = VK_NULL_HANDLE, leafShadowPipeline_ = VK_NULL_HANDLE;
-    VkPipeline barkCapturePipeline_ = VK_NULL_HANDLE, leafCapturePipeline_ = VK_NULL_HANDLE;
-    VkPipeline terrainPipeline_ = VK_NULL_HANDLE, skyPipeline_ = VK_NULL_HANDLE, linePipeline_ = VK_NULL_HANDLE;
-    VkPipeline impostorPipeline_ = VK_NULL_HANDLE, backdropPipeline_ = VK_NULL_HANDLE;
+    VkPipeline pipelines_[kPipelineCount] = {}; // described by renderer_pipelines.cpp's table
     GpuImage backdrop_;
     bool backdropVisible_ = false;
     glm::mat4 backdropCorners_{0};

@@ -223,15 +223,13 @@ void Renderer::drawTrees(VkCommandBuffer cmd, VkBuffer barkCommands, uint32_t ba
     // One index buffer for both: the bark's indices and, after them, the leaf quads'.
     vkCmdBindIndexBuffer(cmd, barkIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
     if (barkCount > 0) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                          pass == shader::kPassShadow ? barkShadowPipeline_ : barkPipeline_);
+        bindPipeline(cmd, pass == shader::kPassShadow ? kBarkShadowPipeline : kBarkPipeline);
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &barkVertices_.buffer, &offset);
         vkCmdDrawIndexedIndirect(cmd, barkCommands, 0, barkCount, sizeof(VkDrawIndexedIndirectCommand));
     }
     if (leafCount > 0) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                          pass == shader::kPassShadow ? leafShadowPipeline_ : leafPipeline_);
+        bindPipeline(cmd, pass == shader::kPassShadow ? kLeafShadowPipeline : kLeafPipeline);
         vkCmdDrawIndexedIndirect(cmd, leafCommands, 0, leafCount, sizeof(VkDrawIndexedIndirectCommand));
     }
 }
@@ -358,7 +356,7 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
     drawTrees(cmd, sb.barkCommands.buffer, barkCount_, sb.leafCommands.buffer, leafCount_, shader::kPassMain);
     stats.drawCalls += (barkCount_ > 0) + (leafCount_ > 0);
     if (impostorCount_ > 0) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, impostorPipeline_);
+        bindPipeline(cmd, kImpostorPipeline);
         vkCmdDraw(cmd, 6, impostorCount_, 0, impostorFirst_);
         stats.drawCalls++;
     }
@@ -368,7 +366,7 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
     if (terrainIndexCount_ > 0) {
         shader::DrawConstants terrainConstants{shader::kPassMain, 0, 0, 0, glm::mat4(1)};
         vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(terrainConstants), &terrainConstants);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, terrainPipeline_);
+        bindPipeline(cmd, kTerrainPipeline);
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &terrainVertices_.buffer, &offset);
         vkCmdBindIndexBuffer(cmd, terrainIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
@@ -377,20 +375,20 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
         stats.triangles += terrainIndexCount_ / 3;
     }
 
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipeline_);
+    bindPipeline(cmd, kSkyPipeline);
     vkCmdDraw(cmd, 6 * shader::kSkyColumns * shader::kSkyRows, 1, 0, 0);
     stats.drawCalls++;
 
     if (backdropVisible_ && overlaysVisible_) {
         shader::DrawConstants c{shader::kPassBackdrop, 0, 0, 0, backdropCorners_};
         vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(c), &c);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, backdropPipeline_);
+        bindPipeline(cmd, kBackdropPipeline);
         vkCmdDraw(cmd, 6, 1, 0, 0);
         stats.drawCalls++;
     }
 
     if (overlaysVisible_ && sb.lineCount > 0) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, linePipeline_);
+        bindPipeline(cmd, kLinePipeline);
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &sb.lines.buffer, &offset);
         vkCmdDraw(cmd, sb.lineCount, 1, 0, 0);

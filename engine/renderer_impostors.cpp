@@ -63,10 +63,10 @@ void Renderer::captureImpostors()
             glm::mat4 proj = glm::ortho(-halfWidth, halfWidth, r.boundsMax.y, r.boundsMin.y, 0.0f, 2.0f * depthRange);
             shader::DrawConstants c{shader::kPassCapture, 0, 0, 0, proj * view};
             vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(c), &c);
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, barkCapturePipeline_);
+            bindPipeline(cmd, kBarkCapturePipeline);
             if (r.indexCount[kReducedBark] > 0)
                 vkCmdDrawIndexed(cmd, r.indexCount[kReducedBark], 1, r.firstIndex[kReducedBark], r.vertexOffset, 0);
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, leafCapturePipeline_);
+            bindPipeline(cmd, kLeafCapturePipeline);
             if (r.leafCount[1] > 0) {
                 VkDrawIndexedIndirectCommand quads = leafCommand(r, r.leafCount[1], 1, 0);
                 vkCmdDrawIndexed(cmd, quads.indexCount, 1, quads.firstIndex, quads.vertexOffset, 0);

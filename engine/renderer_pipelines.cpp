@@ -20,6 +20,8 @@
 #include "terrain_vert.spv.h"
 
 #include <cstddef>
+#include <iterator>
+#include <map>
 
 namespace engine {
 
@@ -33,119 +35,116 @@ std::span<const uint32_t> spirv(const uint32_t (&code)[N])
     return {code, N};
 }
 
+// What a pipeline draws into: the colour target (main), an impostor cell (capture: colour with the
+// D32 depth of its own image) or the shadow map (depth only, with depth bias).
+enum class Target { Main, Capture, Shadow };
+enum class Vertices { Pulled, Mesh, Lines }; // pulled: the vertex shader reads storage buffers
+
+// One row a pipeline: its shaders and what differs from GraphicsPipelineInfo's defaults (triangles,
+// back faces culled, depth tested LESS and written, no blending).
+struct PipelineDesc {
+    uint32_t id; // Renderer::PipelineId
+    std::span<const uint32_t> vertex, fragment; // no fragment: depth only
+    Target target = Target::Main;
+    Vertices vertices = Vertices::Pulled;
+    VkCullModeFlags cull = VK_CULL_MODE_NONE;
+    bool depthWrite = true;
+    VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
+    bool blend = false;
+    VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+};
+
+const VertexLayout& meshLayout()
+{
+    static const VertexLayout layout{{{0, sizeof(MeshVertex), VK_VERTEX_INPUT_RATE_VERTEX}},
+                                     {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(MeshVertex, position)},
+                                      {1, 0, VK_FORMAT_R8G8B8A8_SNORM, offsetof(MeshVertex, normal)},
+                                      {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(MeshVertex, uv)}}};
+    return layout;
+}
+
+const VertexLayout& lineLayout()
+{
+    static const VertexLayout layout{{{0, sizeof(LineVertex), VK_VERTEX_INPUT_RATE_VERTEX}},
+                                     {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(LineVertex, position)},
+                                      {1, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(LineVertex, color)}}};
+    return layout;
+}
+
 } // namespace
 
 void Renderer::createPipelines()
 {
+    constexpr VkCullModeFlags back = VK_CULL_MODE_BACK_BIT;
+    constexpr VkCompareOp lessEqual = VK_COMPARE_OP_LESS_OR_EQUAL;
+    const auto barkVert = spirv(kSpirv_bark_vert), barkFrag = spirv(kSpirv_bark_frag);
+    const auto leafVert = spirv(kSpirv_leaf_vert), leafFrag = spirv(kSpirv_leaf_frag);
+    // Sky, lines and backdrop test depth without writing it; the sky and the lines draw on the far
+    // plane and on surfaces, hence LESS_OR_EQUAL.
+    const PipelineDesc table[] = {
+        {.id = kBarkPipeline, .vertex = barkVert, .fragment = barkFrag, .vertices = Vertices::Mesh, .cull = back},
+        {.id = kBarkCapturePipeline, .vertex = barkVert, .fragment = barkFrag, .target = Target::Capture,
+         .vertices = Vertices::Mesh, .cull = back},
+        {.id = kBarkShadowPipeline, .vertex = barkVert, .target = Target::Shadow, .vertices = Vertices::Mesh},
+        {.id = kLeafPipeline, .vertex = leafVert, .fragment = leafFrag},
+        {.id = kLeafCapturePipeline, .vertex = leafVert, .fragment = leafFrag, .target = Target::Capture},
+        {.id = kLeafShadowPipeline, .vertex = spirv(kSpirv_leaf_shadow_vert), .fragment = spirv(kSpirv_leaf_shadow_frag),
+         .target = Target::Shadow},
+        {.id = kTerrainPipeline, .vertex = spirv(kSpirv_terrain_vert), .fragment = spirv(kSpirv_terrain_frag),
+         .vertices = Vertices::Mesh, .cull = back},
+        {.id = kImpostorPipeline, .vertex = spirv(kSpirv_impostor_vert), .fragment = spirv(kSpirv_impostor_frag)},
+        {.id = kSkyPipeline, .vertex = spirv(kSpirv_sky_vert), .fragment = spirv(kSpirv_sky_frag), .depthWrite = false,
+         .depthCompare = lessEqual},
+        {.id = kLinePipeline, .vertex = spirv(kSpirv_lines_vert), .fragment = spirv(kSpirv_lines_frag),
+         .vertices = Vertices::Lines, .depthWrite = false, .depthCompare = lessEqual, .blend = true,
+         .topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST},
+        {.id = kBackdropPipeline, .vertex = spirv(kSpirv_backdrop_vert), .fragment = spirv(kSpirv_backdrop_frag),
+         .depthWrite = false, .blend = true},
+    };
+    static_assert(std::size(table) == kPipelineCount);
+
     VkDevice dev = device_.device;
-    VkShaderModule barkVert = createShaderModule(dev, spirv(kSpirv_bark_vert));
-    VkShaderModule barkFrag = createShaderModule(dev, spirv(kSpirv_bark_frag));
-    VkShaderModule leafVert = createShaderModule(dev, spirv(kSpirv_leaf_vert));
-    VkShaderModule leafFrag = createShaderModule(dev, spirv(kSpirv_leaf_frag));
-    VkShaderModule leafShadowVert = createShaderModule(dev, spirv(kSpirv_leaf_shadow_vert));
-    VkShaderModule leafShadowFrag = createShaderModule(dev, spirv(kSpirv_leaf_shadow_frag));
-    VkShaderModule terrainVert = createShaderModule(dev, spirv(kSpirv_terrain_vert));
-    VkShaderModule terrainFrag = createShaderModule(dev, spirv(kSpirv_terrain_frag));
-    VkShaderModule skyVert = createShaderModule(dev, spirv(kSpirv_sky_vert));
-    VkShaderModule skyFrag = createShaderModule(dev, spirv(kSpirv_sky_frag));
-    VkShaderModule lineVert = createShaderModule(dev, spirv(kSpirv_lines_vert));
-    VkShaderModule lineFrag = createShaderModule(dev, spirv(kSpirv_lines_frag));
-    VkShaderModule impostorVert = createShaderModule(dev, spirv(kSpirv_impostor_vert));
-    VkShaderModule impostorFrag = createShaderModule(dev, spirv(kSpirv_impostor_frag));
-    VkShaderModule backdropVert = createShaderModule(dev, spirv(kSpirv_backdrop_vert));
-    VkShaderModule backdropFrag = createShaderModule(dev, spirv(kSpirv_backdrop_frag));
-
-    VertexLayout meshLayout;
-    meshLayout.bindings = {{0, sizeof(MeshVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
-    meshLayout.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(MeshVertex, position)},
-                             {1, 0, VK_FORMAT_R8G8B8A8_SNORM, offsetof(MeshVertex, normal)},
-                             {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(MeshVertex, uv)}};
-    VertexLayout lineLayout;
-    lineLayout.bindings = {{0, sizeof(LineVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
-    lineLayout.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(LineVertex, position)},
-                             {1, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(LineVertex, color)}};
-
-    GraphicsPipelineInfo main;
-    main.layout = pipelineLayout_;
-    main.colorFormat = options_.colorFormat;
-    main.depthFormat = options_.depthFormat;
-
-    GraphicsPipelineInfo bark = main;
-    bark.vertex = barkVert;
-    bark.fragment = barkFrag;
-    bark.vertexLayout = &meshLayout;
-    barkPipeline_ = createGraphicsPipeline(dev, bark);
-    GraphicsPipelineInfo barkCapture = bark;
-    barkCapture.depthFormat = VK_FORMAT_D32_SFLOAT;
-    barkCapturePipeline_ = createGraphicsPipeline(dev, barkCapture);
-
-    GraphicsPipelineInfo barkShadow = bark;
-    barkShadow.fragment = VK_NULL_HANDLE;
-    barkShadow.colorFormat = VK_FORMAT_UNDEFINED;
-    barkShadow.depthFormat = VK_FORMAT_D32_SFLOAT;
-    barkShadow.cull = VK_CULL_MODE_NONE;
-    barkShadow.depthBias = true;
-    barkShadowPipeline_ = createGraphicsPipeline(dev, barkShadow);
-
-    GraphicsPipelineInfo leaf = main;
-    leaf.vertex = leafVert;
-    leaf.fragment = leafFrag;
-    leaf.cull = VK_CULL_MODE_NONE;
-    leafPipeline_ = createGraphicsPipeline(dev, leaf);
-    GraphicsPipelineInfo leafCapture = leaf;
-    leafCapture.depthFormat = VK_FORMAT_D32_SFLOAT;
-    leafCapturePipeline_ = createGraphicsPipeline(dev, leafCapture);
-
-    GraphicsPipelineInfo leafShadow = leaf;
-    leafShadow.vertex = leafShadowVert;
-    leafShadow.fragment = leafShadowFrag;
-    leafShadow.colorFormat = VK_FORMAT_UNDEFINED;
-    leafShadow.depthFormat = VK_FORMAT_D32_SFLOAT;
-    leafShadow.depthBias = true;
-    leafShadowPipeline_ = createGraphicsPipeline(dev, leafShadow);
-
-    GraphicsPipelineInfo terrain = main;
-    terrain.vertex = terrainVert;
-    terrain.fragment = terrainFrag;
-    terrain.vertexLayout = &meshLayout;
-    terrainPipeline_ = createGraphicsPipeline(dev, terrain);
-
-    GraphicsPipelineInfo impostor = main;
-    impostor.vertex = impostorVert;
-    impostor.fragment = impostorFrag;
-    impostor.cull = VK_CULL_MODE_NONE;
-    impostorPipeline_ = createGraphicsPipeline(dev, impostor);
-
-    GraphicsPipelineInfo sky = main;
-    sky.vertex = skyVert;
-    sky.fragment = skyFrag;
-    sky.cull = VK_CULL_MODE_NONE;
-    sky.depthWrite = false;
-    sky.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
-    skyPipeline_ = createGraphicsPipeline(dev, sky);
-
-    GraphicsPipelineInfo lines = main;
-    lines.vertex = lineVert;
-    lines.fragment = lineFrag;
-    lines.vertexLayout = &lineLayout;
-    lines.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
-    lines.cull = VK_CULL_MODE_NONE;
-    lines.depthWrite = false;
-    lines.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
-    lines.blend = true;
-    linePipeline_ = createGraphicsPipeline(dev, lines);
-
-    GraphicsPipelineInfo backdrop = main;
-    backdrop.vertex = backdropVert;
-    backdrop.fragment = backdropFrag;
-    backdrop.cull = VK_CULL_MODE_NONE;
-    backdrop.depthWrite = false;
-    backdrop.blend = true;
-    backdropPipeline_ = createGraphicsPipeline(dev, backdrop);
-
-    for (VkShaderModule m : {barkVert, barkFrag, leafVert, leafFrag, leafShadowVert, leafShadowFrag, terrainVert, terrainFrag, skyVert,
-                             skyFrag, lineVert, lineFrag, impostorVert, impostorFrag, backdropVert, backdropFrag})
+    std::map<const uint32_t*, VkShaderModule> modules; // a module per SPIR-V array, shared by its rows
+    auto module = [&](std::span<const uint32_t> code) {
+        if (code.empty())
+            return VkShaderModule(VK_NULL_HANDLE);
+        auto [at, added] = modules.try_emplace(code.data(), VK_NULL_HANDLE);
+        if (added)
+            at->second = createShaderModule(dev, code);
+        return at->second;
+    };
+    for (const PipelineDesc& d : table) {
+        GraphicsPipelineInfo info;
+        info.layout = pipelineLayout_;
+        info.vertex = module(d.vertex);
+        info.fragment = module(d.fragment);
+        info.vertexLayout = d.vertices == Vertices::Mesh ? &meshLayout()
+                            : d.vertices == Vertices::Lines ? &lineLayout() : nullptr;
+        info.topology = d.topology;
+        info.cull = d.cull;
+        info.depthWrite = d.depthWrite;
+        info.depthCompare = d.depthCompare;
+        info.depthBias = d.target == Target::Shadow;
+        info.blend = d.blend;
+        info.colorFormat = d.target == Target::Shadow ? VK_FORMAT_UNDEFINED : options_.colorFormat;
+        info.depthFormat = d.target == Target::Main ? options_.depthFormat : VK_FORMAT_D32_SFLOAT;
+        pipelines_[d.id] = createGraphicsPipeline(dev, info);
+    }
+    for (const auto& [code, m] : modules)
         vkDestroyShaderModule(dev, m, nullptr);
+}
+
+void Renderer::destroyPipelines()
+{
+    for (VkPipeline& p : pipelines_) {
+        vkDestroyPipeline(device_.device, p, nullptr);
+        p = VK_NULL_HANDLE;
+    }
+}
+
+void Renderer::bindPipeline(VkCommandBuffer cmd, PipelineId id) const
+{
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[id]);
 }
 
 } // namespace engine
