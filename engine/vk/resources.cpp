@@ -19,6 +19,18 @@ uint32_t findMemoryType(const Device& device, uint32_t typeBits, VkMemoryPropert
     throw VulkanError("no Vulkan memory type fits the resource");
 }
 
+// Memory for a buffer or an image with these requirements.
+VkDeviceMemory allocateMemory(const Device& device, const VkMemoryRequirements& req, VkMemoryPropertyFlags required,
+                              VkMemoryPropertyFlags preferred)
+{
+    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    alloc.allocationSize = req.size;
+    alloc.memoryTypeIndex = findMemoryType(device, req.memoryTypeBits, required, preferred);
+    VkDeviceMemory memory;
+    VK_CHECK(vkAllocateMemory(device.device, &alloc, nullptr, &memory));
+    return memory;
+}
+
 } // namespace
 
 Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use)
@@ -44,10 +56,7 @@ Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags 
         preferred = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
         break;
     }
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = findMemoryType(device, req.memoryTypeBits, required, preferred);
-    VK_CHECK(vkAllocateMemory(device.device, &alloc, nullptr, &b.memory));
+    b.memory = allocateMemory(device, req, required, preferred);
     VK_CHECK(vkBindBufferMemory(device.device, b.buffer, b.memory, 0));
     if (use != MemoryUse::Device)
         VK_CHECK(vkMapMemory(device.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
@@ -56,10 +65,9 @@ Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags 
 
 void destroyBuffer(const Device& device, Buffer& b)
 {
-    if (b.buffer)
-        vkDestroyBuffer(device.device, b.buffer, nullptr);
-    if (b.memory)
-        vkFreeMemory(device.device, b.memory, nullptr);
+    // Null handles are allowed: a buffer never created, or destroyed already.
+    vkDestroyBuffer(device.device, b.buffer, nullptr);
+    vkFreeMemory(device.device, b.memory, nullptr);
     b = Buffer{};
 }
 
@@ -100,10 +108,7 @@ GpuImage createImage(const Device& device, const GpuImageCreateInfo& ci)
     VK_CHECK(vkCreateImage(device.device, &info, nullptr, &img.image));
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(device.device, img.image, &req);
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = findMemoryType(device, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0);
-    VK_CHECK(vkAllocateMemory(device.device, &alloc, nullptr, &img.memory));
+    img.memory = allocateMemory(device, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0);
     VK_CHECK(vkBindImageMemory(device.device, img.image, img.memory, 0));
 
     bool depth = ci.format == VK_FORMAT_D32_SFLOAT || ci.format == VK_FORMAT_D24_UNORM_S8_UINT ||
@@ -120,12 +125,9 @@ GpuImage createImage(const Device& device, const GpuImageCreateInfo& ci)
 
 void destroyImage(const Device& device, GpuImage& img)
 {
-    if (img.view)
-        vkDestroyImageView(device.device, img.view, nullptr);
-    if (img.image)
-        vkDestroyImage(device.device, img.image, nullptr);
-    if (img.memory)
-        vkFreeMemory(device.device, img.memory, nullptr);
+    vkDestroyImageView(device.device, img.view, nullptr); // null handles are allowed, as above
+    vkDestroyImage(device.device, img.image, nullptr);
+    vkFreeMemory(device.device, img.memory, nullptr);
     img = GpuImage{};
 }
 
