@@ -4,24 +4,20 @@
 
 layout(set = 0, binding = kBindingBarkTexture) uniform sampler2D barkTexture;
 
-layout(location = 0) in vec3 inWorld;
-layout(location = 1) in vec3 inNormal;
-layout(location = 2) in vec2 inUv;
-layout(location = 3) in vec4 inColor;
-layout(location = 4) in vec3 inLight;
-layout(location = 5) in vec4 inFog;
+#define BARK_VARYING in
+#include "bark_varyings.glsl"
 
 layout(location = 0) out vec4 outColor;
 
 void main()
 {
-    vec2 uv = vec2(inUv.x, inUv.y * 0.5);
+    vec2 uv = vec2(barkUv.x, barkUv.y * 0.5);
     vec3 bark = texture(barkTexture, uv).rgb;
 
     // Normal variation from the bark's luminance (screen-space derivative bump mapping, Mikkelsen 2010).
-    vec3 n = normalize(inNormal);
+    vec3 n = normalize(barkNormal);
     float height = dot(bark, vec3(0.333));
-    vec3 dpdx = dFdx(inWorld), dpdy = dFdy(inWorld);
+    vec3 dpdx = dFdx(barkWorld), dpdy = dFdy(barkWorld);
     float dhdx = dFdx(height), dhdy = dFdy(height);
     vec3 r1 = cross(dpdy, n), r2 = cross(n, dpdx);
     float det = dot(dpdx, r1);
@@ -30,11 +26,11 @@ void main()
         n = normalize(abs(det) * n - 0.6 * grad);
     }
 
-    vec3 albedo = bark * inColor.rgb * 1.2;
+    vec3 albedo = bark * barkColor.rgb * 1.2;
     vec3 sun = frame.sunDirection.xyz;
-    float diffuse = max(dot(n, sun), 0.0) * sunVisibility(inLight);
+    float diffuse = max(dot(n, sun), 0.0) * sunVisibility(barkLight);
     vec3 color = albedo * (ambient(n) + frame.sunColor.rgb * diffuse);
-    if (inColor.w > 0.5)
+    if (barkColor.w > 0.5)
         color = mix(color, vec3(1.0, 0.75, 0.2), 0.35);
-    outColor = vec4(displayColor(mix(color, inFog.rgb, inFog.a)), 1.0);
+    outColor = vec4(displayColor(mix(color, barkFog.rgb, barkFog.a)), 1.0);
 }

@@ -10,23 +10,19 @@ layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec4 inNormal;
 layout(location = 2) in vec2 inUv;
 
-layout(location = 0) out vec3 outWorld;
-layout(location = 1) out vec3 outNormal;
-layout(location = 2) out vec2 outUv;
-layout(location = 3) out vec4 outColor;
-layout(location = 4) out vec3 outLight;
-layout(location = 5) out vec4 outFog;
+#define BARK_VARYING out
+#include "bark_varyings.glsl"
 
 void main()
 {
     TreeInstance inst = instances[gl_InstanceIndex];
     vec3 world = rotateByQuaternion(inst.rotation, inPosition * inst.positionScale.w) + inst.positionScale.xyz;
-    outWorld = world;
-    outNormal = rotateByQuaternion(inst.rotation, normalize(inNormal.xyz));
-    outUv = inUv;
-    outColor = inst.barkColor;
-    outLight = lightSpace(world, outNormal);
-    outFog = fogAt(world);
+    barkWorld = world;
+    barkNormal = rotateByQuaternion(inst.rotation, normalize(inNormal.xyz));
+    barkUv = inUv;
+    barkColor = inst.barkColor;
+    barkLight = lightSpace(world, barkNormal);
+    barkFog = fogAt(world);
     mat4 viewProj = draw.pass == kPassShadow ? frame.lightViewProj
                   : draw.pass == kPassCapture ? draw.captureViewProj : frame.viewProj;
     gl_Position = viewProj * vec4(world, 1.0);

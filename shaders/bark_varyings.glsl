@@ -1,0 +1,8 @@
+// What bark.vert.glsl hands bark.frag.glsl. The including stage defines BARK_VARYING first: `out` in
+// the vertex stage, `in` in the fragment stage.
+layout(location = 0) BARK_VARYING vec3 barkWorld;  // world position
+layout(location = 1) BARK_VARYING vec3 barkNormal; // world normal
+layout(location = 2) BARK_VARYING vec2 barkUv;     // the mesh's texture coordinates
+layout(location = 3) BARK_VARYING vec4 barkColor;  // TreeInstance::barkColor (rgb tint, w = highlighted)
+layout(location = 4) BARK_VARYING vec3 barkLight;  // lightSpace() of the point
+layout(location = 5) BARK_VARYING vec4 barkFog;    // fogAt() the point
