@@ -9,7 +9,7 @@ namespace engine {
 OffscreenTarget::OffscreenTarget(const Device& device, uint32_t width, uint32_t height)
     : device_(device), width_(width), height_(height)
 {
-    color_ = createImage(device_, {width, height, VK_FORMAT_R8G8B8A8_UNORM, // as RendererOptions::colorFormat
+    color_ = createImage(device_, {width, height, VK_FORMAT_R8G8B8A8_UNORM, // RendererOptions' default colorFormat
                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1});
     depth_ = createImage(device_, {width, height, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, 1});
     readback_ = createBuffer(device_, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,

@@ -1,6 +1,6 @@
-// Headless rendering (Granite's headless platform, DESIGN.md section 5): the renderer draws into an
-// offscreen image that is copied to a host buffer and returned as opaque RGBA8 pixels. Driven by frame
-// count, never by the wall clock, so the same scene gives the same pixels.
+// Headless rendering (docs/renderer.md): the renderer draws into an offscreen image that is copied to
+// a host buffer and returned as opaque RGBA8 pixels. Driven by frame count, never by the wall clock,
+// so the same scene gives the same pixels.
 #pragma once
 
 #include "renderer.h"
@@ -14,7 +14,8 @@ namespace engine {
 
 class OffscreenTarget {
 public:
-    // The colour image is RGBA8 sRGB (what a PNG holds); depth is D32.
+    // The colour image is R8G8B8A8_UNORM holding sRGB-encoded values (the shaders encode them,
+    // shaders/common.glsl), so its bytes are what a PNG holds; depth is D32.
     OffscreenTarget(const Device& device, uint32_t width, uint32_t height);
     ~OffscreenTarget();
     OffscreenTarget(const OffscreenTarget&) = delete;

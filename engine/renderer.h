@@ -1,5 +1,6 @@
-// The renderer: records a frame (shadow map when needed, terrain, bark, leaves, sky, overlays) into a
-// command buffer, for a window's swapchain image or an offscreen image alike (DESIGN.md section 5).
+// The renderer: records a frame (the shadow map when due; then bark, leaves and impostors, the terrain,
+// the sky, and the overlays: reference photo and lines) into a command buffer, for a window's swapchain
+// image or an offscreen image alike (docs/renderer.md).
 //
 // Bark of every tree mesh lives in one vertex and one index arena, leaves in one card arena; all
 // instances of all meshes are drawn with two indexed indirect draws (bark; leaves, as quads from a

@@ -1,6 +1,7 @@
 # Shaders: every name.stage.glsl compiled to SPIR-V at build time by glslangValidator, written as a C
 # header (name_stage.spv.h, an array kSpirv_name_stage) into the build folder and embedded in the engine,
-# so sylva runs from any folder. Depfiles track #includes (interop.h, common.glsl, leaf_card.glsl, leaf_blade.glsl).
+# so sylva runs from any folder. Depfiles track the #included files: interop.h and the .glsl files
+# without a stage in their names (common, sky, leaf_card, leaf_blade, bark_varyings).
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 set(SYLVA_SHADER_SOURCES

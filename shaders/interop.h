@@ -74,11 +74,12 @@ struct MeshInfo {
 
 // Push constants.
 struct DrawConstants {
-    uint pass;             // kPassMain, kPassShadow or kPassCapture
+    uint pass;             // kPassMain, kPassShadow, kPassCapture or kPassBackdrop
     uint padding0;
     uint padding1;
     uint padding2;
-    mat4 captureViewProj;  // kPassCapture: the impostor cell's orthographic view
+    mat4 captureViewProj;  // kPassCapture: the impostor cell's orthographic view; kPassBackdrop: the
+                           // photo's corners and opacity (see kPassBackdrop)
 };
 
 #ifdef __cplusplus

@@ -19,8 +19,8 @@ struct Image {
     std::vector<uint8_t> rgba;
 };
 
-// A leaf card texture, size x size pixels, size in [16, 4096] (asserted).
-// Layout matches growth::LeafInstance's card (x in [-size/2, size/2], y in [0, size]) mapped with
+// A leaf card texture, size x size pixels, size in [16, 4096] (asserted in debug builds).
+// Layout matches LeafCard's card (render_types.h) (x in [-size/2, size/2], y in [0, size]) mapped with
 // u = x / size + 0.5 and v = 1 - y / size (glTF's uv origin is the image's top-left corner): the stalk
 // enters at the bottom centre (column size/2, bottom row), the tip is near the top centre, the blade
 // is symmetric about the vertical centre line. Alpha is 255 inside the blade and stalk and 0 outside
@@ -29,7 +29,7 @@ struct Image {
 // low-contrast blotches, on a pale neutral green.
 Image makeLeafTexture(int size = 256);
 
-// A bark texture, size x size pixels, size in [16, 4096] (asserted), tileable in both u and v (the
+// A bark texture, size x size pixels, size in [16, 4096] (asserted in debug builds), tileable in both u and v (the
 // pattern wraps seamlessly across opposite edges) with vertical furrows (along v, i.e. along the
 // branch) and fine grain; opaque; greyscale with a slight warm cast.
 Image makeBarkTexture(int size = 256);

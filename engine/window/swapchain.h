@@ -1,4 +1,4 @@
-// A swapchain for a window surface (sRGB, FIFO), recreated on resize, with a depth image per frame slot.
+// A swapchain for a window surface (8-bit UNORM in the sRGB colour space, FIFO), recreated on resize.
 #pragma once
 
 #include "vk/device.h"
@@ -19,7 +19,8 @@ struct Swapchain {
     std::vector<VkImageView> views;
 };
 
-// The colour format the swapchain will use for `surface` (B8G8R8A8 or R8G8B8A8, sRGB preferred).
+// The colour format the swapchain will use for `surface`: B8G8R8A8_UNORM or R8G8B8A8_UNORM, never an
+// _SRGB format (the shaders encode sRGB themselves). Throws VulkanError when the surface offers neither.
 VkFormat chooseSwapchainFormat(const Device& device, VkSurfaceKHR surface);
 
 // Creates (or recreates, passing the old one) the swapchain at the surface's current size, or at

@@ -2,7 +2,7 @@
 // and screenshots. The app (tools/view/) owns the scene and turns input into camera moves.
 //
 // Dear ImGui 1.86 has no dynamic-rendering path, so its pass is a classic render pass that loads the
-// frame the renderer drew (TOOLCHAIN.md) and leaves it ready to present.
+// frame the renderer drew (docs/build.md) and leaves it ready to present.
 #pragma once
 
 #include "renderer.h"
@@ -26,7 +26,8 @@ struct WindowOptions {
 
 class Window {
 public:
-    // True when a display can be opened (GLFW initialises and finds a monitor or X server).
+    // True when a window with a Vulkan surface can be opened (GLFW initialises, so a display is there,
+    // and reports Vulkan surface support).
     static bool displayAvailable();
 
     explicit Window(const WindowOptions& options);
