@@ -51,7 +51,8 @@ void Renderer::captureImpostors()
             if (r.impostorCell < 0)
                 continue;
             uint32_t col = uint32_t(r.impostorCell) % atlasPerRow_, row = uint32_t(r.impostorCell) / atlasPerRow_;
-            setViewportAndScissor(cmd, {{int32_t(col * cellWidth_), int32_t(row * cellHeight_)}, {cellWidth_, cellHeight_}});
+            const VkOffset2D cellOrigin{int32_t(col * cellWidth_), int32_t(row * cellHeight_)};
+            setViewportAndScissor(cmd, {cellOrigin, {cellWidth_, cellHeight_}});
             // The same framing the impostor card uses: centred on the bounds, as wide as the wider
             // horizontal extent, from the base to the top; seen from -z.
             float halfWidth = 0.5f * std::max(r.boundsMax.x - r.boundsMin.x, r.boundsMax.z - r.boundsMin.z);
