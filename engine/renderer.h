@@ -1,5 +1,6 @@
-// The renderer: records a frame (shadow map when needed, terrain, bark, leaves, sky, overlays) into a
-// command buffer, for a window's swapchain image or an offscreen image alike (DESIGN.md section 5).
+// The renderer: records a frame (the shadow map when due; then bark, leaves and impostors, the terrain,
+// the sky, and the overlays: reference photo and lines) into a command buffer, for a window's swapchain
+// image or an offscreen image alike (docs/renderer.md).
 //
 // Bark of every tree mesh lives in one vertex and one index arena, leaves in one card arena; all
 // instances of all meshes are drawn with two indexed indirect draws (bark; leaves, as quads from a
@@ -147,7 +148,16 @@ private:
         VkDeviceSize offset;
     };
 
+    // The graphics pipelines, one per kind of draw and target (main, impostor capture, shadow map).
+    enum PipelineId : uint32_t {
+        kBarkPipeline, kBarkCapturePipeline, kBarkShadowPipeline,
+        kLeafPipeline, kLeafCapturePipeline, kLeafShadowPipeline,
+        kTerrainPipeline, kImpostorPipeline, kSkyPipeline, kLinePipeline, kBackdropPipeline,
+        kPipelineCount
+    };
     void createPipelines();
+    void destroyPipelines();
+    void bindPipeline(VkCommandBuffer cmd, PipelineId id) const;
     void writeDescriptors(uint32_t set, const Buffer& uniforms, const Buffer& instances);
     void writeAllDescriptors();
     void updateSceneBounds();
@@ -171,11 +181,7 @@ private:
     VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
     VkDescriptorPool descriptorPool_ = VK_NULL_HANDLE;
     std::vector<VkDescriptorSet> sets_; // main per slot, shadow per slot, then impostor capture
-    VkPipeline barkPipeline_ = VK_NULL_HANDLE, barkShadowPipeline_ = VK_NULL_HANDLE;
-    VkPipeline leafPipeline_ = VK_NULL_HANDLE, leafShadowPipeline_ = VK_NULL_HANDLE;
-    VkPipeline barkCapturePipeline_ = VK_NULL_HANDLE, leafCapturePipeline_ = VK_NULL_HANDLE;
-    VkPipeline terrainPipeline_ = VK_NULL_HANDLE, skyPipeline_ = VK_NULL_HANDLE, linePipeline_ = VK_NULL_HANDLE;
-    VkPipeline impostorPipeline_ = VK_NULL_HANDLE, backdropPipeline_ = VK_NULL_HANDLE;
+    VkPipeline pipelines_[kPipelineCount] = {}; // described by renderer_pipelines.cpp's table
     GpuImage backdrop_;
     bool backdropVisible_ = false;
     glm::mat4 backdropCorners_{0};

@@ -223,15 +223,13 @@ void Renderer::drawTrees(VkCommandBuffer cmd, VkBuffer barkCommands, uint32_t ba
     // One index buffer for both: the bark's indices and, after them, the leaf quads'.
     vkCmdBindIndexBuffer(cmd, barkIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
     if (barkCount > 0) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                          pass == shader::kPassShadow ? barkShadowPipeline_ : barkPipeline_);
+        bindPipeline(cmd, pass == shader::kPassShadow ? kBarkShadowPipeline : kBarkPipeline);
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &barkVertices_.buffer, &offset);
         vkCmdDrawIndexedIndirect(cmd, barkCommands, 0, barkCount, sizeof(VkDrawIndexedIndirectCommand));
     }
     if (leafCount > 0) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                          pass == shader::kPassShadow ? leafShadowPipeline_ : leafPipeline_);
+        bindPipeline(cmd, pass == shader::kPassShadow ? kLeafShadowPipeline : kLeafPipeline);
         vkCmdDrawIndexedIndirect(cmd, leafCommands, 0, leafCount, sizeof(VkDrawIndexedIndirectCommand));
     }
 }
@@ -256,22 +254,10 @@ void Renderer::renderShadowMap(VkCommandBuffer cmd, uint32_t slot)
         VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
     pipelineBarrier(cmd, &toWrite, 1);
 
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = shadowMap_.view;
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    depth.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    info.renderArea = {{0, 0}, {shadowMap_.width, shadowMap_.height}};
-    info.layerCount = 1;
-    info.pDepthAttachment = &depth;
-    vkCmdBeginRendering(cmd, &info);
+    const VkExtent2D extent{shadowMap_.width, shadowMap_.height};
+    beginRendering(cmd, {.depth = shadowMap_.view, .storeDepth = true, .extent = extent});
     if (lighting_.shadows) {
-        VkViewport vp{0, 0, float(shadowMap_.width), float(shadowMap_.height), 0, 1};
-        VkRect2D scissor{{0, 0}, {shadowMap_.width, shadowMap_.height}};
-        vkCmdSetViewport(cmd, 0, 1, &vp);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        setViewportAndScissor(cmd, {{0, 0}, extent});
         vkCmdSetDepthBias(cmd, 1.5f, 0.0f, 2.0f);
         drawTrees(cmd, sb.shadowBarkCommands.buffer, sb.shadowBarkCount, sb.shadowLeafCommands.buffer,
                   sb.shadowLeafCount, shader::kPassShadow);
@@ -360,37 +346,17 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL)};
     pipelineBarrier(cmd, before, 2);
 
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = target.colorView;
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     // No colour clear: the sky's grid covers every pixel the scene leaves at the far plane.
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = target.depthView;
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    depth.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    info.renderArea = {{0, 0}, {target.width, target.height}};
-    info.layerCount = 1;
-    info.colorAttachmentCount = 1;
-    info.pColorAttachments = &color;
-    info.pDepthAttachment = &depth;
-    vkCmdBeginRendering(cmd, &info);
-
-    VkViewport vp{0, 0, float(target.width), float(target.height), 0, 1};
-    VkRect2D scissor{{0, 0}, {target.width, target.height}};
-    vkCmdSetViewport(cmd, 0, 1, &vp);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    const VkExtent2D extent{target.width, target.height};
+    beginRendering(cmd, {.color = target.colorView, .depth = target.depthView, .extent = extent});
+    setViewportAndScissor(cmd, {{0, 0}, extent});
 
     shader::DrawConstants constants{shader::kPassMain, 0, 0, 0, glm::mat4(1)};
     vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(constants), &constants);
     drawTrees(cmd, sb.barkCommands.buffer, barkCount_, sb.leafCommands.buffer, leafCount_, shader::kPassMain);
     stats.drawCalls += (barkCount_ > 0) + (leafCount_ > 0);
     if (impostorCount_ > 0) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, impostorPipeline_);
+        bindPipeline(cmd, kImpostorPipeline);
         vkCmdDraw(cmd, 6, impostorCount_, 0, impostorFirst_);
         stats.drawCalls++;
     }
@@ -400,7 +366,7 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
     if (terrainIndexCount_ > 0) {
         shader::DrawConstants terrainConstants{shader::kPassMain, 0, 0, 0, glm::mat4(1)};
         vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(terrainConstants), &terrainConstants);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, terrainPipeline_);
+        bindPipeline(cmd, kTerrainPipeline);
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &terrainVertices_.buffer, &offset);
         vkCmdBindIndexBuffer(cmd, terrainIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
@@ -409,20 +375,20 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
         stats.triangles += terrainIndexCount_ / 3;
     }
 
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipeline_);
+    bindPipeline(cmd, kSkyPipeline);
     vkCmdDraw(cmd, 6 * shader::kSkyColumns * shader::kSkyRows, 1, 0, 0);
     stats.drawCalls++;
 
     if (backdropVisible_ && overlaysVisible_) {
         shader::DrawConstants c{shader::kPassBackdrop, 0, 0, 0, backdropCorners_};
         vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(c), &c);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, backdropPipeline_);
+        bindPipeline(cmd, kBackdropPipeline);
         vkCmdDraw(cmd, 6, 1, 0, 0);
         stats.drawCalls++;
     }
 
     if (overlaysVisible_ && sb.lineCount > 0) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, linePipeline_);
+        bindPipeline(cmd, kLinePipeline);
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &sb.lines.buffer, &offset);
         vkCmdDraw(cmd, sb.lineCount, 1, 0, 0);
