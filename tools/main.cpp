@@ -4,6 +4,7 @@
 #include "cli/cli_args.h"
 #include "cli/command_table.h"
 
+#include "engine/vk/device_choice.h"
 #include "engine/vk/vk_check.h"
 #include "engine/window/window.h"
 
@@ -75,6 +76,9 @@ int main(int argc, char** argv)
 {
     try {
         return dispatch(argc, argv);
+    } catch (const engine::DeviceChoiceError& e) {
+        std::fprintf(stderr, "sylva: %s\n", e.what()); // --device names no device: bad input
+        return 2;
     } catch (const engine::VulkanError& e) {
         std::fprintf(stderr, "sylva: Vulkan error: %s\n", e.what());
         return 1;

@@ -16,6 +16,16 @@ check grow-bad-option 2 "$sylva" grow scenes/paper/fig3_two_line.json --threads 
 check grow-missing-file 2 "$sylva" grow "$tmp/none.json"
 expect grow-missing-file-names-it grep -q "$tmp/none.json" "$tmp/err"
 check bench-no-name 2 "$sylva" bench
+check bench-unknown 2 "$sylva" bench frobnicate
+expect bench-unknown-lists-benchmarks grep -q "forest" "$tmp/err"
+check bench-help 0 "$sylva" bench --help
+# Every command of the command table is in the usage, and each answers --help.
+for command in validate view grow render export replay fit bench; do
+  expect "usage-lists-$command" grep -q "^  $command " <("$sylva" --help)
+done
+check view-help 0 "$sylva" view --help
+expect view-help-lists-keys grep -q "F1, ?" "$tmp/out"
+expect view-help-lists-undo grep -q "Ctrl+Z" "$tmp/out"
 
 # grow --json: the contract's keys, for every tree.
 check grow-json 0 "$sylva" grow scenes/paper/fig7_tropisms.json --json

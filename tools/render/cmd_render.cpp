@@ -25,7 +25,8 @@ Renders SCENE headless (no window needed; Mesa's lavapipe works) into an opaque 
   --camera NAME       one of the scene's cameras (default: its first, or a view framing the scene)
   --frames N          render N frames and save the last (default 1); frames advance by --time-step
   --time-step DT      seconds per frame (default 1/60); time never comes from the clock
-  --device D          lavapipe, a device index (0, 1, ...) or a name substring (default: the best GPU)
+  --device D          lavapipe, a 0-based device index (digits only), or a name substring (any case);
+                      default: the best GPU
   --lod N             draw every tree at one level of detail: 0 full, 1 reduced, 2 impostor
                       (default: chosen per tree from its size on screen)
   --validate          run under the Khronos validation layer; validation errors make it fail

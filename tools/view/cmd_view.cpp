@@ -28,6 +28,7 @@ const char* kViewUsage = R"(usage: sylva view [SCENE] [--device D] [--validate] 
                   [--reference PHOTO]
 
 Opens SCENE (default scenes/forest.json) in a window and flies through it.
+  --device D          lavapipe, a 0-based device index (digits only), or a name substring (any case)
   --save PATH         where Ctrl+S saves (default: SCENE itself)
   --export PATH       where X exports (default: SCENE with .glb)
   --reference PHOTO   a reference photo as a backdrop behind the selected tree, to trace volumes
