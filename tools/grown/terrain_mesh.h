@@ -1,4 +1,4 @@
-// The scene's terrain as a plain indexed triangle grid, for export and (later) the renderer.
+// The scene's terrain as a plain indexed triangle grid, for the renderer (uploadScene) and for export.
 #pragma once
 
 #include "growth/scene/scene.h"
