@@ -1,9 +1,9 @@
 // sylva fit: silhouettes of known stacked-frustum trees (with a bare trunk), given with an alpha
 // channel and on a plain sky-over-grass background, give back the volume count, widths and heights
 // within 15%; bad input is refused with exit code 2.
-#include "commands.h"
-#include "silhouette.h"
-#include "volume_fit.h"
+#include "cli/commands.h"
+#include "fit/silhouette.h"
+#include "fit/volume_fit.h"
 
 #include "growth/scene/scene_load.h"
 

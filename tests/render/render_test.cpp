@@ -1,9 +1,9 @@
 // Render tests: scenes rendered on lavapipe under the validation layer, compared with golden PNGs.
 // Zero validation errors are required, during the renders and at device teardown.
 #include "image_compare.h"
-#include "live_forest.h"
-#include "render_scene.h"
-#include "volume_edits.h"
+#include "grown/live_forest.h"
+#include "grown/render_scene.h"
+#include "grown/volume_edits.h"
 
 #include "engine/headless.h"
 #include "engine/lod.h"
