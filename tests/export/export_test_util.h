@@ -2,9 +2,9 @@
 // tinygltf and check it against the trees in memory.
 #pragma once
 
-#include "gltf_export.h"
-#include "grown_scene.h"
-#include "terrain_mesh.h"
+#include "export/gltf_export.h"
+#include "grown/grown_scene.h"
+#include "grown/terrain_mesh.h"
 
 #include "growth/forest_grower.h"
 #include "growth/scene/expand.h"
