@@ -39,6 +39,24 @@ constexpr uint32_t kChildIndexStride = 4096;   // trunk child index: stack posit
 
 float lerp(float a, float b, float t) { return a + (b - a) * t; }
 
+// One child bud's draws, in the order every stream takes them: its place along the parent (u in
+// [0, 1) within its slot), then the azimuth and angle jitters. Bud i > 0 turns the azimuth on by the
+// phyllotaxis angle plus its jitter.
+struct BudDraw {
+    float u;
+    float angleJitter;
+};
+
+BudDraw drawBud(Pcg32& rng, const VolumeParams& p, int i, float& azimuth)
+{
+    float u = rng.uniform();
+    float azJitter = rng.uniform(-1.0f, 1.0f) * p.azimuthJitter;
+    float angleJitter = rng.uniform(-1.0f, 1.0f) * p.branchAngleJitter;
+    if (i > 0)
+        azimuth += p.phyllotaxis + azJitter;
+    return {u, angleJitter};
+}
+
 } // namespace
 
 void TreeGrower::reset(const TreeSpec& spec)
@@ -152,14 +170,10 @@ void TreeGrower::plan(int b)
             float lo = base + (k == br.volume ? p.crownStart : 0.0f) * v.height;
             float hi = base + 0.95f * v.height;
             for (int i = 0; i < count; ++i) {
-                float u = rng.uniform();
-                float azJitter = rng.uniform(-1.0f, 1.0f) * p.azimuthJitter;
-                float angleJitter = rng.uniform(-1.0f, 1.0f) * p.branchAngleJitter;
-                if (i > 0)
-                    azimuth += p.phyllotaxis + azJitter;
+                BudDraw bud = drawBud(rng, p, i, azimuth);
                 // Child indices are spaced per stack volume so editing one volume's bud count keeps the
                 // seeds of the branches in the others.
-                plans_.push_back({lerp(lo, hi, (float(i) + u) / float(count)), azimuth, angleJitter,
+                plans_.push_back({lerp(lo, hi, (float(i) + bud.u) / float(count)), azimuth, bud.angleJitter,
                                   uint32_t(stackIndex) * kChildIndexStride + uint32_t(i)});
             }
             base += v.height;
@@ -184,13 +198,9 @@ void TreeGrower::plan(int b)
         }
         float azimuth = rng.uniform(0.0f, 2.0f * kPi);
         for (int i = 0; i < count; ++i) {
-            float u = rng.uniform();
-            float azJitter = rng.uniform(-1.0f, 1.0f) * p.azimuthJitter;
-            float angleJitter = rng.uniform(-1.0f, 1.0f) * p.branchAngleJitter;
-            if (i > 0)
-                azimuth += p.phyllotaxis + azJitter;
-            float f = 0.2f + 0.75f * (float(i) + u) / float(count);
-            plans_.push_back({f * br.length, azimuth, angleJitter, uint32_t(i)});
+            BudDraw bud = drawBud(rng, p, i, azimuth);
+            float f = 0.2f + 0.75f * (float(i) + bud.u) / float(count);
+            plans_.push_back({f * br.length, azimuth, bud.angleJitter, uint32_t(i)});
         }
     }
     st.planCount = uint32_t(plans_.size()) - st.planFirst;
