@@ -14,40 +14,29 @@ ApplyResult EditHistory::apply(Scene& scene, const Command& command, const Apply
 
 HistoryStep EditHistory::undo(Scene& scene, const ApplyOptions& options)
 {
-    HistoryStep step;
-    if (done_.empty()) {
-        step.error = {options.file, options.pointer, "nothing to undo"};
-        return step;
-    }
-    Entry e = std::move(done_.back());
-    done_.pop_back();
-    revert(scene, e.revert);
-    step.ok = true;
-    step.touched = e.touched;
-    undone_.push_back(std::move(e));
-    return step;
+    if (done_.empty())
+        return {false, {}, {options.file, options.pointer, "nothing to undo"}};
+    revert(scene, done_.back().revert);
+    return move(done_, undone_, done_.back().touched);
 }
 
 HistoryStep EditHistory::redo(Scene& scene, const ApplyOptions& options)
 {
-    HistoryStep step;
-    if (undone_.empty()) {
-        step.error = {options.file, options.pointer, "nothing to redo"};
-        return step;
-    }
+    if (undone_.empty())
+        return {false, {}, {options.file, options.pointer, "nothing to redo"}};
     // The Document is back where the command first applied, so it applies the same way again.
     ApplyResult r = applyCommand(scene, undone_.back().command, options);
-    if (!r.ok) {
-        step.error = r.error;
-        return step;
-    }
-    Entry e = std::move(undone_.back());
-    undone_.pop_back();
-    e.revert = std::move(r.revert);
-    step.ok = true;
-    step.touched = r.touched;
-    done_.push_back(std::move(e));
-    return step;
+    if (!r.ok)
+        return {false, {}, r.error};
+    undone_.back().revert = std::move(r.revert);
+    return move(undone_, done_, r.touched);
+}
+
+HistoryStep EditHistory::move(std::vector<Entry>& from, std::vector<Entry>& to, std::vector<uint32_t> touched)
+{
+    to.push_back(std::move(from.back()));
+    from.pop_back();
+    return {true, std::move(touched), {}};
 }
 
 void EditHistory::clear()

@@ -37,6 +37,9 @@ private:
         Revert revert;
         std::vector<uint32_t> touched;
     };
+    // Moves the last entry of `from` to the end of `to`: a successful step touching `touched`.
+    static HistoryStep move(std::vector<Entry>& from, std::vector<Entry>& to, std::vector<uint32_t> touched);
+
     std::vector<Entry> done_;
     std::vector<Entry> undone_; // the most recently undone last
 };
