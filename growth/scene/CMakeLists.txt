@@ -1,8 +1,14 @@
 # sylva_scene: the scene format (load, validate, save), terrain, scatter and expansion into growth specs.
-# nlohmann-json stays private and inside json_strict.cpp, scene_load.cpp, scene_save.cpp and command_json.cpp.
+# nlohmann-json stays private and inside the reading and writing files (json_strict.cpp, the loader's *_read.cpp, scene_save.cpp, ...).
 add_library(sylva_scene STATIC
   scene.cpp
   json_strict.cpp
+  growth_param_table.cpp
+  growth_param_json.cpp
+  species_read.cpp
+  tree_read.cpp
+  scene_read.cpp
+  file_check.cpp
   scene_load.cpp
   scene_save.cpp
   atomic_file.cpp

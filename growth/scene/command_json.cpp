@@ -1,10 +1,13 @@
 #include "command_json.h"
 
+#include "growth_param_json.h"
 #include "json_reader.h"
+#include "overloaded.h"
 #include "scene_json.h"
 #include "tree_reader.h"
 
 #include <set>
+#include <span>
 
 namespace scene {
 namespace {
@@ -13,51 +16,10 @@ using detail::idx;
 using detail::Json;
 using detail::key;
 using detail::Reader;
-using Out = nlohmann::ordered_json;
+using Out = detail::OrderedJson;
 
 constexpr int kScriptVersion = 1;
 constexpr detail::Bounds kDelta = {-2 * detail::kLocalExtent, 2 * detail::kLocalExtent};
-
-// Which ParamField bits the growth keys present in obj name.
-uint32_t fieldsPresent(const Json& obj)
-{
-    uint32_t f = 0;
-    auto top = [&](const char* k, ParamField bit) {
-        if (obj.contains(k))
-            f |= uint32_t(bit);
-    };
-    auto sub = [&](const char* k, std::initializer_list<std::pair<const char*, ParamField>> parts) {
-        auto it = obj.find(k);
-        if (it == obj.end() || !it->is_object())
-            return;
-        for (const auto& [name, bit] : parts)
-            if (it->contains(name))
-                f |= uint32_t(bit);
-    };
-    top("firstBuds", ParamField::FirstBuds);
-    top("secondBuds", ParamField::SecondBuds);
-    sub("branchAngle", {{"bottom", ParamField::BranchAngleBottom},
-                        {"top", ParamField::BranchAngleTop},
-                        {"jitter", ParamField::BranchAngleJitter}});
-    top("phyllotaxis", ParamField::Phyllotaxis);
-    top("azimuthJitter", ParamField::AzimuthJitter);
-    top("crownStart", ParamField::CrownStart);
-    top("gravitropism", ParamField::Gravitropism);
-    top("phototropism", ParamField::Phototropism);
-    top("lengthRatio", ParamField::LengthRatio);
-    top("maxLevel", ParamField::MaxLevel);
-    sub("forces", {{"slope", ParamField::ForceSlope},
-                   {"tilt", ParamField::ForceTilt},
-                   {"offset", ParamField::ForceOffset},
-                   {"inclination", ParamField::ForceInclination},
-                   {"a0", ParamField::ForceA0},
-                   {"a1", ParamField::ForceA1}});
-    sub("leaves", {{"perBranch", ParamField::LeavesPerBranch},
-                   {"size", ParamField::LeavesSize},
-                   {"color", ParamField::LeavesColor},
-                   {"colorJitter", ParamField::LeavesColorJitter}});
-    return f;
-}
 
 class ScriptReader {
 public:
@@ -130,25 +92,13 @@ private:
             return true;
         }
         step.kind = ScriptStep::Kind::Apply;
-        if (op == "setVolume")
-            return setVolume(j, ptr, step.command);
-        if (op == "moveVolume")
-            return moveVolume(j, ptr, step.command);
-        if (op == "setVolumeParams")
-            return setVolumeParams(j, ptr, step.command);
-        if (op == "addVolume")
-            return addVolume(j, ptr, step.command);
-        if (op == "deleteVolume")
-            return deleteVolume(j, ptr, step.command);
-        if (op == "setTreeSeed")
-            return setTreeSeed(j, ptr, step.command);
-        if (op == "addTree")
-            return addTree(j, ptr, step.command);
-        if (op == "deleteTree")
-            return deleteTree(j, ptr, step.command);
-        r_.error(key(ptr, "op"), "unknown command \"" + op +
-                                     "\" (expected setVolume, moveVolume, setVolumeParams, addVolume, deleteVolume, "
-                                     "setTreeSeed, addTree, deleteTree, undo or redo)");
+        std::string expected;
+        for (const CommandReader& c : commandReaders()) {
+            if (op == c.op)
+                return (this->*c.read)(j, ptr, step.command);
+            expected += std::string(c.op) + ", ";
+        }
+        r_.error(key(ptr, "op"), "unknown command \"" + op + "\" (expected " + expected + "undo or redo)");
         return false;
     }
 
@@ -165,87 +115,86 @@ private:
                         [&](const Json& v, const std::string& p) { return r_.integer(v, p, 0, 63, volume); });
     }
 
-    bool setVolume(const Json& j, const std::string& ptr, Command& out)
+    // Checks the command's keys, reads its tree id and then the rest (rest(c)), and gives it to out.
+    template <class C, class Rest>
+    bool command(const Json& j, const std::string& ptr, std::initializer_list<std::string_view> keys, Command& out,
+                 Rest&& rest)
     {
-        r_.object(j, ptr, {"op", "tree", "volume", "cb", "ct", "wb", "wt", "lines"});
-        SetVolume c;
+        r_.object(j, ptr, keys);
+        C c;
         bool ok = treeId(j, ptr, c.tree);
-        ok = volumeIndex(j, ptr, c.volume) && ok;
-        // The loader's volume reader, given only the shape keys.
-        Json shape = Json::object();
-        for (const char* k : {"cb", "ct", "wb", "wt", "lines"})
-            if (j.contains(k))
-                shape[k] = j[k];
-        Volume v;
-        ok = trees().readVolume(shape, ptr, v) && ok;
-        c.shape = v.shape;
+        ok = rest(c) && ok;
         out = c;
         return ok;
+    }
+
+    bool setVolume(const Json& j, const std::string& ptr, Command& out)
+    {
+        return command<SetVolume>(j, ptr, {"op", "tree", "volume", "cb", "ct", "wb", "wt", "lines"}, out, [&](SetVolume& c) {
+            bool ok = volumeIndex(j, ptr, c.volume);
+            // The loader's volume reader, given only the shape keys.
+            Json shape = Json::object();
+            for (const char* k : {"cb", "ct", "wb", "wt", "lines"})
+                if (j.contains(k))
+                    shape[k] = j[k];
+            Volume v;
+            ok = trees().readVolume(shape, ptr, v) && ok;
+            c.shape = v.shape;
+            return ok;
+        });
     }
 
     bool moveVolume(const Json& j, const std::string& ptr, Command& out)
     {
-        r_.object(j, ptr, {"op", "tree", "volume", "delta"});
-        MoveVolume c;
-        bool ok = treeId(j, ptr, c.tree);
-        ok = volumeIndex(j, ptr, c.volume) && ok;
-        ok = r_.field(j, ptr, "delta", true, [&](const Json& v, const std::string& p) { return r_.vec(v, p, kDelta, c.delta); }) &&
-             ok;
-        out = c;
-        return ok;
+        return command<MoveVolume>(j, ptr, {"op", "tree", "volume", "delta"}, out, [&](MoveVolume& c) {
+            bool ok = volumeIndex(j, ptr, c.volume);
+            return r_.field(j, ptr, "delta", true,
+                            [&](const Json& v, const std::string& p) { return r_.vec(v, p, kDelta, c.delta); }) &&
+                   ok;
+        });
     }
 
     bool setVolumeParams(const Json& j, const std::string& ptr, Command& out)
     {
-        r_.object(j, ptr, {"op", "tree", "volume", "params"});
-        SetVolumeParams c;
-        bool ok = treeId(j, ptr, c.tree);
-        ok = volumeIndex(j, ptr, c.volume) && ok;
-        ok = r_.field(j, ptr, "params", true, [&](const Json& v, const std::string& p) {
-            if (!r_.object(v, p, detail::growthKeys()))
-                return false;
-            trees().readParams(v, p, c.params);
-            c.fields = fieldsPresent(v);
-            if (c.fields == 0) {
-                r_.error(p, "names no growth parameter to set");
-                return false;
-            }
-            return true;
-        }) && ok;
-        out = c;
-        return ok;
+        return command<SetVolumeParams>(j, ptr, {"op", "tree", "volume", "params"}, out, [&](SetVolumeParams& c) {
+            bool ok = volumeIndex(j, ptr, c.volume);
+            return r_.field(j, ptr, "params", true, [&](const Json& v, const std::string& p) { return readParams(v, p, c); }) &&
+                   ok;
+        });
+    }
+
+    bool readParams(const Json& v, const std::string& p, SetVolumeParams& c)
+    {
+        if (!r_.object(v, p, {}, growthKeys()))
+            return false;
+        trees().readParams(v, p, c.params);
+        c.fields = detail::paramsPresent(v);
+        if (c.fields == 0) {
+            r_.error(p, "names no growth parameter to set");
+            return false;
+        }
+        return true;
     }
 
     bool addVolume(const Json& j, const std::string& ptr, Command& out)
     {
-        r_.object(j, ptr, {"op", "tree", "volume"});
-        AddVolume c;
-        bool ok = treeId(j, ptr, c.tree);
-        ok = r_.field(j, ptr, "volume", true,
-                      [&](const Json& v, const std::string& p) { return trees().readVolume(v, p, c.volume); }) &&
-             ok;
-        out = c;
-        return ok;
+        return command<AddVolume>(j, ptr, {"op", "tree", "volume"}, out, [&](AddVolume& c) {
+            return r_.field(j, ptr, "volume", true,
+                            [&](const Json& v, const std::string& p) { return trees().readVolume(v, p, c.volume); });
+        });
     }
 
     bool deleteVolume(const Json& j, const std::string& ptr, Command& out)
     {
-        r_.object(j, ptr, {"op", "tree", "volume"});
-        DeleteVolume c;
-        bool ok = treeId(j, ptr, c.tree);
-        ok = volumeIndex(j, ptr, c.volume) && ok;
-        out = c;
-        return ok;
+        return command<DeleteVolume>(j, ptr, {"op", "tree", "volume"}, out,
+                                     [&](DeleteVolume& c) { return volumeIndex(j, ptr, c.volume); });
     }
 
     bool setTreeSeed(const Json& j, const std::string& ptr, Command& out)
     {
-        r_.object(j, ptr, {"op", "tree", "seed"});
-        SetTreeSeed c;
-        bool ok = treeId(j, ptr, c.tree);
-        ok = r_.field(j, ptr, "seed", true, [&](const Json& v, const std::string& p) { return r_.u64(v, p, c.seed); }) && ok;
-        out = c;
-        return ok;
+        return command<SetTreeSeed>(j, ptr, {"op", "tree", "seed"}, out, [&](SetTreeSeed& c) {
+            return r_.field(j, ptr, "seed", true, [&](const Json& v, const std::string& p) { return r_.u64(v, p, c.seed); });
+        });
     }
 
     bool addTree(const Json& j, const std::string& ptr, Command& out)
@@ -262,12 +211,14 @@ private:
 
     bool deleteTree(const Json& j, const std::string& ptr, Command& out)
     {
-        r_.object(j, ptr, {"op", "tree"});
-        DeleteTree c;
-        bool ok = treeId(j, ptr, c.tree);
-        out = c;
-        return ok;
+        return command<DeleteTree>(j, ptr, {"op", "tree"}, out, [](DeleteTree&) { return true; });
     }
+
+    struct CommandReader {
+        const char* op;
+        bool (ScriptReader::*read)(const Json&, const std::string&, Command&);
+    };
+    static std::span<const CommandReader> commandReaders();
 
     Reader r_;
     std::vector<LoadError>& errors_;
@@ -275,75 +226,16 @@ private:
     std::set<std::string> species_;
 };
 
-Out intRange(const IntRange& r) { return r.min == r.max ? Out(r.min) : Out::array({r.min, r.max}); }
-
-template <size_t N>
-Out vec(const std::array<double, N>& v)
+// Every command a script may give (besides undo and redo), in the order the error message lists them.
+std::span<const ScriptReader::CommandReader> ScriptReader::commandReaders()
 {
-    Out a = Out::array();
-    for (double x : v)
-        a.push_back(x);
-    return a;
-}
-
-Out paramsJson(const GrowthParams& g, uint32_t fields)
-{
-    auto has = [&](ParamField f) { return (fields & uint32_t(f)) != 0; };
-    Out o = Out::object();
-    if (has(ParamField::FirstBuds))
-        o["firstBuds"] = intRange(g.firstBuds);
-    if (has(ParamField::SecondBuds))
-        o["secondBuds"] = intRange(g.secondBuds);
-    Out angle = Out::object();
-    if (has(ParamField::BranchAngleBottom))
-        angle["bottom"] = g.branchAngle.bottom;
-    if (has(ParamField::BranchAngleTop))
-        angle["top"] = g.branchAngle.top;
-    if (has(ParamField::BranchAngleJitter))
-        angle["jitter"] = g.branchAngle.jitter;
-    if (!angle.empty())
-        o["branchAngle"] = angle;
-    if (has(ParamField::Phyllotaxis))
-        o["phyllotaxis"] = g.phyllotaxis;
-    if (has(ParamField::AzimuthJitter))
-        o["azimuthJitter"] = g.azimuthJitter;
-    if (has(ParamField::CrownStart))
-        o["crownStart"] = g.crownStart;
-    if (has(ParamField::Gravitropism))
-        o["gravitropism"] = g.gravitropism.min;
-    if (has(ParamField::Phototropism))
-        o["phototropism"] = g.phototropism.min;
-    if (has(ParamField::LengthRatio))
-        o["lengthRatio"] = g.lengthRatio;
-    if (has(ParamField::MaxLevel))
-        o["maxLevel"] = g.maxLevel;
-    Out forces = Out::object();
-    if (has(ParamField::ForceSlope))
-        forces["slope"] = g.forces.slope;
-    if (has(ParamField::ForceTilt))
-        forces["tilt"] = g.forces.tilt;
-    if (has(ParamField::ForceOffset))
-        forces["offset"] = g.forces.offset;
-    if (has(ParamField::ForceInclination))
-        forces["inclination"] = g.forces.inclination;
-    if (has(ParamField::ForceA0))
-        forces["a0"] = g.forces.a0;
-    if (has(ParamField::ForceA1))
-        forces["a1"] = g.forces.a1;
-    if (!forces.empty())
-        o["forces"] = forces;
-    Out leaves = Out::object();
-    if (has(ParamField::LeavesPerBranch))
-        leaves["perBranch"] = g.leaves.perBranch;
-    if (has(ParamField::LeavesSize))
-        leaves["size"] = g.leaves.size;
-    if (has(ParamField::LeavesColor))
-        leaves["color"] = vec(g.leaves.color);
-    if (has(ParamField::LeavesColorJitter))
-        leaves["colorJitter"] = g.leaves.colorJitter;
-    if (!leaves.empty())
-        o["leaves"] = leaves;
-    return o;
+    static const CommandReader readers[] = {
+        {"setVolume", &ScriptReader::setVolume},       {"moveVolume", &ScriptReader::moveVolume},
+        {"setVolumeParams", &ScriptReader::setVolumeParams}, {"addVolume", &ScriptReader::addVolume},
+        {"deleteVolume", &ScriptReader::deleteVolume}, {"setTreeSeed", &ScriptReader::setTreeSeed},
+        {"addTree", &ScriptReader::addTree},           {"deleteTree", &ScriptReader::deleteTree},
+    };
+    return readers;
 }
 
 void shapeInto(Out& o, const std::variant<Frustum, Lines>& shape)
@@ -355,13 +247,6 @@ void shapeInto(Out& o, const std::variant<Frustum, Lines>& shape)
         if (full.contains(k))
             o[k] = full[k];
 }
-
-template <class... F>
-struct Overloaded : F... {
-    using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
 
 Out commandJson(const Command& command)
 {
@@ -376,12 +261,13 @@ Out commandJson(const Command& command)
                    [&](const MoveVolume& c) {
                        o["tree"] = c.tree;
                        o["volume"] = c.volume;
-                       o["delta"] = vec(c.delta);
+                       o["delta"] = detail::vecJson(c.delta);
                    },
                    [&](const SetVolumeParams& c) {
                        o["tree"] = c.tree;
                        o["volume"] = c.volume;
-                       o["params"] = paramsJson(c.params, c.fields);
+                       o["params"] = Out::object();
+                       detail::writeGrowthParams(o["params"], c.params, c.fields, false);
                    },
                    [&](const AddVolume& c) {
                        o["tree"] = c.tree;
@@ -424,14 +310,8 @@ ScriptLoadResult parseScript(std::string_view text, const std::string& fileName,
 
 ScriptLoadResult loadScript(const std::filesystem::path& path, const Scene& context)
 {
-    std::string error;
-    std::optional<std::string> text = detail::readFile(path.string(), error);
-    if (!text) {
-        ScriptLoadResult r;
-        r.errors.push_back({path.string(), "", error});
-        return r;
-    }
-    return parseScript(*text, path.string(), context);
+    return detail::parseFile<ScriptLoadResult>(
+        path, [&](std::string_view text, const std::string& fileName) { return parseScript(text, fileName, context); });
 }
 
 std::string serializeScript(const Script& script)

@@ -1,6 +1,7 @@
 #include "edit_command.h"
 
 #include "expand.h"
+#include "overloaded.h"
 #include "scene_load.h"
 
 #include <algorithm>
@@ -8,13 +9,6 @@
 
 namespace scene {
 namespace {
-
-template <class... F>
-struct Overloaded : F... {
-    using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
 
 void add(Vec3& p, const Vec3& d)
 {
@@ -24,51 +18,9 @@ void add(Vec3& p, const Vec3& d)
 
 void setParams(GrowthParams& g, const GrowthParams& from, uint32_t fields)
 {
-    auto has = [&](ParamField f) { return (fields & uint32_t(f)) != 0; };
-    if (has(ParamField::FirstBuds))
-        g.firstBuds = from.firstBuds;
-    if (has(ParamField::SecondBuds))
-        g.secondBuds = from.secondBuds;
-    if (has(ParamField::BranchAngleBottom))
-        g.branchAngle.bottom = from.branchAngle.bottom;
-    if (has(ParamField::BranchAngleTop))
-        g.branchAngle.top = from.branchAngle.top;
-    if (has(ParamField::BranchAngleJitter))
-        g.branchAngle.jitter = from.branchAngle.jitter;
-    if (has(ParamField::Phyllotaxis))
-        g.phyllotaxis = from.phyllotaxis;
-    if (has(ParamField::AzimuthJitter))
-        g.azimuthJitter = from.azimuthJitter;
-    if (has(ParamField::CrownStart))
-        g.crownStart = from.crownStart;
-    if (has(ParamField::Gravitropism))
-        g.gravitropism = from.gravitropism;
-    if (has(ParamField::Phototropism))
-        g.phototropism = from.phototropism;
-    if (has(ParamField::LengthRatio))
-        g.lengthRatio = from.lengthRatio;
-    if (has(ParamField::MaxLevel))
-        g.maxLevel = from.maxLevel;
-    if (has(ParamField::ForceSlope))
-        g.forces.slope = from.forces.slope;
-    if (has(ParamField::ForceTilt))
-        g.forces.tilt = from.forces.tilt;
-    if (has(ParamField::ForceOffset))
-        g.forces.offset = from.forces.offset;
-    if (has(ParamField::ForceInclination))
-        g.forces.inclination = from.forces.inclination;
-    if (has(ParamField::ForceA0))
-        g.forces.a0 = from.forces.a0;
-    if (has(ParamField::ForceA1))
-        g.forces.a1 = from.forces.a1;
-    if (has(ParamField::LeavesPerBranch))
-        g.leaves.perBranch = from.leaves.perBranch;
-    if (has(ParamField::LeavesSize))
-        g.leaves.size = from.leaves.size;
-    if (has(ParamField::LeavesColor))
-        g.leaves.color = from.leaves.color;
-    if (has(ParamField::LeavesColorJitter))
-        g.leaves.colorJitter = from.leaves.colorJitter;
+    for (const GrowthParam& row : growthParams())
+        if (fields & row.bit())
+            row.copy(g, from);
 }
 
 class Applier {
@@ -191,10 +143,12 @@ private:
     {
         if (c.fields == 0 || (c.fields & ~kAllParamFields) != 0)
             return fail("/params", "names no growth parameter to set");
-        const bool tropisms = (c.fields & (ParamField::Gravitropism | ParamField::Phototropism)) != 0;
-        if (tropisms && (c.params.gravitropism.min != c.params.gravitropism.max ||
-                         c.params.phototropism.min != c.params.phototropism.max))
-            return fail("/params", "a volume's tropisms are single values, not ranges");
+        for (const GrowthParam& row : growthParams()) {
+            const ConstParamRef value = row.get(c.params);
+            const auto* range = std::get_if<const Range*>(&value);
+            if ((c.fields & row.bit()) && range && (*range)->min != (*range)->max)
+                return fail("/params", "a volume's tropisms are single values, not ranges");
+        }
         std::optional<Editing> e = begin(c.tree);
         if (!e || !volumeIndex(e->tree, c.volume))
             return false;

@@ -9,6 +9,7 @@
 // in applyCommand() (edit_command.cpp) and in the JSON reader and writer (command_json.cpp).
 #pragma once
 
+#include "growth_param_table.h"
 #include "load_error.h"
 #include "scene.h"
 
@@ -38,36 +39,6 @@ struct MoveVolume {
     Vec3 delta = {0, 0, 0};
     bool operator==(const MoveVolume&) const = default;
 };
-
-// Which growth parameters SetVolumeParams sets: one bit per leaf field of GrowthParams.
-enum class ParamField : uint32_t {
-    FirstBuds = 1u << 0,
-    SecondBuds = 1u << 1,
-    BranchAngleBottom = 1u << 2,
-    BranchAngleTop = 1u << 3,
-    BranchAngleJitter = 1u << 4,
-    Phyllotaxis = 1u << 5,
-    AzimuthJitter = 1u << 6,
-    CrownStart = 1u << 7,
-    Gravitropism = 1u << 8,
-    Phototropism = 1u << 9,
-    LengthRatio = 1u << 10,
-    MaxLevel = 1u << 11,
-    ForceSlope = 1u << 12,
-    ForceTilt = 1u << 13,
-    ForceOffset = 1u << 14,
-    ForceInclination = 1u << 15,
-    ForceA0 = 1u << 16,
-    ForceA1 = 1u << 17,
-    LeavesPerBranch = 1u << 18,
-    LeavesSize = 1u << 19,
-    LeavesColor = 1u << 20,
-    LeavesColorJitter = 1u << 21,
-};
-inline constexpr uint32_t kAllParamFields = (1u << 22) - 1;
-
-constexpr uint32_t operator|(ParamField a, ParamField b) { return uint32_t(a) | uint32_t(b); }
-constexpr uint32_t operator|(uint32_t a, ParamField b) { return a | uint32_t(b); }
 
 // Sets the fields of `params` named in `fields` (ParamField bits) on one volume; the others stay.
 // Tropisms are fixed values in a volume: give min == max.

@@ -1,5 +1,6 @@
 #include "expand.h"
 
+#include "growth_param_table.h"
 #include "scatter.h"
 #include "terrain.h"
 
@@ -127,6 +128,15 @@ bool inScatter(const Scatter& sc, uint32_t id)
     return sc.count > 0 && id >= sc.firstId && uint64_t(id) < uint64_t(sc.firstId) + uint64_t(sc.count);
 }
 
+// The scatter that grows tree `id` (placed and not excluded), or -1.
+int scatterOf(const Scene& scene, uint32_t id)
+{
+    for (size_t i = 0; i < scene.scatter.size(); ++i)
+        if (inScatter(scene.scatter[i], id) && !excluded(scene.scatter[i], id))
+            return int(i);
+    return -1;
+}
+
 class Expander {
 public:
     Expander(const Scene& scene, const std::string& fileName, std::vector<LoadError>& errors)
@@ -225,35 +235,18 @@ uint64_t nameHash(std::string_view name)
 
 growth::VolumeParams toVolumeParams(const GrowthParams& g, double gravitropism, double phototropism)
 {
-    growth::VolumeParams p;
-    p.firstBuds = {g.firstBuds.min, g.firstBuds.max};
-    p.secondBuds = {g.secondBuds.min, g.secondBuds.max};
-    p.branchAngleBottom = rad(g.branchAngle.bottom);
-    p.branchAngleTop = rad(g.branchAngle.top);
-    p.branchAngleJitter = rad(g.branchAngle.jitter);
-    p.phyllotaxis = rad(g.phyllotaxis);
-    p.azimuthJitter = rad(g.azimuthJitter);
-    p.crownStart = float(g.crownStart);
-    p.gravitropism = float(gravitropism);
-    p.phototropism = float(phototropism);
-    p.lengthRatio = float(g.lengthRatio);
-    p.maxLevel = g.maxLevel;
-    p.slopeForce = float(g.forces.slope);
-    p.tiltForce = float(g.forces.tilt);
-    p.offsetForce = float(g.forces.offset);
-    p.inclinationForce = float(g.forces.inclination);
-    p.forceA0 = float(g.forces.a0);
-    p.forceA1 = float(g.forces.a1);
-    p.leaves.perBranch = g.leaves.perBranch;
-    p.leaves.size = float(g.leaves.size);
-    p.leaves.color = v3(g.leaves.color);
-    p.leaves.colorJitter = float(g.leaves.colorJitter);
-    return p;
+    GrowthParams fixed = g;
+    fixed.gravitropism = {gravitropism, gravitropism};
+    fixed.phototropism = {phototropism, phototropism};
+    return toVolumeParams(fixed);
 }
 
 growth::VolumeParams toVolumeParams(const GrowthParams& g)
 {
-    return toVolumeParams(g, g.gravitropism.min, g.phototropism.min);
+    growth::VolumeParams p;
+    for (const GrowthParam& row : growthParams())
+        row.toGrowth(g, p);
+    return p;
 }
 
 std::vector<growth::Volume> toGrowthVolumes(const std::vector<Volume>& volumes)
@@ -296,8 +289,6 @@ std::vector<Volume> speciesTreeVolumes(const Species& species, uint64_t seed)
         float wt = draw(rng, t.topWidth);
         float tilt = rad(draw(rng, t.tilt));
         float azimuth = rng.uniform(0.0f, float(2.0 * kPi));
-        float gravitropism = draw(rng, t.params.gravitropism);
-        float phototropism = draw(rng, t.params.phototropism);
         glm::vec3 dir(std::sin(tilt) * std::cos(azimuth), std::cos(tilt), std::sin(tilt) * std::sin(azimuth));
         glm::vec3 top = base + height * dir;
         // Every value is a float widened to double, so toGrowthVolumes() narrows it back exactly.
@@ -305,8 +296,14 @@ std::vector<Volume> speciesTreeVolumes(const Species& species, uint64_t seed)
         v.parent = k - 1;
         v.shape = Frustum{d3(base), d3(top), double(wb), double(wt)};
         v.params = t.params;
-        v.params.gravitropism = {double(gravitropism), double(gravitropism)};
-        v.params.phototropism = {double(phototropism), double(phototropism)};
+        // Then every ranged parameter (the tropisms), in table order.
+        for (const GrowthParam& row : growthParams()) {
+            ParamRef ref = row.member(v.params);
+            if (Range** r = std::get_if<Range*>(&ref)) {
+                double x = double(draw(rng, **r));
+                **r = {x, x};
+            }
+        }
         out.push_back(std::move(v));
         base = top;
     }
@@ -357,15 +354,11 @@ ExpandResult expandTree(const Scene& scene, uint32_t id, const std::string& file
             result.trees.push_back(std::move(*t));
         return result;
     }
-    for (size_t i = 0; i < scene.scatter.size(); ++i) {
-        const Scatter& sc = scene.scatter[i];
-        if (!inScatter(sc, id) || excluded(sc, id))
-            continue;
-        ScatterPlan plan = planScatter(scene, i, fileName, result.errors);
-        if (!plan.ok)
-            return result;
-        if (std::optional<ExpandedTree> t = expander.scatteredTree(i, plan, id - sc.firstId))
-            result.trees.push_back(std::move(*t));
+    if (int i = scatterOf(scene, id); i >= 0) {
+        ScatterPlan plan = planScatter(scene, size_t(i), fileName, result.errors);
+        if (plan.ok)
+            if (std::optional<ExpandedTree> t = expander.scatteredTree(size_t(i), plan, id - scene.scatter[size_t(i)].firstId))
+                result.trees.push_back(std::move(*t));
         return result;
     }
     result.errors.push_back({fileName, "", "no tree with id " + std::to_string(id)});
@@ -377,10 +370,7 @@ bool hasTree(const Scene& scene, uint32_t id)
     for (const Tree& t : scene.trees)
         if (t.id == id)
             return true;
-    for (const Scatter& sc : scene.scatter)
-        if (inScatter(sc, id) && !excluded(sc, id))
-            return true;
-    return false;
+    return scatterOf(scene, id) >= 0;
 }
 
 UniqueTreeResult uniqueTree(const Scene& scene, uint32_t id, const std::string& fileName)
@@ -404,19 +394,17 @@ UniqueTreeResult uniqueTree(const Scene& scene, uint32_t id, const std::string& 
         species = tree->species ? findSpecies(scene, *tree->species) : nullptr;
         seed = treeSeed(scene, *tree);
     } else {
-        for (size_t i = 0; i < scene.scatter.size() && !species; ++i) {
-            const Scatter& sc = scene.scatter[i];
-            if (!inScatter(sc, id) || excluded(sc, id))
-                continue;
-            ScatterPlan plan = planScatter(scene, i, fileName, result.errors);
+        if (int i = scatterOf(scene, id); i >= 0) {
+            ScatterPlan plan = planScatter(scene, size_t(i), fileName, result.errors);
             if (!plan.ok)
                 return result;
-            species = plan.species[id - sc.firstId];
+            const size_t k = id - scene.scatter[size_t(i)].firstId;
+            species = plan.species[k];
             out.id = id;
-            out.position = plan.points[id - sc.firstId];
+            out.position = plan.points[k];
             out.species = species->name;
             seed = growth::hash64(scene.seed, id);
-            result.scatter = int(i);
+            result.scatter = i;
         }
     }
     if (!species) {

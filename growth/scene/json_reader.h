@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -70,7 +72,7 @@ public:
 
     // Checks that j is an object whose keys are all in `allowed` (each unknown key is an error).
     bool object(const Json& j, const std::string& ptr, std::initializer_list<std::string_view> allowed,
-                std::initializer_list<std::string_view> alsoAllowed = {})
+                std::span<const std::string_view> alsoAllowed = {})
     {
         if (!j.is_object()) {
             wrongType(j, ptr, "an object");
@@ -189,58 +191,30 @@ public:
     // A number or [min, max] with min <= max.
     bool range(const Json& j, const std::string& ptr, Bounds b, Range& out)
     {
-        if (j.is_number()) {
-            double v = 0;
-            if (!number(j, ptr, b, v))
-                return false;
-            out = {v, v};
-            return true;
-        }
-        if (!j.is_array() || j.size() != 2) {
-            if (j.is_array())
-                error(ptr, "expected a number or [min, max], got " + std::to_string(j.size()) + " elements");
-            else
-                wrongType(j, ptr, "a number or [min, max]");
-            return false;
-        }
-        Range r;
-        bool ok = number(j[0], idx(ptr, 0), b, r.min);
-        ok = number(j[1], idx(ptr, 1), b, r.max) && ok;
-        if (ok && r.min > r.max) {
-            error(ptr, "min " + num(r.min) + " is above max " + num(r.max));
-            return false;
-        }
-        if (ok)
-            out = r;
-        return ok;
+        auto one = [&](const Json& x, const std::string& p, double& v) { return number(x, p, b, v); };
+        return minMax(j, ptr, "a number", one, out);
     }
 
+    // An integer or [min, max] with min <= max, both in [lo, hi].
     bool intRange(const Json& j, const std::string& ptr, int lo, int hi, IntRange& out)
     {
-        if (j.is_number()) {
-            int v = 0;
-            if (!integer(j, ptr, lo, hi, v))
-                return false;
-            out = {v, v};
-            return true;
-        }
-        if (!j.is_array() || j.size() != 2) {
-            if (j.is_array())
-                error(ptr, "expected an integer or [min, max], got " + std::to_string(j.size()) + " elements");
-            else
-                wrongType(j, ptr, "an integer or [min, max]");
+        auto one = [&](const Json& x, const std::string& p, int& v) { return integer(x, p, lo, hi, v); };
+        return minMax(j, ptr, "an integer", one, out);
+    }
+
+    // An array of 1 to `most` elements: "`owner` has 1 to `most` `what`".
+    bool array(const Json& j, const std::string& ptr, const char* owner, size_t most, const char* what)
+    {
+        if (!j.is_array()) {
+            wrongType(j, ptr, (std::string("an array of ") + what).c_str());
             return false;
         }
-        IntRange r;
-        bool ok = integer(j[0], idx(ptr, 0), lo, hi, r.min);
-        ok = integer(j[1], idx(ptr, 1), lo, hi, r.max) && ok;
-        if (ok && r.min > r.max) {
-            error(ptr, "min " + std::to_string(r.min) + " is above max " + std::to_string(r.max));
+        if (j.empty() || j.size() > most) {
+            error(ptr, std::string(owner) + " has 1 to " + std::to_string(most) + " " + what + ", got " +
+                           std::to_string(j.size()));
             return false;
         }
-        if (ok)
-            out = r;
-        return ok;
+        return true;
     }
 
     // Calls read(value, pointer) when obj has key k; reports "required" when it has not and must.
@@ -256,12 +230,69 @@ public:
         return read(*it, key(ptr, k));
     }
 
+    // Sets `out` when obj has key k and read(value, pointer, T&) accepts it.
+    template <class T, class F>
+    bool optional(const Json& obj, const std::string& ptr, std::string_view k, std::optional<T>& out, F&& read)
+    {
+        return field(obj, ptr, k, false, [&](const Json& v, const std::string& p) {
+            T x{};
+            if (!read(v, p, x))
+                return false;
+            out = x;
+            return true;
+        });
+    }
+
+    bool optU64(const Json& obj, const std::string& ptr, std::string_view k, std::optional<uint64_t>& out)
+    {
+        return optional(obj, ptr, k, out, [&](const Json& v, const std::string& p, uint64_t& x) { return u64(v, p, x); });
+    }
+
+    bool optNumber(const Json& obj, const std::string& ptr, std::string_view k, Bounds b, std::optional<double>& out)
+    {
+        return optional(obj, ptr, k, out, [&](const Json& v, const std::string& p, double& x) { return number(v, p, b, x); });
+    }
+
     bool optNumber(const Json& obj, const std::string& ptr, std::string_view k, Bounds b, double& out)
     {
         return field(obj, ptr, k, false, [&](const Json& v, const std::string& p) { return number(v, p, b, out); });
     }
 
 private:
+    static std::string text(double v) { return num(v); }
+    static std::string text(int v) { return std::to_string(v); }
+
+    // One value (given as a bare `what`) or [min, max], each read by one(json, pointer, value).
+    template <class T, class ReadOne>
+    bool minMax(const Json& j, const std::string& ptr, const char* what, ReadOne&& one, MinMax<T>& out)
+    {
+        if (j.is_number()) {
+            T v{};
+            if (!one(j, ptr, v))
+                return false;
+            out = {v, v};
+            return true;
+        }
+        const std::string expected = std::string(what) + " or [min, max]";
+        if (!j.is_array() || j.size() != 2) {
+            if (j.is_array())
+                error(ptr, "expected " + expected + ", got " + std::to_string(j.size()) + " elements");
+            else
+                wrongType(j, ptr, expected.c_str());
+            return false;
+        }
+        MinMax<T> r;
+        bool ok = one(j[0], idx(ptr, 0), r.min);
+        ok = one(j[1], idx(ptr, 1), r.max) && ok;
+        if (ok && r.min > r.max) {
+            error(ptr, "min " + text(r.min) + " is above max " + text(r.max));
+            return false;
+        }
+        if (ok)
+            out = r;
+        return ok;
+    }
+
     std::string file_;
     std::vector<LoadError>& errors_;
 };

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -33,5 +34,20 @@ std::string escapePointer(std::string_view token);
 
 // Reads a whole file; on failure returns no text and sets `error` to "cannot open: <strerror>".
 std::optional<std::string> readFile(const std::string& path, std::string& error);
+
+// Reads the file at `path` and gives its text to parse(text, fileName); a file that cannot be read
+// gives a Result holding only readFile()'s error.
+template <class Result, class Parse>
+Result parseFile(const std::filesystem::path& path, Parse&& parse)
+{
+    std::string error;
+    std::optional<std::string> text = readFile(path.string(), error);
+    if (!text) {
+        Result r;
+        r.errors.push_back({path.string(), "", error});
+        return r;
+    }
+    return parse(*text, path.string());
+}
 
 } // namespace scene::detail

@@ -20,60 +20,58 @@ namespace scene {
 using Vec2 = std::array<double, 2>; // [x, z] on the ground
 using Vec3 = std::array<double, 3>; // [x, y, z]
 
-// A value drawn uniformly from [min, max] per tree (a single number in JSON when min == max).
-struct Range {
-    double min = 0;
-    double max = 0;
-    bool operator==(const Range&) const = default;
+// A [min, max] pair, min <= max; in JSON a single number when min == max.
+template <class T>
+struct MinMax {
+    T min = 0;
+    T max = 0;
+    bool operator==(const MinMax&) const = default;
 };
 
-// An integer range, both ends inclusive.
-struct IntRange {
-    int min = 0;
-    int max = 0;
-    bool operator==(const IntRange&) const = default;
-};
+using Range = MinMax<double>; // a value drawn uniformly from [min, max] per tree
+using IntRange = MinMax<int>; // an integer range, both ends inclusive
 
+// The growth parameters of a volume or volume template, with their defaults (growth::VolumeParams',
+// docs/growth_model.md). Units, allowed ranges and meaning: the table in growth_param_table.cpp, which
+// every reader and writer of these walks. In an explicit volume the tropisms are fixed (min == max);
+// templates may give ranges.
 struct BranchAngle {
-    double bottom = 75; // degrees from the parent at the volume's bottom, [0, 180]
-    double top = 35;    // degrees at its top, [0, 180]
-    double jitter = 5;  // uniform +- degrees, [0, 90]
+    double bottom = 75; // degrees from the parent at the volume's bottom
+    double top = 35;    // degrees at its top
+    double jitter = 5;  // uniform +- degrees
     bool operator==(const BranchAngle&) const = default;
 };
 
-// Kim 2013, Eq. 1: k_s, k_theta, k_g, k_i in [0, 10]; weight 1 / (a0 + a1 * order), a0 in (0, 100],
-// a1 in [0, 100].
+// External forces, Kim 2013, Eq. 1.
 struct Forces {
-    double slope = 0.5;
-    double tilt = 0.3;
-    double offset = 0.5;
-    double inclination = 0.5;
-    double a0 = 1;
+    double slope = 0.5;       // k_s
+    double tilt = 0.3;        // k_theta
+    double offset = 0.5;      // k_g
+    double inclination = 0.5; // k_i
+    double a0 = 1;            // weight 1 / (a0 + a1 * order)
     double a1 = 1;
     bool operator==(const Forces&) const = default;
 };
 
 struct Leaves {
-    int perBranch = 12;                // [0, 256]
-    double size = 0.12;                // metres, (0, 5]
-    Vec3 color = {0.23, 0.45, 0.12};   // linear RGB, each [0, 1]
-    double colorJitter = 0.15;         // [0, 1]
+    int perBranch = 12;              // leaves per terminal branch
+    double size = 0.12;              // metres
+    Vec3 color = {0.23, 0.45, 0.12}; // linear RGB
+    double colorJitter = 0.15;       // relative brightness
     bool operator==(const Leaves&) const = default;
 };
 
-// The growth parameters of a volume or volume template; defaults are growth::VolumeParams' (DESIGN.md
-// section 2). In an explicit volume the tropisms are fixed (min == max); templates may give ranges.
 struct GrowthParams {
-    IntRange firstBuds = {8, 16};     // [0, branchBudget]
-    IntRange secondBuds = {4, 10};    // [0, 1000] and <= branchBudget
+    IntRange firstBuds = {8, 16};    // branches
+    IntRange secondBuds = {4, 10};   // branches
     BranchAngle branchAngle;
-    double phyllotaxis = 137.5;       // degrees, [0, 360]
-    double azimuthJitter = 10;        // degrees, [0, 180]
-    double crownStart = 0.25;         // [0, 1)
-    Range gravitropism = {0.2, 0.2};  // per metre, [-1, 1]
-    Range phototropism = {0.1, 0.1};  // per metre, [0, 1]
-    double lengthRatio = 0.6;         // (0, 2]
-    int maxLevel = 3;                 // [1, 4]
+    double phyllotaxis = 137.5;      // degrees
+    double azimuthJitter = 10;       // degrees
+    double crownStart = 0.25;        // fraction of the lowest volume
+    Range gravitropism = {0.2, 0.2}; // per metre
+    Range phototropism = {0.1, 0.1}; // per metre
+    double lengthRatio = 0.6;
+    int maxLevel = 3;
     Forces forces;
     Leaves leaves;
     bool operator==(const GrowthParams&) const = default;

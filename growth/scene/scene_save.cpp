@@ -1,5 +1,7 @@
 #include "scene_save.h"
 
+#include "growth_param_json.h"
+#include "json_write.h"
 #include "scene_json.h"
 
 #include <nlohmann/json.hpp>
@@ -7,82 +9,15 @@
 namespace scene {
 namespace {
 
-using Json = nlohmann::ordered_json; // keys in the order written here
+using Json = detail::OrderedJson;
 
-Json range(const Range& r) { return r.min == r.max ? Json(r.min) : Json::array({r.min, r.max}); }
-Json intRange(const IntRange& r) { return r.min == r.max ? Json(r.min) : Json::array({r.min, r.max}); }
-
-template <size_t N>
-Json vec(const std::array<double, N>& v)
-{
-    Json a = Json::array();
-    for (double x : v)
-        a.push_back(x);
-    return a;
-}
+using detail::minMaxJson;
+using detail::vecJson;
 
 // Only what differs from the defaults, so files stay short and a changed default reaches them.
 void writeGrowth(Json& o, const GrowthParams& g, bool tropismRanges)
 {
-    const GrowthParams d;
-    if (g.firstBuds != d.firstBuds)
-        o["firstBuds"] = intRange(g.firstBuds);
-    if (g.secondBuds != d.secondBuds)
-        o["secondBuds"] = intRange(g.secondBuds);
-    if (g.branchAngle != d.branchAngle) {
-        Json a = Json::object();
-        if (g.branchAngle.bottom != d.branchAngle.bottom)
-            a["bottom"] = g.branchAngle.bottom;
-        if (g.branchAngle.top != d.branchAngle.top)
-            a["top"] = g.branchAngle.top;
-        if (g.branchAngle.jitter != d.branchAngle.jitter)
-            a["jitter"] = g.branchAngle.jitter;
-        o["branchAngle"] = a;
-    }
-    if (g.phyllotaxis != d.phyllotaxis)
-        o["phyllotaxis"] = g.phyllotaxis;
-    if (g.azimuthJitter != d.azimuthJitter)
-        o["azimuthJitter"] = g.azimuthJitter;
-    if (g.crownStart != d.crownStart)
-        o["crownStart"] = g.crownStart;
-    if (g.gravitropism != d.gravitropism)
-        o["gravitropism"] = tropismRanges ? range(g.gravitropism) : Json(g.gravitropism.min);
-    if (g.phototropism != d.phototropism)
-        o["phototropism"] = tropismRanges ? range(g.phototropism) : Json(g.phototropism.min);
-    if (g.lengthRatio != d.lengthRatio)
-        o["lengthRatio"] = g.lengthRatio;
-    if (g.maxLevel != d.maxLevel)
-        o["maxLevel"] = g.maxLevel;
-    if (g.forces != d.forces) {
-        Json f = Json::object();
-        const Forces& x = g.forces;
-        const Forces& y = d.forces;
-        if (x.slope != y.slope)
-            f["slope"] = x.slope;
-        if (x.tilt != y.tilt)
-            f["tilt"] = x.tilt;
-        if (x.offset != y.offset)
-            f["offset"] = x.offset;
-        if (x.inclination != y.inclination)
-            f["inclination"] = x.inclination;
-        if (x.a0 != y.a0)
-            f["a0"] = x.a0;
-        if (x.a1 != y.a1)
-            f["a1"] = x.a1;
-        o["forces"] = f;
-    }
-    if (g.leaves != d.leaves) {
-        Json l = Json::object();
-        if (g.leaves.perBranch != d.leaves.perBranch)
-            l["perBranch"] = g.leaves.perBranch;
-        if (g.leaves.size != d.leaves.size)
-            l["size"] = g.leaves.size;
-        if (g.leaves.color != d.leaves.color)
-            l["color"] = vec(g.leaves.color);
-        if (g.leaves.colorJitter != d.leaves.colorJitter)
-            l["colorJitter"] = g.leaves.colorJitter;
-        o["leaves"] = l;
-    }
+    detail::writeGrowthParams(o, g, detail::paramsDiffering(g, GrowthParams{}), tropismRanges);
 }
 
 Json speciesBody(const Species& s)
@@ -92,21 +27,21 @@ Json speciesBody(const Species& s)
     if (s.variants != 0)
         o["variants"] = s.variants;
     if (s.stackCount != IntRange{1, 1})
-        o["stackCount"] = intRange(s.stackCount);
+        o["stackCount"] = minMaxJson(s.stackCount);
     Json vs = Json::array();
     for (const VolumeTemplate& t : s.volumes) {
         Json v = Json::object();
-        v["height"] = range(t.height);
-        v["bottomWidth"] = range(t.bottomWidth);
-        v["topWidth"] = range(t.topWidth);
+        v["height"] = minMaxJson(t.height);
+        v["bottomWidth"] = minMaxJson(t.bottomWidth);
+        v["topWidth"] = minMaxJson(t.topWidth);
         if (t.tilt != Range{0, 0})
-            v["tilt"] = range(t.tilt);
+            v["tilt"] = minMaxJson(t.tilt);
         writeGrowth(v, t.params, true);
         vs.push_back(std::move(v));
     }
     o["volumes"] = std::move(vs);
     if (s.bark != Bark{})
-        o["bark"] = Json{{"color", vec(s.bark.color)}};
+        o["bark"] = Json{{"color", vecJson(s.bark.color)}};
     return o;
 }
 
@@ -120,18 +55,18 @@ Json volume(const Volume& v)
     if (v.parent >= 0)
         o["parent"] = v.parent;
     if (const auto* f = std::get_if<Frustum>(&v.shape)) {
-        o["cb"] = vec(f->cb);
-        o["ct"] = vec(f->ct);
+        o["cb"] = vecJson(f->cb);
+        o["ct"] = vecJson(f->ct);
         o["wb"] = f->wb;
         o["wt"] = f->wt;
     } else {
         const Lines& l = std::get<Lines>(v.shape);
-        o["lines"] = Json{{"bottom", Json::array({vec(l.bottom[0]), vec(l.bottom[1])})},
-                          {"top", Json::array({vec(l.top[0]), vec(l.top[1])})},
-                          {"planeNormal", vec(l.planeNormal)}};
+        o["lines"] = Json{{"bottom", Json::array({vecJson(l.bottom[0]), vecJson(l.bottom[1])})},
+                          {"top", Json::array({vecJson(l.top[0]), vecJson(l.top[1])})},
+                          {"planeNormal", vecJson(l.planeNormal)}};
     }
     if (v.attach)
-        o["attach"] = vec(*v.attach);
+        o["attach"] = vecJson(*v.attach);
     writeGrowth(o, v.params, false);
     return o;
 }
@@ -140,7 +75,7 @@ Json tree(const Tree& t)
 {
     Json j = Json::object();
     j["id"] = t.id;
-    j["position"] = vec(t.position);
+    j["position"] = vecJson(t.position);
     if (t.seed)
         j["seed"] = *t.seed;
     if (t.rotation)
@@ -167,10 +102,10 @@ Json toJson(const Scene& s)
     if (s.branchBudget != Scene{}.branchBudget)
         o["branchBudget"] = s.branchBudget;
     if (s.light != Light{})
-        o["light"] = Json{{"direction", vec(s.light.direction)}};
+        o["light"] = Json{{"direction", vecJson(s.light.direction)}};
     if (s.terrain != Terrain{}) {
         Json t = Json::object();
-        t["size"] = vec(s.terrain.size);
+        t["size"] = vecJson(s.terrain.size);
         t["height"] = s.terrain.height;
         t["featureSize"] = s.terrain.featureSize;
         if (s.terrain.seed)
@@ -180,7 +115,7 @@ Json toJson(const Scene& s)
     if (!s.cameras.empty()) {
         Json cs = Json::array();
         for (const Camera& c : s.cameras)
-            cs.push_back(Json{{"name", c.name}, {"position", vec(c.position)}, {"target", vec(c.target)}, {"fovY", c.fovY}});
+            cs.push_back(Json{{"name", c.name}, {"position", vecJson(c.position)}, {"target", vecJson(c.target)}, {"fovY", c.fovY}});
         o["cameras"] = std::move(cs);
     }
     if (!s.species.empty()) {
@@ -204,7 +139,7 @@ Json toJson(const Scene& s)
                 j["seed"] = *sc.seed;
             j["firstId"] = sc.firstId;
             if (sc.area)
-                j["area"] = Json{{"center", vec(sc.area->center)}, {"size", vec(sc.area->size)}};
+                j["area"] = Json{{"center", vecJson(sc.area->center)}, {"size", vecJson(sc.area->size)}};
             j["minDistance"] = sc.minDistance;
             Json w = Json::object();
             for (const SpeciesWeight& x : sc.species)

@@ -1,5 +1,5 @@
 // Private to sylva_scene: the loader's reading of one tree and its volumes, shared by the scene loader
-// (scene_load.cpp, where it is defined), the tree check behind edit commands (checkTree) and the
+// (tree_read.cpp, where it is defined), the tree check behind edit commands (checkTree) and the
 // edit-script reader (command_json.cpp), so a value an edit gives is checked exactly as a file's.
 #pragma once
 
@@ -13,9 +13,6 @@
 #include <vector>
 
 namespace scene::detail {
-
-// The keys of the growth parameters a volume or template may give.
-const std::initializer_list<std::string_view>& growthKeys();
 
 class TreeReader {
 public:

@@ -316,7 +316,7 @@ TEST(ApplyCommand, InvalidCommandsLeaveTheDocumentUnchanged)
     scene::GrowthParams p;
     p.firstBuds = {-2, 4};
     expectRejected(s, scene::SetVolumeParams{.tree = 3, .volume = 0, .params = p, .fields = uint32_t(scene::ParamField::FirstBuds)},
-                   "/c", "/trees/0/volumes/0/firstBuds/0: must be an integer in [0, 1000000], got -2");
+                   "/c", "/trees/0/volumes/0/firstBuds/0: must be an integer in [0, 4095], got -2");
     p = {};
     p.gravitropism = {-0.5, 0.5};
     expectRejected(s, scene::SetVolumeParams{.tree = 3, .volume = 0, .params = p, .fields = uint32_t(scene::ParamField::Gravitropism)},

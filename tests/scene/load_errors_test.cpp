@@ -178,4 +178,27 @@ TEST(LoadErrors, ASpeciesFileIsNotAScene)
     EXPECT_EQ(r.errors[0].pointer, "/format");
 }
 
+// The grower spaces trunk children 4096 apart per stack volume (that spacing fixes every tree's
+// seeds), so a volume or template puts out at most 4095 first buds; 4095 still loads.
+TEST(LoadErrors, BudCountsStopAt4095)
+{
+    const std::string head = R"({"format": "sylva-scene", "version": 1, "branchBudget": 1000000, "trees": [{"id": 1,
+        "position": [0, 0], "volumes": [{"cb": [0, 0, 0], "ct": [0, 5, 0], "wb": 2, "wt": 1, "firstBuds": )";
+    scene::LoadResult over = scene::parseScene(head + "[10, 4096]}]}]}", "buds.json");
+    ASSERT_EQ(over.errors.size(), 1u) << allErrors(over);
+    EXPECT_EQ(scene::formatError(over.errors[0]),
+              "buds.json: /trees/0/volumes/0/firstBuds/1: must be an integer in [0, 4095], got 4096");
+    EXPECT_TRUE(scene::parseScene(head + "4095}]}]}", "buds.json").scene);
+
+    scene::LoadResult species = scene::parseScene(
+        R"({"format": "sylva-scene", "version": 1, "branchBudget": 1000000, "species": [{"name": "s",
+            "volumes": [{"height": 5, "bottomWidth": 2, "topWidth": 1, "firstBuds": 5000}]}]})", "buds.json");
+    ASSERT_EQ(species.errors.size(), 1u) << allErrors(species);
+    EXPECT_EQ(species.errors[0].pointer, "/species/0/volumes/0/firstBuds");
+    // secondBuds stays below the stride too.
+    scene::LoadResult second = scene::parseScene(head + "8, \"secondBuds\": 4096}]}]}", "buds.json");
+    ASSERT_EQ(second.errors.size(), 1u) << allErrors(second);
+    EXPECT_EQ(second.errors[0].pointer, "/trees/0/volumes/0/secondBuds");
+}
+
 } // namespace

@@ -1,5 +1,6 @@
 // The two volume forms of the format load to the same internal growth::Volume (Kim 2013, Sec. 3.2).
 #include "growth/scene/expand.h"
+#include "growth/scene/growth_param_table.h"
 #include "growth/scene/scene_load.h"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <type_traits>
 
 namespace {
 
@@ -107,32 +109,25 @@ TEST(VolumeForms, IndependentVolumeKeepsKindParentAndAttach)
 
 TEST(VolumeForms, DegreesBecomeRadiansAndDefaultsMatchGrowth)
 {
-    const growth::VolumeParams fromScene = scene::toVolumeParams(scene::GrowthParams{});
-    const growth::VolumeParams growthDefaults;
-    EXPECT_EQ(fromScene.firstBuds.min, growthDefaults.firstBuds.min);
-    EXPECT_EQ(fromScene.firstBuds.max, growthDefaults.firstBuds.max);
-    EXPECT_EQ(fromScene.secondBuds.min, growthDefaults.secondBuds.min);
-    EXPECT_EQ(fromScene.secondBuds.max, growthDefaults.secondBuds.max);
-    EXPECT_NEAR(fromScene.branchAngleBottom, growthDefaults.branchAngleBottom, 1e-6f);
-    EXPECT_NEAR(fromScene.branchAngleTop, growthDefaults.branchAngleTop, 1e-6f);
-    EXPECT_NEAR(fromScene.branchAngleJitter, growthDefaults.branchAngleJitter, 1e-6f);
-    EXPECT_NEAR(fromScene.phyllotaxis, growthDefaults.phyllotaxis, 1e-6f);
-    EXPECT_NEAR(fromScene.azimuthJitter, growthDefaults.azimuthJitter, 1e-6f);
-    EXPECT_EQ(fromScene.crownStart, growthDefaults.crownStart);
-    EXPECT_EQ(fromScene.gravitropism, growthDefaults.gravitropism);
-    EXPECT_EQ(fromScene.phototropism, growthDefaults.phototropism);
-    EXPECT_EQ(fromScene.lengthRatio, growthDefaults.lengthRatio);
-    EXPECT_EQ(fromScene.maxLevel, growthDefaults.maxLevel);
-    EXPECT_EQ(fromScene.slopeForce, growthDefaults.slopeForce);
-    EXPECT_EQ(fromScene.tiltForce, growthDefaults.tiltForce);
-    EXPECT_EQ(fromScene.offsetForce, growthDefaults.offsetForce);
-    EXPECT_EQ(fromScene.inclinationForce, growthDefaults.inclinationForce);
-    EXPECT_EQ(fromScene.forceA0, growthDefaults.forceA0);
-    EXPECT_EQ(fromScene.forceA1, growthDefaults.forceA1);
-    EXPECT_EQ(fromScene.leaves.perBranch, growthDefaults.leaves.perBranch);
-    EXPECT_EQ(fromScene.leaves.size, growthDefaults.leaves.size);
-    EXPECT_EQ(fromScene.leaves.color, growthDefaults.leaves.color);
-    EXPECT_EQ(fromScene.leaves.colorJitter, growthDefaults.leaves.colorJitter);
+    // Row by row through the table: degrees agree to float precision, everything else exactly.
+    growth::VolumeParams fromScene = scene::toVolumeParams(scene::GrowthParams{});
+    growth::VolumeParams growthDefaults;
+    for (const scene::GrowthParam& row : scene::growthParams()) {
+        const double tolerance = row.unit == "degrees" ? 1e-6 : 0.0;
+        std::visit(
+            [&](auto* mine, auto* theirs) {
+                using T = decltype(mine);
+                if constexpr (!std::is_same_v<T, decltype(theirs)>)
+                    ADD_FAILURE() << row.pointer();
+                else if constexpr (std::is_same_v<T, float*>)
+                    EXPECT_NEAR(*mine, *theirs, tolerance) << row.pointer();
+                else if constexpr (std::is_same_v<T, growth::IntRange*>)
+                    EXPECT_TRUE(mine->min == theirs->min && mine->max == theirs->max) << row.pointer();
+                else
+                    EXPECT_EQ(*mine, *theirs) << row.pointer();
+            },
+            row.grower(fromScene), row.grower(growthDefaults));
+    }
 
     scene::GrowthParams g;
     g.branchAngle.bottom = 90;

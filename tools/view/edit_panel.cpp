@@ -2,6 +2,9 @@
 
 #include "grown/volume_edits.h"
 
+#include "growth/scene/growth_param_table.h"
+#include "growth/scene/overloaded.h"
+
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
@@ -48,6 +51,58 @@ void drawHierarchy(const scene::Tree& tree, int v, EditUiState& ui)
             drawHierarchy(tree, int(c), ui);
 }
 
+using scene::Overloaded;
+
+// One row of the growth-parameter table as a slider over its typical range; true when it changed g.
+bool paramSlider(const scene::GrowthParam& row, const char* label, scene::GrowthParams& g)
+{
+    const float lo = float(row.typical.lo), hi = float(row.typical.hi);
+    const ImGuiSliderFlags clamp = ImGuiSliderFlags_AlwaysClamp;
+    auto real = [&](double& x) {
+        float f = float(x);
+        bool changed = ImGui::SliderFloat(label, &f, lo, hi, "%.3g", clamp);
+        x = changed ? double(f) : x;
+        return changed;
+    };
+    return std::visit(Overloaded{
+                          [&](double* x) { return real(*x); },
+                          [&](int* x) { return ImGui::SliderInt(label, x, int(lo), int(hi), "%d", clamp); },
+                          [&](scene::Range* x) { // a volume's value is fixed: min == max
+                              bool changed = real(x->min);
+                              x->max = x->min;
+                              return changed;
+                          },
+                          [&](scene::IntRange* x) {
+                              int v[2] = {x->min, x->max};
+                              bool changed = ImGui::SliderInt2(label, v, int(lo), int(hi), "%d", clamp);
+                              *x = {v[0], std::max(v[0], v[1])};
+                              return changed;
+                          },
+                          [&](scene::Vec3* x) {
+                              float v[3] = {float((*x)[0]), float((*x)[1]), float((*x)[2])};
+                              bool changed = ImGui::ColorEdit3(label, v);
+                              *x = changed ? scene::Vec3{v[0], v[1], v[2]} : *x;
+                              return changed;
+                          },
+                      },
+                      row.member(g));
+}
+
+// The volume's growth parameters, one slider per row of the table; each row is its own undo group.
+void drawParamSliders(LiveForest& live, uint32_t id, const scene::Volume& vol, EditUiState& ui)
+{
+    if (!ImGui::CollapsingHeader("growth parameters", ImGuiTreeNodeFlags_DefaultOpen))
+        return;
+    for (const scene::GrowthParam& row : scene::growthParams()) {
+        const std::string label = row.pointer().substr(1) + " (" + std::string(row.unit) + ")";
+        scene::SetVolumeParams c{id, ui.volume, vol.params, row.bit()};
+        if (paramSlider(row, label.c_str(), c.params))
+            applyFromWidget(live, c, ui, label.c_str());
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("%.*s", int(row.description.size()), row.description.data());
+    }
+}
+
 } // namespace
 
 void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, const std::string& savePath,
@@ -89,34 +144,7 @@ void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, 
         applyFromWidget(live, reshapeVolume(id, ui.volume, vol, wb, wt, ct), ui, "shape");
     }
 
-    float gravitropism = float(vol.params.gravitropism.min), phototropism = float(vol.params.phototropism.min);
-    int firstBuds[2] = {vol.params.firstBuds.min, vol.params.firstBuds.max};
-    int secondBuds[2] = {vol.params.secondBuds.min, vol.params.secondBuds.max};
-    bool paramsChanged = ImGui::SliderFloat("gravitropism", &gravitropism, -1.0f, 1.0f, "%.2f");
-    paramsChanged |= ImGui::SliderFloat("phototropism", &phototropism, 0.0f, 1.0f, "%.2f");
-    paramsChanged |= ImGui::SliderInt2("first buds", firstBuds, 0, 40);
-    paramsChanged |= ImGui::SliderInt2("second buds", secondBuds, 0, 20);
-    if (paramsChanged) {
-        firstBuds[1] = std::max(firstBuds[0], firstBuds[1]);
-        secondBuds[1] = std::max(secondBuds[0], secondBuds[1]);
-        applyFromWidget(live,
-                        setTropismsAndBuds(id, ui.volume, vol, gravitropism, phototropism, firstBuds[0], firstBuds[1],
-                                           secondBuds[0], secondBuds[1]),
-                        ui, "params");
-    }
-    // Each volume's own leaves (Fig. 7: two trees in one).
-    float leafSize = float(vol.params.leaves.size);
-    float leafColor[3] = {float(vol.params.leaves.color[0]), float(vol.params.leaves.color[1]),
-                          float(vol.params.leaves.color[2])};
-    bool leavesChanged = ImGui::SliderFloat("leaf size (m)", &leafSize, 0.02f, 1.0f, "%.2f");
-    leavesChanged |= ImGui::ColorEdit3("leaf colour", leafColor);
-    if (leavesChanged) {
-        scene::SetVolumeParams c{id, ui.volume, vol.params, 0};
-        c.params.leaves.size = leafSize;
-        c.params.leaves.color = {leafColor[0], leafColor[1], leafColor[2]};
-        c.fields = scene::ParamField::LeavesSize | scene::ParamField::LeavesColor;
-        applyFromWidget(live, c, ui, "leaves");
-    }
+    drawParamSliders(live, id, vol, ui);
     if (!ImGui::IsAnyItemActive())
         ui.activeWidget = 0;
 

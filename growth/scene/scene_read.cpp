@@ -1,0 +1,342 @@
+#include "load_parts.h"
+#include "tree_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <set>
+
+namespace scene::detail {
+namespace {
+
+class SceneReader {
+public:
+    SceneReader(std::string file, std::vector<LoadError>& errors)
+        : r_(file, errors), errors_(errors), baseDir_(std::filesystem::path(file).parent_path())
+    {
+    }
+
+    void read(const Json& root)
+    {
+        if (!readHeader(r_, root, "sylva-scene"))
+            return;
+        r_.object(root, "", {"format", "version", "seed", "branchBudget", "light", "terrain", "cameras", "species",
+                             "trees", "scatter"});
+        r_.field(root, "", "seed", false, [&](const Json& v, const std::string& p) { return r_.u64(v, p, scene_.seed); });
+        r_.field(root, "", "branchBudget", false,
+                 [&](const Json& v, const std::string& p) { return r_.integer(v, p, 1, kMaxBudget, scene_.branchBudget); });
+        r_.field(root, "", "light", false, [&](const Json& v, const std::string& p) { return readLight(v, p); });
+        r_.field(root, "", "terrain", false, [&](const Json& v, const std::string& p) { return readTerrain(v, p); });
+        readArray(root, "cameras", [&](const Json& v, const std::string& p) { readCamera(v, p); });
+        readArray(root, "species", [&](const Json& v, const std::string& p) { readSpecies(v, p); });
+        readArray(root, "trees", [&](const Json& v, const std::string& p) { readTree(v, p); });
+        readArray(root, "scatter", [&](const Json& v, const std::string& p) { readScatter(v, p); });
+        checkIds();
+    }
+
+    Scene& scene() { return scene_; }
+
+private:
+    template <class F>
+    void readArray(const Json& root, const char* name, F&& readOne)
+    {
+        r_.field(root, "", name, false, [&](const Json& v, const std::string& p) {
+            if (!v.is_array()) {
+                r_.wrongType(v, p, "an array");
+                return false;
+            }
+            for (size_t i = 0; i < v.size(); ++i)
+                readOne(v[i], idx(p, i));
+            return true;
+        });
+    }
+
+    bool readLight(const Json& j, const std::string& ptr)
+    {
+        if (!r_.object(j, ptr, {"direction"}))
+            return false;
+        r_.field(j, ptr, "direction", false, [&](const Json& v, const std::string& p) {
+            Vec3 d{};
+            if (!r_.vec(v, p, kWorld, d))
+                return false;
+            if (!normalizeKeepingUnit(d)) {
+                r_.error(p, "must not be zero");
+                return false;
+            }
+            scene_.light.direction = d;
+            return true;
+        });
+        return true;
+    }
+
+    bool readTerrain(const Json& j, const std::string& ptr)
+    {
+        if (!r_.object(j, ptr, {"size", "height", "featureSize", "seed"}))
+            return false;
+        Terrain& t = scene_.terrain;
+        r_.field(j, ptr, "size", false, [&](const Json& v, const std::string& p) { return r_.vec(v, p, {0, 100000, true}, t.size); });
+        r_.optNumber(j, ptr, "height", {0, 1000}, t.height);
+        r_.optNumber(j, ptr, "featureSize", {0, 100000, true}, t.featureSize);
+        r_.optU64(j, ptr, "seed", t.seed);
+        return true;
+    }
+
+    void readCamera(const Json& j, const std::string& ptr)
+    {
+        if (!r_.object(j, ptr, {"name", "position", "target", "fovY"}))
+            return;
+        Camera c;
+        r_.field(j, ptr, "name", true, [&](const Json& v, const std::string& p) {
+            if (!r_.string(v, p, c.name))
+                return false;
+            if (c.name.empty()) {
+                r_.error(p, "must not be empty");
+                return false;
+            }
+            for (const Camera& other : scene_.cameras)
+                if (other.name == c.name) {
+                    r_.error(p, "duplicate camera name \"" + c.name + "\"");
+                    return false;
+                }
+            return true;
+        });
+        bool pos = r_.field(j, ptr, "position", true, [&](const Json& v, const std::string& p) { return r_.vec(v, p, kWorld, c.position); });
+        bool tgt = r_.field(j, ptr, "target", true, [&](const Json& v, const std::string& p) { return r_.vec(v, p, kWorld, c.target); });
+        if (pos && tgt && c.position == c.target)
+            r_.error(key(ptr, "target"), "must differ from position");
+        r_.optNumber(j, ptr, "fovY", {1, 179, true, true}, c.fovY);
+        scene_.cameras.push_back(std::move(c));
+    }
+
+    void readSpecies(const Json& j, const std::string& ptr)
+    {
+        Species s;
+        if (j.is_object() && j.contains("preset")) {
+            if (!r_.object(j, ptr, {"preset"}))
+                return;
+            std::string preset;
+            if (!r_.string(j["preset"], key(ptr, "preset"), preset))
+                return;
+            if (preset.empty()) {
+                r_.error(key(ptr, "preset"), "must not be empty");
+                return;
+            }
+            if (!readPreset(preset, key(ptr, "preset"), s))
+                return;
+            s.preset = preset;
+        } else if (!readSpeciesBody(r_, j, ptr, scene_.branchBudget, s)) {
+            return;
+        }
+        if (!s.name.empty()) {
+            if (findSpecies(scene_, s.name)) {
+                r_.error(s.preset ? key(ptr, "preset") : key(ptr, "name"), "duplicate species name \"" + s.name + "\"");
+                return;
+            }
+            declaredSpecies_.insert(s.name);
+        }
+        scene_.species.push_back(std::move(s));
+    }
+
+    bool readPreset(const std::string& preset, const std::string& ptr, Species& s)
+    {
+        std::filesystem::path path = (baseDir_ / preset).lexically_normal();
+        std::string error;
+        std::optional<std::string> text = readFile(path.string(), error);
+        if (!text) {
+            r_.error(ptr, "preset " + path.string() + ": " + error);
+            return false;
+        }
+        size_t before = errors_.size();
+        StrictParse parsed = parseStrict(*text, path.string());
+        errors_.insert(errors_.end(), parsed.errors.begin(), parsed.errors.end());
+        if (!parsed.root)
+            return false;
+        Reader pr(path.string(), errors_);
+        if (readHeader(pr, *parsed.root, "sylva-species")) {
+            pr.object(*parsed.root, "", {"format", "version", "species"});
+            pr.field(*parsed.root, "", "species", true, [&](const Json& v, const std::string& p) {
+                return readSpeciesBody(pr, v, p, scene_.branchBudget, s);
+            });
+        }
+        if (!s.name.empty())
+            declaredSpecies_.insert(s.name);
+        return errors_.size() == before;
+    }
+
+    void readTree(const Json& j, const std::string& ptr)
+    {
+        Tree t;
+        bool idOk = false;
+        if (!TreeReader(r_, scene_.branchBudget, scene_.terrain, declaredSpecies_).readTree(j, ptr, t, idOk))
+            return;
+        if (idOk)
+            explicitIds_.push_back({t.id, ptr});
+        scene_.trees.push_back(std::move(t));
+    }
+
+    void readScatter(const Json& j, const std::string& ptr)
+    {
+        if (!r_.object(j, ptr, {"count", "seed", "firstId", "area", "minDistance", "species", "exclude"}))
+            return;
+        Scatter s;
+        bool countOk = r_.field(j, ptr, "count", true, [&](const Json& v, const std::string& p) { return r_.integer(v, p, 0, 1000000, s.count); });
+        bool firstOk = r_.field(j, ptr, "firstId", true, [&](const Json& v, const std::string& p) { return r_.u32(v, p, s.firstId); });
+        r_.optU64(j, ptr, "seed", s.seed);
+        bool areaOk = r_.field(j, ptr, "area", false, [&](const Json& v, const std::string& p) { return readArea(v, p, s); });
+        bool distOk = r_.field(j, ptr, "minDistance", true,
+                               [&](const Json& v, const std::string& p) { return r_.number(v, p, {0, 1000, true}, s.minDistance); });
+        r_.field(j, ptr, "species", true, [&](const Json& v, const std::string& p) { return readWeights(v, p, s); });
+        if (countOk && firstOk && s.count > 0 &&
+            uint64_t(s.firstId) + uint64_t(s.count) - 1 > std::numeric_limits<uint32_t>::max())
+            r_.error(key(ptr, "firstId"), "ids " + std::to_string(s.firstId) + " + " + std::to_string(s.count) +
+                                              " trees run past 4294967295");
+        if (countOk && distOk && areaOk)
+            checkFits(s, ptr);
+        const bool idsOk = countOk && firstOk;
+        r_.field(j, ptr, "exclude", false, [&](const Json& v, const std::string& p) { return readExclude(v, p, idsOk, s); });
+        if (idsOk && s.count > 0)
+            scatterIds_.push_back({s.firstId, uint64_t(s.firstId) + uint64_t(s.count) - 1, ptr, s.exclude});
+        scene_.scatter.push_back(std::move(s));
+    }
+
+    bool readArea(const Json& v, const std::string& p, Scatter& s)
+    {
+        if (!r_.object(v, p, {"center", "size"}))
+            return false;
+        Area a;
+        bool c = r_.field(v, p, "center", true, [&](const Json& x, const std::string& q) { return r_.vec(x, q, kWorld, a.center); });
+        bool z = r_.field(v, p, "size", true, [&](const Json& x, const std::string& q) { return r_.vec(x, q, {0, 100000, true}, a.size); });
+        if (!c || !z)
+            return false;
+        const Vec2& ts = scene_.terrain.size;
+        if (std::abs(a.center[0]) + 0.5 * a.size[0] > 0.5 * ts[0] + 1e-9 ||
+            std::abs(a.center[1]) + 0.5 * a.size[1] > 0.5 * ts[1] + 1e-9) {
+            r_.error(p, "the area must lie on the " + num(ts[0]) + " x " + num(ts[1]) + " m terrain");
+            return false;
+        }
+        s.area = a;
+        return true;
+    }
+
+    bool readWeights(const Json& v, const std::string& p, Scatter& s)
+    {
+        if (!v.is_object()) {
+            r_.wrongType(v, p, "an object of species weights");
+            return false;
+        }
+        if (v.empty()) {
+            r_.error(p, "needs at least one species");
+            return false;
+        }
+        for (const auto& [name, weight] : v.items()) {
+            std::string wp = key(p, name);
+            double w = 0;
+            bool ok = r_.number(weight, wp, {0, 1e6, true}, w);
+            if (!declaredSpecies_.count(name)) {
+                r_.error(wp, "unknown species \"" + name + "\"");
+                ok = false;
+            }
+            if (ok)
+                s.species.push_back({name, w});
+        }
+        return true;
+    }
+
+    // Whether count trees minDistance apart can fit in the scatter's area at all.
+    void checkFits(const Scatter& s, const std::string& ptr)
+    {
+        Vec2 size = s.area ? s.area->size : scene_.terrain.size;
+        double d = s.minDistance;
+        // Hexagonal packing, the densest there is, puts one tree per d^2 * sqrt(3)/2.
+        double most = size[0] * size[1] / (d * d * 0.8660254037844386);
+        if (double(s.count) > most)
+            r_.error(key(ptr, "count"), std::to_string(s.count) + " trees " + num(d) + " m apart cannot fit in " +
+                                            num(size[0]) + " x " + num(size[1]) + " m (at most " +
+                                            std::to_string(int64_t(most)) + ")");
+    }
+
+    // `idsOk`: count and firstId were read, so the ids can be checked against them.
+    bool readExclude(const Json& v, const std::string& p, bool idsOk, Scatter& s)
+    {
+        if (!v.is_array()) {
+            r_.wrongType(v, p, "an array of tree ids");
+            return false;
+        }
+        for (size_t i = 0; i < v.size(); ++i) {
+            uint32_t id = 0;
+            if (!r_.u32(v[i], idx(p, i), id))
+                continue;
+            if (idsOk && (id < s.firstId || uint64_t(id) >= uint64_t(s.firstId) + uint64_t(s.count))) {
+                r_.error(idx(p, i), "tree id " + std::to_string(id) + " is not one of this scatter's ids " +
+                                        std::to_string(s.firstId) + ".." +
+                                        std::to_string(uint64_t(s.firstId) + uint64_t(s.count) - 1));
+                continue;
+            }
+            if (!s.exclude.empty() && id <= s.exclude.back()) {
+                r_.error(idx(p, i), "ids must be listed in increasing order without repeats, got " +
+                                        std::to_string(id) + " after " + std::to_string(s.exclude.back()));
+                continue;
+            }
+            s.exclude.push_back(id);
+        }
+        return true;
+    }
+
+    void checkIds()
+    {
+        std::map<uint32_t, std::string> seen;
+        for (const auto& [id, ptr] : explicitIds_) {
+            auto [it, inserted] = seen.emplace(id, ptr);
+            if (!inserted) {
+                r_.error(key(ptr, "id"), "duplicate tree id " + std::to_string(id) + " (also " + it->second + ")");
+                continue;
+            }
+            for (const ScatterIds& s : scatterIds_)
+                if (id >= s.first && id <= s.last && !std::binary_search(s.exclude.begin(), s.exclude.end(), id))
+                    r_.error(key(ptr, "id"), "tree id " + std::to_string(id) + " is also given to a tree of " + s.ptr +
+                                                 " (ids " + std::to_string(s.first) + ".." + std::to_string(s.last) +
+                                                 "; list it in the scatter's \"exclude\" to replace that tree)");
+        }
+        for (size_t b = 0; b < scatterIds_.size(); ++b)
+            for (size_t a = 0; a < b; ++a) {
+                const ScatterIds& x = scatterIds_[a];
+                const ScatterIds& y = scatterIds_[b];
+                if (y.first <= x.last && x.first <= y.last)
+                    r_.error(key(y.ptr, "firstId"), "ids " + std::to_string(y.first) + ".." + std::to_string(y.last) +
+                                                        " overlap those of " + x.ptr + " (" + std::to_string(x.first) +
+                                                        ".." + std::to_string(x.last) + ")");
+            }
+    }
+
+    struct ScatterIds {
+        uint64_t first;
+        uint64_t last;
+        std::string ptr;
+        std::vector<uint32_t> exclude; // sorted
+    };
+
+    Reader r_;
+    std::vector<LoadError>& errors_;
+    std::filesystem::path baseDir_;
+    Scene scene_;
+    std::set<std::string> declaredSpecies_; // names of species read, even with errors (no cascades)
+    std::vector<std::pair<uint32_t, std::string>> explicitIds_;
+    std::vector<ScatterIds> scatterIds_;
+};
+
+} // namespace
+
+LoadResult sceneFromRoot(const Json& root, const std::string& fileName, std::vector<LoadError> errors)
+{
+    LoadResult result;
+    SceneReader reader(fileName, errors);
+    reader.read(root);
+    if (errors.empty())
+        result.scene = std::move(reader.scene());
+    result.errors = std::move(errors);
+    return result;
+}
+
+} // namespace scene::detail

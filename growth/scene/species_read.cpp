@@ -1,0 +1,92 @@
+#include "growth_param_json.h"
+#include "growth_param_table.h"
+#include "load_parts.h"
+
+namespace scene::detail {
+namespace {
+
+bool validName(const std::string& s)
+{
+    if (s.empty() || s.size() > 64)
+        return false;
+    for (char c : s) {
+        bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+        if (!ok)
+            return false;
+    }
+    return true;
+}
+
+bool readTemplate(Reader& r, const Json& j, const std::string& ptr, int budget, VolumeTemplate& t)
+{
+    if (!r.object(j, ptr, {"height", "bottomWidth", "topWidth", "tilt"}, growthKeys()))
+        return false;
+    auto rangeField = [&](const char* name, bool required, Bounds b, Range& out) {
+        r.field(j, ptr, name, required, [&](const Json& v, const std::string& p) { return r.range(v, p, b, out); });
+    };
+    rangeField("height", true, {0, 200, true}, t.height);
+    rangeField("bottomWidth", true, kWidth, t.bottomWidth);
+    rangeField("topWidth", true, kWidth, t.topWidth);
+    rangeField("tilt", false, {0, 60}, t.tilt);
+    readGrowthParams(r, j, ptr, {.ranges = true, .budget = budget}, t.params);
+    return true;
+}
+
+
+} // namespace
+
+bool readSpeciesBody(Reader& r, const Json& j, const std::string& ptr, int budget, Species& s)
+{
+    if (!r.object(j, ptr, {"name", "variants", "stackCount", "volumes", "bark"}))
+        return false;
+    r.field(j, ptr, "name", true, [&](const Json& v, const std::string& p) {
+        if (!r.string(v, p, s.name))
+            return false;
+        if (!validName(s.name)) {
+            r.error(p, "species names are 1-64 characters of A-Z a-z 0-9 _ -, got \"" + s.name + "\"");
+            return false;
+        }
+        return true;
+    });
+    r.field(j, ptr, "variants", false, [&](const Json& v, const std::string& p) { return r.integer(v, p, 0, 4096, s.variants); });
+    bool stackOk = r.field(j, ptr, "stackCount", false,
+                           [&](const Json& v, const std::string& p) { return r.intRange(v, p, 1, 16, s.stackCount); });
+    bool volumesOk = r.field(j, ptr, "volumes", true, [&](const Json& v, const std::string& p) {
+        if (!r.array(v, p, "a species", kMaxTemplates, "volume templates"))
+            return false;
+        bool ok = true;
+        s.volumes.resize(v.size());
+        for (size_t i = 0; i < v.size(); ++i)
+            ok = readTemplate(r, v[i], idx(p, i), budget, s.volumes[i]) && ok;
+        return ok;
+    });
+    if (stackOk && volumesOk && size_t(s.stackCount.max) > s.volumes.size())
+        r.error(key(ptr, "stackCount"), "max " + std::to_string(s.stackCount.max) + " exceeds the " +
+                                            std::to_string(s.volumes.size()) + " volume templates");
+    r.field(j, ptr, "bark", false, [&](const Json& v, const std::string& p) {
+        if (!r.object(v, p, {"color"}))
+            return false;
+        r.field(v, p, "color", false, [&](const Json& x, const std::string& q) { return r.vec(x, q, kUnit, s.bark.color); });
+        return true;
+    });
+    return true;
+}
+
+
+SpeciesLoadResult speciesFromRoot(const Json& root, const std::string& fileName, std::vector<LoadError> errors)
+{
+    SpeciesLoadResult result;
+    Reader r(fileName, errors);
+    Species s;
+    if (readHeader(r, root, "sylva-species")) {
+        r.object(root, "", {"format", "version", "species"});
+        r.field(root, "", "species", true,
+                [&](const Json& v, const std::string& p) { return readSpeciesBody(r, v, p, kMaxBudget, s); });
+    }
+    if (errors.empty())
+        result.species = std::move(s);
+    result.errors = std::move(errors);
+    return result;
+}
+
+} // namespace scene::detail
