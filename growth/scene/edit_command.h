@@ -1,5 +1,6 @@
-// Edit commands on the scene Document (DESIGN.md section 1): every change the window or a replay
-// script makes is one of these values, applied through applyCommand() and undone with its Revert.
+// Edit commands on the scene Document (docs/architecture.md, "Every edit is a command"): every change the
+// window or a replay script makes is one of these values, applied through applyCommand() and undone with
+// its Revert.
 //
 // Commands name trees by id and volumes by their index in the tree's list. Editing a tree that has no
 // volumes of its own (a scattered tree, or an explicit tree given only a species) first makes it

@@ -1,6 +1,6 @@
-// Undo and redo over edit commands (DESIGN.md section 1). Holds each applied command with the Revert
-// that undoes it; a command applied after undos drops the undone ones (the redo tail). Not
-// thread-safe; the Document it is used with must change only through it while it holds entries.
+// Undo and redo over edit commands (docs/architecture.md, "Every edit is a command"). Holds each applied
+// command with the Revert that undoes it; a command applied after undos drops the undone ones (the redo
+// tail). Not thread-safe; the Document it is used with must change only through it while it holds entries.
 #pragma once
 
 #include "edit_command.h"

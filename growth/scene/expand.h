@@ -1,8 +1,8 @@
 // Scene expansion: explicit trees, species and scatters become one growth::TreeSpec per tree.
 //
-// Deterministic: the result depends only on the Document (DESIGN.md sections 2 and 4; every random
-// choice comes from a Pcg32 seeded by hash64 of the scene seed, tree ids and fixed salts, documented in
-// scenes/README.md). Pure and thread-safe; never throws for a Document the loader accepted.
+// Deterministic: the result depends only on the Document (docs/growth_model.md and docs/forest.md, "Seeds";
+// every random choice comes from a Pcg32 seeded by hash64 of the scene seed, tree ids and fixed salts,
+// documented in scenes/README.md). Pure and thread-safe; never throws for a Document the loader accepted.
 #pragma once
 
 #include "load_error.h"

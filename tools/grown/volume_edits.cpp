@@ -57,19 +57,6 @@ scene::Command reshapeVolume(uint32_t tree, int index, const scene::Volume& v, d
     return c;
 }
 
-scene::Command setTropismsAndBuds(uint32_t tree, int index, const scene::Volume& v, double gravitropism,
-                                  double phototropism, int firstMin, int firstMax, int secondMin, int secondMax)
-{
-    scene::SetVolumeParams c{tree, index, v.params, 0};
-    c.params.gravitropism = {gravitropism, gravitropism};
-    c.params.phototropism = {phototropism, phototropism};
-    c.params.firstBuds = {firstMin, firstMax};
-    c.params.secondBuds = {secondMin, secondMax};
-    c.fields = scene::ParamField::Gravitropism | scene::ParamField::Phototropism | scene::ParamField::FirstBuds |
-               scene::ParamField::SecondBuds;
-    return c;
-}
-
 int stackTop(const scene::Tree& tree)
 {
     int top = 0;

@@ -1,6 +1,6 @@
-// Edits the window makes to one volume, as scene commands: resize, change height, lean, tropisms,
-// bud counts, add and delete. Each reads the volume as the document holds it (either form) and keeps
-// that form, so a drawn volume stays drawn.
+// Edits the window makes to one volume, as scene commands: resize, change height, lean, add and delete
+// (parameter edits come from the growth-parameter table). Each reads the volume as the document holds it
+// (either form) and keeps that form, so a drawn volume stays drawn.
 #pragma once
 
 #include "growth/scene/edit_command.h"
@@ -19,10 +19,6 @@ scene::Frustum frustumOf(const scene::Volume& volume);
 // A SetVolume giving the volume these diameters and this top centre (cb stays), in its own form.
 scene::Command reshapeVolume(uint32_t tree, int index, const scene::Volume& volume, double wb, double wt,
                              const scene::Vec3& ct);
-
-// A SetVolumeParams that sets gravitropism and phototropism (fixed values) and the bud ranges.
-scene::Command setTropismsAndBuds(uint32_t tree, int index, const scene::Volume& volume, double gravitropism,
-                                  double phototropism, int firstMin, int firstMax, int secondMin, int secondMax);
 
 // The top of the tree's main stack: the volume a new stacked volume sits on.
 int stackTop(const scene::Tree& tree);
