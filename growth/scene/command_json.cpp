@@ -19,7 +19,7 @@ using detail::Reader;
 using Out = detail::OrderedJson;
 
 constexpr int kScriptVersion = 1;
-constexpr detail::Bounds kDelta = {-2 * detail::kLocalExtent, 2 * detail::kLocalExtent};
+constexpr Bounds kDelta = {-2 * detail::kLocalExtent, 2 * detail::kLocalExtent};
 
 class ScriptReader {
 public:

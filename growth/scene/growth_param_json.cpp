@@ -11,7 +11,7 @@ namespace {
 bool readRow(Reader& r, const Json& v, const std::string& p, const GrowthParam& row, const ParamReading& how,
              GrowthParams& g)
 {
-    const Bounds b{row.bounds.lo, row.bounds.hi, row.bounds.loOpen, row.bounds.hiOpen};
+    const Bounds& b = row.bounds;
     const int lo = int(b.lo), hi = int(b.hi);
     return std::visit(Overloaded{
                           [&](double* x) { return r.number(v, p, b, *x); },

@@ -12,9 +12,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // Bounds that are closed at both ends unless said otherwise.
-constexpr ParamBounds closed(double lo, double hi) { return {lo, hi}; }
-constexpr ParamBounds openLow(double lo, double hi) { return {lo, hi, true, false}; }
-constexpr ParamBounds openHigh(double lo, double hi) { return {lo, hi, false, true}; }
+constexpr Bounds closed(double lo, double hi) { return {lo, hi}; }
+constexpr Bounds openLow(double lo, double hi) { return {lo, hi, true, false}; }
+constexpr Bounds openHigh(double lo, double hi) { return {lo, hi, false, true}; }
 
 using GP = GrowthParams;
 using VP = growth::VolumeParams;

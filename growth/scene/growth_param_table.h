@@ -7,6 +7,7 @@
 // the parameters themselves.
 #pragma once
 
+#include "bounds.h"
 #include "scene.h"
 
 #include "growth/volume.h"
@@ -59,21 +60,13 @@ using ConstParamRef = std::variant<const double*, const int*, const IntRange*, c
 // The member of growth::VolumeParams a row becomes (degrees become radians, doubles floats).
 using GrowthParamRef = std::variant<float*, int*, growth::IntRange*, glm::vec3*>;
 
-// Allowed values of every number of a row (both ends of a range, each component of a Vec3).
-struct ParamBounds {
-    double lo = 0;
-    double hi = 0;
-    bool loOpen = false;
-    bool hiOpen = false;
-    bool contains(double v) const { return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi); }
-};
-
 struct GrowthParam {
     std::string_view group;       // "" at the top of the parameters, else the object holding the key
     std::string_view key;         // e.g. "bottom" in "branchAngle"
     std::string_view unit;        // "degrees" (converted to radians for the grower), "metres", ...
-    ParamBounds bounds;           // what the loader accepts
-    ParamBounds typical;          // the sub-range the window's sliders offer
+    Bounds bounds;                // what the loader accepts, for every number of the row (both ends of a
+                                  // range, each component of a Vec3)
+    Bounds typical;               // the sub-range the window's sliders offer
     bool withinBudget = false;    // max must not exceed the scene's branch budget
     ParamRef (*member)(GrowthParams&);
     GrowthParamRef (*grower)(growth::VolumeParams&);

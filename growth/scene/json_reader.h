@@ -4,6 +4,7 @@
 // unusable; callers then keep their default and go on, so one pass finds every error.
 #pragma once
 
+#include "bounds.h"
 #include "json_strict.h"
 #include "scene.h"
 
@@ -16,35 +17,6 @@
 #include <vector>
 
 namespace scene::detail {
-
-inline std::string num(double v)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.15g", v);
-    return buf;
-}
-
-struct Bounds {
-    double lo;
-    double hi;
-    bool loOpen = false;
-    bool hiOpen = false;
-
-    bool contains(double v) const
-    {
-        return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
-    }
-    std::string text() const
-    {
-        // Appended piece by piece: GCC 12 warns (-Wrestrict) on "(" + std::string&& when inlined.
-        std::string s(loOpen ? "(" : "[");
-        s += num(lo);
-        s += ", ";
-        s += num(hi);
-        s += hiOpen ? ")" : "]";
-        return s;
-    }
-};
 
 inline constexpr double kLocalExtent = 1000;    // tree-local coordinates, metres
 inline constexpr double kWorldExtent = 1000000; // world coordinates, metres
