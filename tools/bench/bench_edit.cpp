@@ -36,11 +36,6 @@ struct EditFigures {
     std::vector<double> total, apply, expand, build, lod; // milliseconds per edit
 };
 
-double msBetween(BenchClock::time_point a, BenchClock::time_point b)
-{
-    return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
 // The default species' tree closest to 20,000 triangles, or nothing.
 std::optional<scene::ExpandedTree> chooseTree(const scene::Scene& doc)
 {
@@ -88,11 +83,11 @@ bool timeEdit(scene::Scene& doc, double wb, int i, EditFigures& f, growth::TreeB
         {reinterpret_cast<const engine::MeshVertex*>(result.bark.vertices.data()), result.bark.vertices.size()},
         result.bark.indices);
     auto t4 = BenchClock::now();
-    f.apply.push_back(msBetween(t0, t1));
-    f.expand.push_back(msBetween(t1, t2));
-    f.build.push_back(msBetween(t2, t3));
-    f.lod.push_back(msBetween(t3, t4));
-    f.total.push_back(msBetween(t0, t4));
+    f.apply.push_back(millisecondsBetween(t0, t1));
+    f.expand.push_back(millisecondsBetween(t1, t2));
+    f.build.push_back(millisecondsBetween(t2, t3));
+    f.lod.push_back(millisecondsBetween(t3, t4));
+    f.total.push_back(millisecondsBetween(t0, t4));
     f.triangles = std::max(f.triangles, growth::statsOf(result).triangles);
     return true;
 }

@@ -11,7 +11,6 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -29,10 +28,6 @@ the camera. --edits renders N more frames while the tree nearest the camera is e
 and regrows in the background, and compares their frame times with the idle ones.
 )";
 
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
 struct RenderTimes {
     double firstMs = 0;
     bool firstRendersShadows = false;
@@ -44,15 +39,15 @@ struct RenderTimes {
 // The first frame, two warm-up frames, then `frames` timed ones at the scene's camera.
 void timeIdle(RenderSession& s, int frames, RenderTimes& t)
 {
-    auto t0 = Clock::now();
+    auto t0 = BenchClock::now();
     t.firstRendersShadows = s.target->renderFrame(*s.renderer, s.camera, false).shadowRendered;
-    t.firstMs = msSince(t0);
+    t.firstMs = millisecondsSince(t0);
     for (int i = 0; i < 2; ++i)
         s.target->renderFrame(*s.renderer, s.camera, false);
     for (int f = 0; f < frames; ++f) {
-        t0 = Clock::now();
+        t0 = BenchClock::now();
         t.stats = s.target->renderFrame(*s.renderer, s.camera, false);
-        t.idle.push_back(msSince(t0));
+        t.idle.push_back(millisecondsSince(t0));
     }
 }
 
@@ -72,9 +67,9 @@ void timeFly(RenderSession& s, int frames, RenderTimes& t)
         c.position = s.camera.position + forward * (60.0f * u);
         c.position.y = terrainHeight(s.grown.scene, c.position.x, c.position.z) + 2.0f;
         c.forward = glm::normalize(heading + glm::vec3(0, 0.05f, 0));
-        auto t0 = Clock::now();
+        auto t0 = BenchClock::now();
         s.target->renderFrame(*s.renderer, c, false);
-        t.fly.push_back(msSince(t0));
+        t.fly.push_back(millisecondsSince(t0));
     }
 }
 
@@ -99,18 +94,18 @@ void timeEdits(RenderSession& s, int frames, RenderTimes& t)
 {
     const uint32_t id = s.grown.trees[nearestTree(s.grown, s.camera.position)].id;
     LiveForest live(s.grown, *s.renderer);
-    auto start = Clock::now();
+    auto start = BenchClock::now();
     for (int f = 0; f < frames; ++f) {
         // As in the window: swap in what finished, draw, then take the frame's edit.
-        auto t0 = Clock::now();
-        live.update(std::chrono::duration<double>(t0 - start).count(), 1e9); // shadows refresh after edits settle
+        auto t0 = BenchClock::now();
+        live.update(secondsSince(start), 1e9); // shadows refresh after edits settle
         s.target->renderFrame(*s.renderer, s.camera, false);
         std::optional<scene::Tree> tree = documentTree(live.document(), id);
         if (tree && !tree->volumes.empty()) {
             scene::Frustum fr = frustumOf(tree->volumes[0]);
             live.apply(reshapeVolume(id, 0, tree->volumes[0], fr.wb, fr.wt * (f % 2 ? 1.0 / 1.05 : 1.05), fr.ct));
         }
-        t.editing.push_back(msSince(t0));
+        t.editing.push_back(millisecondsSince(t0));
     }
     t.editSwaps = live.swaps();
 }

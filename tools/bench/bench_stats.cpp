@@ -9,6 +9,13 @@ double secondsSince(BenchClock::time_point start)
     return std::chrono::duration<double>(BenchClock::now() - start).count();
 }
 
+double millisecondsSince(BenchClock::time_point start) { return millisecondsBetween(start, BenchClock::now()); }
+
+double millisecondsBetween(BenchClock::time_point start, BenchClock::time_point end)
+{
+    return std::chrono::duration<double, std::milli>(end - start).count();
+}
+
 double percentile(std::vector<double> v, double q)
 {
     if (v.empty())

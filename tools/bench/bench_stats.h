@@ -13,6 +13,8 @@ namespace sylva {
 using BenchClock = std::chrono::steady_clock;
 
 double secondsSince(BenchClock::time_point start);
+double millisecondsSince(BenchClock::time_point start);
+double millisecondsBetween(BenchClock::time_point start, BenchClock::time_point end);
 
 // Linear interpolation between the closest ranks; 0 for no samples.
 double percentile(std::vector<double> samples, double q);

@@ -9,7 +9,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
@@ -113,9 +112,9 @@ int runRender(int argc, char** argv)
     RenderOutcome o;
     for (int f = 0; f < r.frames; ++f) {
         // The animation clock: frame f shows time f * timeStep (nothing in the scene moves yet).
-        auto t0 = std::chrono::steady_clock::now();
+        auto t0 = BenchClock::now();
         o.stats = s.target->renderFrame(*s.renderer, s.camera, f + 1 == r.frames);
-        o.frameMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        o.frameMs.push_back(millisecondsSince(t0));
     }
     std::vector<uint8_t> png = engine::encodePng({int(r.setup.width), int(r.setup.height), s.target->pixels()});
     scene::WriteResult written =

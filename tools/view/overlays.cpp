@@ -46,7 +46,7 @@ void appendDrawnLines(const scene::Scene& document, const scene::ExpandedTree& t
     if (!doc)
         return;
     const uint32_t yellow = lineColor(1, 0.95f, 0.2f);
-    auto at = [&](const scene::Vec3& p) { return treeToWorld(t, glm::vec3(float(p[0]), float(p[1]), float(p[2]))); };
+    auto at = [&](const scene::Vec3& p) { return treeToWorld(t, toGlm(p)); };
     for (const scene::Volume& v : doc->volumes)
         if (const scene::Lines* l = std::get_if<scene::Lines>(&v.shape))
             for (const auto* line : {&l->bottom, &l->top}) {

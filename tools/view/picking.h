@@ -31,6 +31,10 @@ PickRay viewRay(const engine::Camera& camera, glm::vec2 pixel, glm::vec2 size);
 // Window pixel of a world point; nothing when it is behind the camera.
 std::optional<glm::vec2> projectToWindow(const engine::Camera& camera, glm::vec2 size, glm::vec3 world);
 
+// The document's double-precision points and the window's float ones.
+inline glm::vec3 toGlm(const scene::Vec3& v) { return glm::vec3(float(v[0]), float(v[1]), float(v[2])); }
+inline scene::Vec3 toVec3(glm::vec3 p) { return {double(p.x), double(p.y), double(p.z)}; }
+
 glm::vec3 worldToTree(const scene::ExpandedTree& t, glm::vec3 p);
 glm::vec3 treeToWorld(const scene::ExpandedTree& t, glm::vec3 p);
 // A direction (not a point) from world space into tree t's frame, unit length.

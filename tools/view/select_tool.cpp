@@ -13,9 +13,6 @@ namespace {
 
 constexpr float kHandlePixels = 10.0f; // how close a press must come to a handle
 
-glm::vec3 toGlm(const scene::Vec3& v) { return glm::vec3(float(v[0]), float(v[1]), float(v[2])); }
-scene::Vec3 toVec3(glm::vec3 p) { return {double(p.x), double(p.y), double(p.z)}; }
-
 // Tree-local handle points: the four end or rim points, then the centre. Rim points of a generated
 // volume lie across its axis, toward the viewer's right.
 std::vector<glm::vec3> handlePoints(const scene::Volume& v, glm::vec3 viewerRightLocal)

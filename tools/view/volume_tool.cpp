@@ -11,8 +11,6 @@ namespace sylva {
 
 namespace {
 
-scene::Vec3 toVec3(glm::vec3 p) { return {double(p.x), double(p.y), double(p.z)}; }
-
 // The drawn lines in tree-local coordinates, with the plane normal turned into the tree's frame.
 scene::Lines localLines(const scene::ExpandedTree& tree, const std::vector<glm::vec3>& points, glm::vec3 normal)
 {
