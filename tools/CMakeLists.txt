@@ -21,6 +21,7 @@ add_library(sylva_app STATIC
   render/render_session.cpp
   render/cmd_render.cpp
   export/gltf_export.cpp
+  export/grown_export.cpp
   export/cmd_export.cpp
   fit/silhouette.cpp
   fit/volume_fit.cpp
