@@ -10,7 +10,8 @@
 
 namespace engine {
 
-// 24 bytes: position, snorm8 normal (w unused), uv. Bark and terrain use it.
+// 24 bytes: position, snorm8 normal, uv. Bark and terrain use it. The normal's w is 0, or 127 for a
+// suggestion (a bark vertex drawn light blue: a sketched tree's predicted branches).
 struct MeshVertex {
     glm::vec3 position;
     int8_t normal[4];

@@ -9,6 +9,18 @@ add_library(sylva_growth STATIC
   tree_builder.cpp
   tree_hash.cpp
   forest_grower.cpp
+  sketch/sketch_tree.cpp
+  sketch/sketch_check.cpp
+  sketch/shape_ratio.cpp
+  sketch/sketch_camera.cpp
+  sketch/branch_axis.cpp
+  sketch/sketch_draw.cpp
+  sketch/spread.cpp
+  sketch/cut_stroke.cpp
+  sketch/predict.cpp
+  sketch/propagate.cpp
+  sketch/sketch_mesh.cpp
+  sketch/branch_info.cpp
 )
 target_include_directories(sylva_growth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sylva_growth PUBLIC glm::glm TBB::tbb)

@@ -22,7 +22,7 @@ namespace growth {
 
 struct BarkVertex {
     glm::vec3 position; // tree-local metres
-    int8_t normal[4];   // unit normal as snorm8 (x, y, z), w = 0
+    int8_t normal[4];   // unit normal as snorm8 (x, y, z); w = 0 (127: a sketch's predicted branch)
     glm::vec2 uv;       // u around the branch in [0, 1], v along it in base circumferences
 };
 static_assert(sizeof(BarkVertex) == 24);

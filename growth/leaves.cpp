@@ -10,6 +10,9 @@
 
 namespace growth {
 
+using detail::packColor;
+using detail::quatFromBasis;
+
 namespace {
 
 constexpr uint64_t kLeafStream = 0x1eaf;
@@ -18,34 +21,6 @@ constexpr float kOuterFraction = 0.7f; // leaves sit on the outer 70% of a termi
 constexpr float kInnerShade = 0.55f;   // brightness of a leaf on the volume's axis, 1 at its wall
 constexpr float kCosTilt = 0.6967067f; // a leaf's stalk-to-tip axis is 0.8 rad from its branch:
 constexpr float kSinTilt = 0.7173561f; // cos(0.8), sin(0.8)
-
-uint32_t packColor(glm::vec3 c)
-{
-    auto byte = [](float x) { return uint32_t(std::clamp(x, 0.0f, 1.0f) * 255.0f + 0.5f); };
-    return byte(c.x) | (byte(c.y) << 8) | (byte(c.z) << 16) | (255u << 24);
-}
-
-// The unit quaternion (x, y, z, w) of the rotation whose matrix has columns x, y, z (orthonormal,
-// right-handed). Shepperd's method: take the largest of the four squared components for stability.
-glm::vec4 quatFromBasis(glm::vec3 x, glm::vec3 y, glm::vec3 z)
-{
-    float trace = x.x + y.y + z.z;
-    glm::vec4 q;
-    if (trace > 0) {
-        float s = 0.5f / std::sqrt(trace + 1.0f);
-        q = {(y.z - z.y) * s, (z.x - x.z) * s, (x.y - y.x) * s, 0.25f / s};
-    } else if (x.x > y.y && x.x > z.z) {
-        float s = 2.0f * std::sqrt(1.0f + x.x - y.y - z.z);
-        q = {0.25f * s, (y.x + x.y) / s, (z.x + x.z) / s, (y.z - z.y) / s};
-    } else if (y.y > z.z) {
-        float s = 2.0f * std::sqrt(1.0f + y.y - x.x - z.z);
-        q = {(y.x + x.y) / s, 0.25f * s, (z.y + y.z) / s, (z.x - x.z) / s};
-    } else {
-        float s = 2.0f * std::sqrt(1.0f + z.z - x.x - y.y);
-        q = {(z.x + x.z) / s, (z.y + y.z) / s, 0.25f * s, (x.y - y.x) / s};
-    }
-    return q / glm::length(q);
-}
 
 } // namespace
 

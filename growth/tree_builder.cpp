@@ -1,5 +1,7 @@
 #include "tree_builder.h"
 
+#include "sketch/sketch_mesh.h"
+
 #include <glm/common.hpp>
 
 namespace growth {
@@ -19,13 +21,29 @@ TreeStats statsOf(const TreeResult& r)
     return s;
 }
 
+TreeBuilder::TreeBuilder() = default;
+TreeBuilder::~TreeBuilder() = default;
+TreeBuilder::TreeBuilder(TreeBuilder&&) noexcept = default;
+TreeBuilder& TreeBuilder::operator=(TreeBuilder&&) noexcept = default;
+
 void TreeBuilder::build(const TreeSpec& spec, TreeResult& out, const BuildOptions& options)
 {
-    grower_.reset(spec);
-    out.skeleton = grower_.grow(options.maxSteps);
-    mesher_.mesh(out.skeleton, options.mesh, out.bark);
-    placeLeaves(out.skeleton, grower_.spec(), out.leaves);
+    if (spec.sketch) {
+        if (!sketchMesher_)
+            sketchMesher_ = std::make_unique<sketch::SketchMesher>();
+        sketchMesher_->build(*spec.sketch, spec.seed, options.mesh, out);
+    } else {
+        grower_.reset(spec);
+        out.skeleton = grower_.grow(options.maxSteps);
+        mesher_.mesh(out.skeleton, options.mesh, out.bark);
+        out.predictedVertices = out.predictedIndices = 0;
+        placeLeaves(out.skeleton, grower_.spec(), out.leaves);
+    }
+    setBounds(out);
+}
 
+void setBounds(TreeResult& out)
+{
     glm::vec3 lo(INFINITY), hi(-INFINITY);
     for (const BarkVertex& v : out.bark.vertices) {
         lo = glm::min(lo, v.position);

@@ -11,13 +11,22 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
+
+namespace sketch {
+class SketchMesher;
+}
 
 namespace growth {
 
 struct TreeResult {
     Skeleton skeleton;
     BarkMesh bark;
+    // A sketched tree's predicted branches are the last vertices and indices of `bark`, their normals'
+    // w set to 127 (the renderer draws them light blue; export leaves them out). 0 for grown trees.
+    uint32_t predictedVertices = 0;
+    uint32_t predictedIndices = 0;
     std::vector<LeafInstance> leaves;
     glm::vec3 boundsMin = {0, 0, 0}; // tree-local axis-aligned bounds of bark and leaf cards
     glm::vec3 boundsMax = {0, 0, 0};
@@ -34,6 +43,9 @@ struct TreeStats {
 
 TreeStats statsOf(const TreeResult& result);
 
+// Sets the bounds of `result` from its bark and leaf cards.
+void setBounds(TreeResult& result);
+
 struct BuildOptions {
     int maxSteps = -1; // stop growth after this many steps (negative: grow to the end)
     BarkMeshOptions mesh;
@@ -41,6 +53,11 @@ struct BuildOptions {
 
 class TreeBuilder {
 public:
+    TreeBuilder();
+    ~TreeBuilder();
+    TreeBuilder(TreeBuilder&&) noexcept;
+    TreeBuilder& operator=(TreeBuilder&&) noexcept;
+
     // Requires validateSpec(spec) == nullptr. Overwrites `out`, reusing its buffers.
     void build(const TreeSpec& spec, TreeResult& out, const BuildOptions& options = {});
 
@@ -51,6 +68,7 @@ public:
 private:
     TreeGrower grower_;
     BarkMesher mesher_;
+    std::unique_ptr<sketch::SketchMesher> sketchMesher_; // made for the first sketched tree
 };
 
 } // namespace growth

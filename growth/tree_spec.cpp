@@ -12,6 +12,8 @@ bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && st
 
 const char* validateSpec(const TreeSpec& spec)
 {
+    if (spec.sketch)
+        return spec.volumes.empty() ? nullptr : "a sketched tree has no volumes";
     if (spec.volumes.empty())
         return "a tree needs at least one volume";
     if (spec.volumes.size() > 4096)

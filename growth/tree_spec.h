@@ -4,7 +4,12 @@
 #include "volume.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
+
+namespace sketch {
+struct SketchTree;
+}
 
 namespace growth {
 
@@ -17,6 +22,9 @@ struct TreeSpec {
     uint64_t seed = 1;                        // the tree's seed: hash64(sceneSeed, treeId)
     glm::vec3 lightDirection = {0, 1, 0};     // unit vector toward the light
     int branchBudget = 20000;                 // at most this many branches; growth stops there
+    // A sketched tree (growth/sketch/): built from its drawn branches instead of grown; volumes is then
+    // empty.
+    std::shared_ptr<const sketch::SketchTree> sketch;
 };
 
 // Returns nullptr when the spec is growable, else a static description of the first problem.

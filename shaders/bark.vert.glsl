@@ -20,7 +20,9 @@ void main()
     barkWorld = world;
     barkNormal = rotateByQuaternion(inst.rotation, normalize(inNormal.xyz));
     barkUv = inUv;
-    barkColor = inst.barkColor;
+    // A vertex whose normal has w > 0 belongs to a suggestion (a sketched tree's predicted branch):
+    // drawn light blue whatever the tree's bark.
+    barkColor = inNormal.w > 0.5 ? vec4(0.55, 0.78, 1.0, inst.barkColor.w) : inst.barkColor;
     barkLight = lightSpace(world, barkNormal);
     barkFog = fogAt(world);
     mat4 viewProj = draw.pass == kPassShadow ? frame.lightViewProj

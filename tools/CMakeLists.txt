@@ -23,6 +23,7 @@ add_library(sylva_app STATIC
   export/gltf_export.cpp
   export/grown_export.cpp
   export/cmd_export.cpp
+  inspect/cmd_inspect.cpp
   fit/silhouette.cpp
   fit/volume_fit.cpp
   fit/cmd_fit.cpp

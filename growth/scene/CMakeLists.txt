@@ -7,6 +7,8 @@ add_library(sylva_scene STATIC
   growth_param_json.cpp
   species_read.cpp
   tree_read.cpp
+  sketch_read.cpp
+  sketch_save.cpp
   scene_read.cpp
   file_check.cpp
   scene_load.cpp

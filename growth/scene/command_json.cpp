@@ -4,6 +4,7 @@
 #include "json_reader.h"
 #include "overloaded.h"
 #include "scene_json.h"
+#include "sketch_json.h"
 #include "tree_reader.h"
 
 #include <set>
@@ -214,6 +215,83 @@ private:
         return command<DeleteTree>(j, ptr, {"op", "tree"}, out, [](DeleteTree&) { return true; });
     }
 
+    // The sketch commands: one reader, the op deciding which keys it takes.
+    bool sketchCommand(const Json& j, const std::string& ptr, SketchOp op, std::initializer_list<std::string_view> keys,
+                       Command& out)
+    {
+        return command<SketchEdit>(j, ptr, keys, out, [&](SketchEdit& c) {
+            c.op = op;
+            bool ok = true;
+            auto stroke = [&](const char* name, bool required, size_t least, std::vector<glm::dvec2>& into) {
+                ok = r_.field(j, ptr, name, required, [&](const Json& v, const std::string& p) {
+                    return detail::readStroke(r_, v, p, least, into);
+                }) && ok;
+            };
+            bool needCamera = op == SketchOp::Branch || op == SketchOp::Stroke || (op == SketchOp::Pick && j.contains("lasso"));
+            ok = r_.field(j, ptr, "camera", needCamera, [&](const Json& v, const std::string& p) {
+                sketch::SketchCamera cam;
+                if (!detail::readSketchCamera(r_, v, p, cam))
+                    return false;
+                c.camera = cam;
+                return true;
+            }) && ok;
+            if (op == SketchOp::Branch) {
+                stroke("left", true, 2, c.left);
+                stroke("right", true, 2, c.right);
+            }
+            if (op == SketchOp::Stroke)
+                stroke("points", true, 2, c.points);
+            if (op == SketchOp::Predict || op == SketchOp::Propagate)
+                ok = r_.field(j, ptr, "branch", true, [&](const Json& v, const std::string& p) { return r_.u32(v, p, c.branch); }) && ok;
+            if (op == SketchOp::Pick)
+                ok = readPick(j, ptr, c) && ok;
+            if (op == SketchOp::Leaves)
+                ok = readLeaves(j, ptr, c.leaves) && ok;
+            return ok;
+        });
+    }
+
+    bool readPick(const Json& j, const std::string& ptr, SketchEdit& c)
+    {
+        if (j.contains("lasso") == j.contains("branches")) {
+            r_.error(ptr, "give either \"branches\" (ids) or \"lasso\" (a polygon with a camera)");
+            return false;
+        }
+        if (j.contains("lasso"))
+            return detail::readStroke(r_, j["lasso"], key(ptr, "lasso"), 3, c.points);
+        const Json& ids = j["branches"];
+        const std::string p = key(ptr, "branches");
+        if (!r_.array(ids, p, "a pick", 100000, "branch ids"))
+            return false;
+        bool ok = true;
+        c.branches.resize(ids.size());
+        for (size_t i = 0; i < ids.size(); ++i)
+            ok = r_.u32(ids[i], idx(p, i), c.branches[i]) && ok;
+        return ok;
+    }
+
+    bool readLeaves(const Json& j, const std::string& ptr, sketch::SketchLeaves& l)
+    {
+        bool ok = r_.field(j, ptr, "color", true, [&](const Json& v, const std::string& p) {
+            Vec3 rgb{};
+            if (!r_.vec(v, p, detail::kUnit, rgb))
+                return false;
+            l.color = {rgb[0], rgb[1], rgb[2]};
+            return true;
+        });
+        ok = r_.optNumber(j, ptr, "size", {0, 5, true}, l.size) && ok;
+        return r_.field(j, ptr, "perBranch", false,
+                        [&](const Json& v, const std::string& p) { return r_.integer(v, p, 0, 256, l.perBranch); }) && ok;
+    }
+
+    bool sketchBranch(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Branch, {"op", "tree", "camera", "left", "right"}, o); }
+    bool stroke(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Stroke, {"op", "tree", "camera", "points"}, o); }
+    bool spread(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Spread, {"op", "tree", "camera"}, o); }
+    bool predict(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Predict, {"op", "tree", "branch"}, o); }
+    bool pick(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Pick, {"op", "tree", "branches", "lasso", "camera"}, o); }
+    bool propagate(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Propagate, {"op", "tree", "branch"}, o); }
+    bool sketchLeaves(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Leaves, {"op", "tree", "color", "size", "perBranch"}, o); }
+
     struct CommandReader {
         const char* op;
         bool (ScriptReader::*read)(const Json&, const std::string&, Command&);
@@ -234,6 +312,10 @@ std::span<const ScriptReader::CommandReader> ScriptReader::commandReaders()
         {"setVolumeParams", &ScriptReader::setVolumeParams}, {"addVolume", &ScriptReader::addVolume},
         {"deleteVolume", &ScriptReader::deleteVolume}, {"setTreeSeed", &ScriptReader::setTreeSeed},
         {"addTree", &ScriptReader::addTree},           {"deleteTree", &ScriptReader::deleteTree},
+        {"sketchBranch", &ScriptReader::sketchBranch}, {"stroke", &ScriptReader::stroke},
+        {"spread", &ScriptReader::spread},             {"predict", &ScriptReader::predict},
+        {"pick", &ScriptReader::pick},                 {"propagate", &ScriptReader::propagate},
+        {"sketchLeaves", &ScriptReader::sketchLeaves},
     };
     return readers;
 }
@@ -246,6 +328,39 @@ void shapeInto(Out& o, const std::variant<Frustum, Lines>& shape)
     for (const char* k : {"cb", "ct", "wb", "wt", "lines"})
         if (full.contains(k))
             o[k] = full[k];
+}
+
+void sketchInto(Out& o, const SketchEdit& c)
+{
+    o["tree"] = c.tree;
+    if (c.camera)
+        o["camera"] = detail::sketchCameraJson(*c.camera);
+    switch (c.op) {
+    case SketchOp::Branch:
+        o["left"] = detail::strokeJson(c.left);
+        o["right"] = detail::strokeJson(c.right);
+        break;
+    case SketchOp::Stroke:
+        o["points"] = detail::strokeJson(c.points);
+        break;
+    case SketchOp::Predict:
+    case SketchOp::Propagate:
+        o["branch"] = c.branch;
+        break;
+    case SketchOp::Pick:
+        if (c.points.empty())
+            o["branches"] = c.branches;
+        else
+            o["lasso"] = detail::strokeJson(c.points);
+        break;
+    case SketchOp::Leaves:
+        o["color"] = Out::array({c.leaves.color.x, c.leaves.color.y, c.leaves.color.z});
+        o["size"] = c.leaves.size;
+        o["perBranch"] = c.leaves.perBranch;
+        break;
+    case SketchOp::Spread:
+        break;
+    }
 }
 
 Out commandJson(const Command& command)
@@ -283,6 +398,7 @@ Out commandJson(const Command& command)
                    },
                    [&](const AddTree& c) { o["tree"] = Out(detail::treeJson(c.tree)); },
                    [&](const DeleteTree& c) { o["tree"] = c.tree; },
+                   [&](const SketchEdit& c) { sketchInto(o, c); },
                },
                command);
     return o;

@@ -3,6 +3,10 @@
 #include "expand.h"
 #include "overloaded.h"
 #include "scene_load.h"
+#include "terrain.h"
+
+#include "growth/sketch/sketch_camera.h"
+#include "growth/sketch/sketch_edit.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +18,52 @@ void add(Vec3& p, const Vec3& d)
 {
     for (int i = 0; i < 3; ++i)
         p[size_t(i)] += d[size_t(i)];
+}
+
+constexpr const char* kSketchOpNames[] = {"sketchBranch", "stroke", "spread", "predict", "pick", "propagate",
+                                          "sketchLeaves"};
+
+// A world camera in the tree's own frame: the inverse of the placement the renderer applies (base on
+// the terrain, rotation about +Y, uniform scale).
+sketch::SketchCamera localCamera(const Scene& scene, const Tree& tree, const sketch::SketchCamera& world)
+{
+    glm::dvec3 base(tree.position[0],
+                    double(terrainHeight(scene, float(tree.position[0]), float(tree.position[1]))), tree.position[1]);
+    double rotation = tree.rotation ? double(float(*tree.rotation * (3.14159265358979323846 / 180.0))) : 0.0;
+    sketch::SketchCamera local = sketch::treeLocalCamera(world, base, rotation);
+    double scale = tree.scale ? *tree.scale : 1.0;
+    local.position /= scale;
+    local.target /= scale;
+    return local;
+}
+
+sketch::EditResult runSketchOp(const Scene& scene, Tree& tree, const SketchEdit& c)
+{
+    sketch::SketchTree& t = *tree.sketch;
+    std::optional<sketch::SketchCamera> cam;
+    if (c.camera)
+        cam = localCamera(scene, tree, *c.camera);
+    auto needCamera = [&]() -> sketch::EditResult { return {false, "camera", "this operation needs a camera"}; };
+    switch (c.op) {
+    case SketchOp::Branch:
+        return cam ? sketch::sketchBranch(t, *cam, c.left, c.right) : needCamera();
+    case SketchOp::Stroke:
+        return cam ? sketch::applyStroke(t, *cam, c.points) : needCamera();
+    case SketchOp::Spread:
+        return sketch::spreadTree(t, cam);
+    case SketchOp::Predict:
+        return sketch::predict(t, c.branch, treeSeed(scene, tree));
+    case SketchOp::Pick:
+        if (c.points.empty())
+            return sketch::pick(t, c.branches);
+        return cam ? sketch::pickLasso(t, *cam, c.points) : needCamera();
+    case SketchOp::Propagate:
+        return sketch::propagate(t, c.branch);
+    case SketchOp::Leaves:
+        t.leaves = c.leaves;
+        return {};
+    }
+    return {false, "op", "unknown sketch operation"};
 }
 
 void setParams(GrowthParams& g, const GrowthParams& from, uint32_t fields)
@@ -39,6 +89,7 @@ public:
                                     [&](const SetTreeSeed& c) { return setTreeSeed(c); },
                                     [&](const AddTree& c) { return addTree(c); },
                                     [&](const DeleteTree& c) { return deleteTree(c); },
+                                    [&](const SketchEdit& c) { return sketchEdit(c); },
                                 },
                                 command);
         if (!result_.ok)
@@ -228,6 +279,19 @@ private:
         return fail("/tree", "no tree with id " + std::to_string(c.tree));
     }
 
+    bool sketchEdit(const SketchEdit& c)
+    {
+        std::optional<Editing> e = begin(c.tree);
+        if (!e)
+            return false;
+        if (!e->tree.sketch)
+            return fail("/tree", "tree " + std::to_string(c.tree) + " is not a sketched tree (add one with addTree and \"sketch\": {})");
+        sketch::EditResult r = runSketchOp(scene_, e->tree, c);
+        if (!r.ok)
+            return fail(r.field.empty() ? "" : "/" + r.field, r.error);
+        return commit(*e);
+    }
+
     Scene& scene_;
     const ApplyOptions& options_;
     ApplyResult result_;
@@ -246,9 +310,12 @@ const char* commandName(const Command& command)
                           [](const SetTreeSeed&) { return "setTreeSeed"; },
                           [](const AddTree&) { return "addTree"; },
                           [](const DeleteTree&) { return "deleteTree"; },
+                          [](const SketchEdit& c) { return sketchOpName(c.op); },
                       },
                       command);
 }
+
+const char* sketchOpName(SketchOp op) { return kSketchOpNames[int(op)]; }
 
 uint32_t commandTree(const Command& command)
 {

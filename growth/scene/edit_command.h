@@ -14,6 +14,8 @@
 #include "load_error.h"
 #include "scene.h"
 
+#include <glm/vec2.hpp>
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -87,8 +89,30 @@ struct DeleteTree {
     bool operator==(const DeleteTree&) const = default;
 };
 
+// A sketch operation on a sketched tree (growth/sketch/sketch_edit.h; scenes/README.md, "Sketch
+// commands"). Cameras are in world metres and strokes in that camera's pixels, exactly what the window
+// saw, so replaying a logged drawing gives the same tree. Which fields an op reads: kSketchOps in
+// edit_command.cpp and the script reader.
+enum class SketchOp : uint8_t { Branch, Stroke, Spread, Predict, Pick, Propagate, Leaves };
+
+struct SketchEdit {
+    uint32_t tree = 0;
+    SketchOp op = SketchOp::Branch;
+    std::optional<sketch::SketchCamera> camera; // Branch, Stroke, a lasso Pick; Spread optionally
+    std::vector<glm::dvec2> left, right;        // Branch: the two outline strokes
+    std::vector<glm::dvec2> points;             // Stroke: the stroke; Pick: a lasso polygon
+    uint32_t branch = 0;                        // Predict, Propagate
+    std::vector<uint32_t> branches;             // Pick by id
+    sketch::SketchLeaves leaves;                // Leaves
+    bool operator==(const SketchEdit&) const = default;
+};
+
+// The script name of a sketch op ("sketchBranch", "stroke", "spread", "predict", "pick", "propagate",
+// "sketchLeaves").
+const char* sketchOpName(SketchOp op);
+
 using Command = std::variant<SetVolume, MoveVolume, SetVolumeParams, AddVolume, DeleteVolume, SetTreeSeed, AddTree,
-                             DeleteTree>;
+                             DeleteTree, SketchEdit>;
 
 // The command's name in scripts ("setVolume", ...).
 const char* commandName(const Command& command);

@@ -153,7 +153,13 @@ public:
         place(t, tree.position);
         const uint64_t seed = treeSeed(scene_, tree);
         const Species* sp = tree.species ? findSpecies(scene_, *tree.species) : nullptr;
-        if (!tree.volumes.empty()) {
+        if (tree.sketch) {
+            t.rotation = tree.rotation ? rad(*tree.rotation) : 0.0f;
+            t.scale = tree.scale ? float(*tree.scale) : 1.0f;
+            t.templateKey = growth::hash64(growth::hash64(seed, kExplicitKeySalt), tree.id);
+            t.spec.seed = seed;
+            t.spec.sketch = std::make_shared<const sketch::SketchTree>(*tree.sketch);
+        } else if (!tree.volumes.empty()) {
             t.species = tree.species.value_or("");
             t.rotation = tree.rotation ? rad(*tree.rotation) : 0.0f;
             t.scale = tree.scale ? float(*tree.scale) : 1.0f;
@@ -165,7 +171,7 @@ public:
         } else if (sp) {
             fromSpecies(t, *sp, seed, tree.rotation, tree.scale);
         } else {
-            errors_.push_back({file_, ptr, "needs a species or volumes"});
+            errors_.push_back({file_, ptr, "needs a species, volumes or a sketch"});
             return std::nullopt;
         }
         if (!check(t, ptr))
@@ -382,7 +388,7 @@ UniqueTreeResult uniqueTree(const Scene& scene, uint32_t id, const std::string& 
             tree = &scene.trees[i];
             result.treeIndex = int(i);
         }
-    if (tree && !tree->volumes.empty()) {
+    if (tree && (!tree->volumes.empty() || tree->sketch)) {
         result.tree = *tree;
         return result;
     }

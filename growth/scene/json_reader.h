@@ -34,6 +34,7 @@ public:
     Reader(std::string file, std::vector<LoadError>& errors) : file_(std::move(file)), errors_(errors) {}
 
     const std::string& file() const { return file_; }
+    size_t errorCount() const { return errors_.size(); }
 
     void error(const std::string& ptr, std::string reason) { errors_.push_back({file_, ptr, std::move(reason)}); }
 

@@ -14,7 +14,8 @@
 
 namespace scene::detail {
 
-inline constexpr int kFormatVersion = 1;
+inline constexpr int kFormatVersion = 1;      // species presets
+inline constexpr int kSceneFormatVersion = 2; // scenes: 1, or 2 with sketched trees
 inline constexpr int kMaxBudget = 1000000;
 inline constexpr size_t kMaxTreeVolumes = 64;
 inline constexpr size_t kMaxTemplates = 16;
@@ -26,7 +27,8 @@ double length(const Vec3& v);
 bool normalizeKeepingUnit(Vec3& v);
 
 // Checks "format" and "version" of a file; false (after reporting) when the rest cannot be read.
-bool readHeader(Reader& r, const Json& root, std::string_view format);
+// Versions 1 to `newest` are read; `version` receives the file's.
+bool readHeader(Reader& r, const Json& root, std::string_view format, int newest = kFormatVersion, int* version = nullptr);
 
 // The body of a species (inline in a scene, or under "species" in a preset file).
 bool readSpeciesBody(Reader& r, const Json& j, const std::string& ptr, int budget, Species& s);

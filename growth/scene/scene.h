@@ -1,4 +1,4 @@
-// The scene Document: what a `sylva-scene` v1 file holds (scenes/README.md documents every field).
+// The scene Document: what a `sylva-scene` file (version 1, or 2 with sketched trees) holds (scenes/README.md documents every field).
 //
 // Plain values, compared with operator== (load, save and load again gives an equal Document). Units:
 // metres, Y up, angles in DEGREES (the growth library takes radians: expand.h converts). Real numbers
@@ -6,6 +6,8 @@
 // file gave them, so saving writes back what was read. The loader (scene_load.h) guarantees every
 // range stated here; a Document built by hand must respect them before saveScene() or expandScene().
 #pragma once
+
+#include "growth/sketch/sketch_tree.h"
 
 #include <array>
 #include <cstdint>
@@ -143,6 +145,9 @@ struct Tree {
     std::optional<double> scale;        // uniform instance scale, (0, 100]; default 1 (variants: random)
     std::optional<std::string> species; // a species name; required when volumes is empty
     std::vector<Volume> volumes;        // 0..64; non-empty: this tree's own volumes, overriding the species
+    // Format version 2: a tree made by sketching (growth/sketch/, docs/sketch-model.md) instead of from
+    // volumes or a species; then volumes is empty and species unset.
+    std::optional<sketch::SketchTree> sketch;
     bool operator==(const Tree&) const = default;
 };
 

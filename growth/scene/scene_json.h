@@ -10,7 +10,9 @@ namespace scene::detail {
 
 // Exactly what serializeScene() writes for one tree or one volume (non-finite numbers stay numbers, so
 // the reader reports them as out of range).
-nlohmann::json treeJson(const Tree& tree);
+// With sketchBody false a sketched tree's "sketch" is written empty ({}), for checks that look at the
+// sketch apart (checkTree).
+nlohmann::json treeJson(const Tree& tree, bool sketchBody = true);
 nlohmann::json volumeJson(const Volume& volume);
 
 } // namespace scene::detail

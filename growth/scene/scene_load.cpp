@@ -7,7 +7,7 @@ namespace scene {
 namespace detail {
 
 // Checks "format" and "version" of a file; false (after reporting) when the rest cannot be read.
-bool readHeader(Reader& r, const Json& root, std::string_view format)
+bool readHeader(Reader& r, const Json& root, std::string_view format, int newest, int* version)
 {
     if (!root.is_object()) {
         r.error("", std::string("expected a JSON object at the top level, got ") + root.type_name());
@@ -30,11 +30,14 @@ bool readHeader(Reader& r, const Json& root, std::string_view format)
             r.wrongType(v, p, "an integer");
             return false;
         }
-        if (v.is_number_unsigned() ? v.get<uint64_t>() != uint64_t(kFormatVersion) : true) {
+        if (!v.is_number_unsigned() || v.get<uint64_t>() < 1 || v.get<uint64_t>() > uint64_t(newest)) {
             std::string n = v.is_number_unsigned() ? std::to_string(v.get<uint64_t>()) : std::to_string(v.get<int64_t>());
-            r.error(p, "unsupported version " + n + " (this Sylva reads " + std::to_string(kFormatVersion) + ")");
+            std::string reads = newest == 1 ? "1" : "1 to " + std::to_string(newest);
+            r.error(p, "unsupported version " + n + " (this Sylva reads " + reads + ")");
             return false;
         }
+        if (version)
+            *version = int(v.get<uint64_t>());
         return true;
     });
 }

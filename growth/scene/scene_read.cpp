@@ -20,7 +20,7 @@ public:
 
     void read(const Json& root)
     {
-        if (!readHeader(r_, root, "sylva-scene"))
+        if (!readHeader(r_, root, "sylva-scene", kSceneFormatVersion, &version_))
             return;
         r_.object(root, "", {"format", "version", "seed", "branchBudget", "light", "terrain", "cameras", "species",
                              "trees", "scatter"});
@@ -169,7 +169,9 @@ private:
     {
         Tree t;
         bool idOk = false;
-        if (!TreeReader(r_, scene_.branchBudget, scene_.terrain, declaredSpecies_).readTree(j, ptr, t, idOk))
+        TreeReader reader(r_, scene_.branchBudget, scene_.terrain, declaredSpecies_);
+        reader.allowSketches(version_ >= 2);
+        if (!reader.readTree(j, ptr, t, idOk))
             return;
         if (idOk)
             explicitIds_.push_back({t.id, ptr});
@@ -322,6 +324,7 @@ private:
     std::filesystem::path baseDir_;
     Scene scene_;
     std::set<std::string> declaredSpecies_; // names of species read, even with errors (no cascades)
+    int version_ = 1;
     std::vector<std::pair<uint32_t, std::string>> explicitIds_;
     std::vector<ScatterIds> scatterIds_;
 };

@@ -3,6 +3,7 @@
 #include "growth_param_json.h"
 #include "json_write.h"
 #include "scene_json.h"
+#include "sketch_json.h"
 
 #include <nlohmann/json.hpp>
 
@@ -71,7 +72,7 @@ Json volume(const Volume& v)
     return o;
 }
 
-Json tree(const Tree& t)
+Json tree(const Tree& t, bool sketchBody = true)
 {
     Json j = Json::object();
     j["id"] = t.id;
@@ -90,14 +91,25 @@ Json tree(const Tree& t)
             vs.push_back(volume(v));
         j["volumes"] = std::move(vs);
     }
+    if (t.sketch)
+        j["sketch"] = sketchBody ? detail::sketchJson(*t.sketch) : Json::object();
     return j;
+}
+
+// Version 2 only when the file needs it (a sketched tree), so version 1 files save as they were.
+int formatVersion(const Scene& s)
+{
+    for (const Tree& t : s.trees)
+        if (t.sketch)
+            return 2;
+    return 1;
 }
 
 Json toJson(const Scene& s)
 {
     Json o = Json::object();
     o["format"] = "sylva-scene";
-    o["version"] = 1;
+    o["version"] = formatVersion(s);
     o["seed"] = s.seed;
     if (s.branchBudget != Scene{}.branchBudget)
         o["branchBudget"] = s.branchBudget;
@@ -232,7 +244,7 @@ std::string text(const Json& j)
 
 namespace detail {
 
-nlohmann::json treeJson(const Tree& t) { return nlohmann::json(tree(t)); }
+nlohmann::json treeJson(const Tree& t, bool sketchBody) { return nlohmann::json(tree(t, sketchBody)); }
 
 nlohmann::json volumeJson(const Volume& v) { return nlohmann::json(volume(v)); }
 

@@ -2,8 +2,11 @@
 #include "growth_param_table.h"
 #include "load_parts.h"
 #include "scene_json.h"
+#include "sketch_json.h"
 #include "terrain.h"
 #include "tree_reader.h"
+
+#include "growth/sketch/sketch_check.h"
 
 #include <cmath>
 #include <limits>
@@ -218,7 +221,7 @@ void TreeReader::checkVolumeGraph(const std::vector<Volume>& vs, const std::vect
 
 bool TreeReader::readTree(const Json& j, const std::string& ptr, Tree& t, bool& idOk)
 {
-    if (!r_.object(j, ptr, {"id", "position", "seed", "rotation", "scale", "species", "volumes"}))
+    if (!r_.object(j, ptr, {"id", "position", "seed", "rotation", "scale", "species", "volumes", "sketch"}))
         return false;
     idOk = r_.field(j, ptr, "id", true, [&](const Json& v, const std::string& p) { return r_.u32(v, p, t.id); });
     r_.field(j, ptr, "position", true, [&](const Json& v, const std::string& p) {
@@ -255,8 +258,23 @@ bool TreeReader::readTree(const Json& j, const std::string& ptr, Tree& t, bool& 
         checkVolumeGraph(t.volumes, ok, p);
         return true;
     });
-    if (!j.contains("volumes") && !j.contains("species"))
-        r_.error(ptr, "needs a species or volumes");
+    r_.field(j, ptr, "sketch", false, [&](const Json& v, const std::string& p) {
+        if (!sketches_) {
+            r_.error(p, "sketched trees need format version 2");
+            return false;
+        }
+        if (j.contains("volumes") || j.contains("species")) {
+            r_.error(p, "a sketched tree has no volumes or species");
+            return false;
+        }
+        sketch::SketchTree sk;
+        if (!readSketch(r_, v, p, sk))
+            return false;
+        t.sketch = std::move(sk);
+        return true;
+    });
+    if (!j.contains("volumes") && !j.contains("species") && !j.contains("sketch"))
+        r_.error(ptr, "needs a species, volumes or a sketch");
     return true;
 }
 
@@ -275,9 +293,16 @@ TreeCheck checkTree(const Scene& scene, const Tree& tree, const std::string& fil
         Reader r(fileName, check.errors);
         Tree t;
         bool idOk = false;
-        detail::TreeReader(r, scene.branchBudget, scene.terrain, species).readTree(detail::treeJson(tree), pointer, t, idOk);
-        if (check.errors.empty())
+        // A sketch is checked apart: its numbers go through JSON unchanged, and writing thousands of
+        // branches out and back for every edit would cost more than the edit.
+        detail::TreeReader(r, scene.branchBudget, scene.terrain, species).readTree(detail::treeJson(tree, false), pointer, t, idOk);
+        if (tree.sketch)
+            if (sketch::SketchProblem p = sketch::checkSketch(*tree.sketch); !p.ok())
+                check.errors.push_back({fileName, pointer + "/sketch" + p.pointer, p.reason});
+        if (check.errors.empty()) {
+            t.sketch = tree.sketch;
             check.tree = std::move(t);
+        }
     } catch (const std::exception& e) {
         check.errors.push_back({fileName, pointer, std::string("internal error while checking: ") + e.what()});
     }

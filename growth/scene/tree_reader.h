@@ -40,11 +40,15 @@ public:
     // are the caller's to check.
     void readParams(const Json& obj, const std::string& ptr, GrowthParams& g);
 
+    // Whether a tree may hold a "sketch" (scene format version 2; edit scripts always).
+    void allowSketches(bool allow) { sketches_ = allow; }
+
 private:
     Reader& r_;
     int budget_;
     const Terrain& terrain_;
     const std::set<std::string>& species_;
+    bool sketches_ = true;
 };
 
 } // namespace scene::detail

@@ -56,7 +56,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"overflow_number.json", "/trees/0/position/0", "1e999"},
         BadCase{"truncated.json", "/trees/0/volumes/0/ct/2", "unexpected end of input"},
         BadCase{"binary_garbage.json", "", "invalid JSON at byte"},
-        BadCase{"unsupported_version.json", "/version", "unsupported version 2 (this Sylva reads 1)"},
+        BadCase{"unsupported_version.json", "/version", "unsupported version 3 (this Sylva reads 1 to 2)"},
         BadCase{"dangling_parent.json", "/trees/0/volumes/1/parent", "dangling parent 5"},
         BadCase{"cyclic_parent.json", "/trees/0/volumes/1/parent", "cyclic parent chain 1 -> 2 -> 1"},
         BadCase{"parent_after.json", "/trees/0/volumes/1/parent", "must come earlier"},

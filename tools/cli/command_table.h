@@ -36,6 +36,7 @@ int runRender(int argc, char** argv);
 int runExport(int argc, char** argv);
 int runReplay(int argc, char** argv);
 int runFit(int argc, char** argv);
+int runInspect(int argc, char** argv);
 int runView(int argc, char** argv);
 int runBench(int argc, char** argv);
 int runBenchGrow(int argc, char** argv);

@@ -55,11 +55,15 @@ public:
     {
         TemplateMeshes out;
         const growth::TreeResult& tree = *t.tree;
-        if (!tree.bark.vertices.empty() && !tree.bark.indices.empty()) {
+        // A sketched tree's predicted branches (the bark's tail) are suggestions, not part of the tree.
+        const size_t vertexCount = tree.bark.vertices.size() - tree.predictedVertices;
+        const std::span<const uint32_t> indices(tree.bark.indices.data(), tree.bark.indices.size() - tree.predictedIndices);
+        if (vertexCount != 0 && !indices.empty()) {
             positions_.clear();
             normals_.clear();
             uvs_.clear();
-            for (const growth::BarkVertex& v : tree.bark.vertices) {
+            for (size_t i = 0; i < vertexCount; ++i) {
+                const growth::BarkVertex& v = tree.bark.vertices[i];
                 positions_.push_back(v.position);
                 normals_.push_back(decodeNormal(v.normal));
                 uvs_.push_back(v.uv);
@@ -68,12 +72,12 @@ public:
             p.attributes["POSITION"] = writer_.addVec3(positions_, TINYGLTF_TARGET_ARRAY_BUFFER, true);
             p.attributes["NORMAL"] = writer_.addVec3(normals_, TINYGLTF_TARGET_ARRAY_BUFFER, false);
             p.attributes["TEXCOORD_0"] = writer_.addVec2(uvs_, TINYGLTF_TARGET_ARRAY_BUFFER);
-            p.indices = writer_.addIndices(tree.bark.indices);
+            p.indices = writer_.addIndices(indices);
             p.material = barkMaterial(t);
             out.bark = writer_.addMesh(t.name + " bark", std::move(p));
-            stats.vertices += tree.bark.vertices.size();
-            stats.triangles += tree.bark.triangleCount();
-            out.triangles += tree.bark.triangleCount();
+            stats.vertices += vertexCount;
+            stats.triangles += indices.size() / 3;
+            out.triangles += indices.size() / 3;
         }
         if (options_.leaves && !tree.leaves.empty()) {
             positions_.clear();

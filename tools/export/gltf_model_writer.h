@@ -14,6 +14,7 @@
 
 #include <limits>
 #include <string>
+#include <span>
 #include <vector>
 
 namespace sylva::gltf {
@@ -89,7 +90,7 @@ public:
         return addAccessor(view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, rgba.size() / 4, true);
     }
 
-    int addIndices(const std::vector<uint32_t>& indices)
+    int addIndices(std::span<const uint32_t> indices)
     {
         int view = addView(indices.data(), indices.size() * sizeof(uint32_t), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
         return addAccessor(view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, indices.size());

@@ -1,0 +1,148 @@
+#include "cut_stroke.h"
+
+#include "branch_axis.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sketch {
+namespace {
+
+double cross2(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
+
+// Where segments pq and ab properly cross: the fraction along ab, or a negative number. A crossing
+// at ab's very start counts, at its end not, so a stroke through a joint of the axis counts once.
+double crossing(glm::dvec2 p, glm::dvec2 q, glm::dvec2 a, glm::dvec2 b)
+{
+    glm::dvec2 r = q - p, s = b - a;
+    double d = cross2(r, s);
+    if (std::fabs(d) < 1e-12)
+        return -1;
+    double t = cross2(a - p, s) / d, u = cross2(a - p, r) / d;
+    return t >= 0 && t < 1 && u >= 0 && u < 1 ? u : -1;
+}
+
+} // namespace
+
+void StrokeHitTest::begin(const SketchTree& tree, const SketchCamera& camera)
+{
+    tree_ = &tree;
+    CameraModel cam(camera);
+    branches_.assign(tree.branches.size(), {});
+    depth_.assign(tree.branches.size(), 0);
+    stroke_.clear();
+    for (size_t i = 0; i < tree.branches.size(); ++i) {
+        Projected& p = branches_[i];
+        p.axis = projected(cam, axisOf(tree.branches[i].shape->outline).points);
+        p.lo = p.hi = p.axis.empty() ? glm::dvec2(0) : p.axis[0];
+        for (glm::dvec2 q : p.axis) {
+            p.lo = glm::min(p.lo, q);
+            p.hi = glm::max(p.hi, q);
+        }
+        int parent = tree.branches[i].parent == kNoParent ? -1 : findBranch(tree, tree.branches[i].parent);
+        depth_[i] = parent >= 0 ? depth_[size_t(parent)] + 1 : 0;
+    }
+}
+
+void StrokeHitTest::add(glm::dvec2 point)
+{
+    if (!std::isfinite(point.x) || !std::isfinite(point.y))
+        return;
+    stroke_.push_back(point);
+    if (stroke_.size() < 2)
+        return;
+    glm::dvec2 p = stroke_[stroke_.size() - 2], q = point;
+    glm::dvec2 lo = glm::min(p, q), hi = glm::max(p, q);
+    for (Projected& b : branches_) {
+        if (hi.x < b.lo.x || lo.x > b.hi.x || hi.y < b.lo.y || lo.y > b.hi.y)
+            continue;
+        for (size_t s = 0; s + 1 < b.axis.size(); ++s) {
+            double u = crossing(p, q, b.axis[s], b.axis[s + 1]);
+            if (u < 0)
+                continue;
+            if (b.crossings++ == 0) {
+                b.firstSegment = s;
+                b.firstU = u;
+            }
+        }
+    }
+}
+
+StrokeTarget StrokeHitTest::target() const
+{
+    StrokeTarget best;
+    int bestDepth = 0;
+    for (size_t i = 0; i < branches_.size(); ++i) {
+        const Projected& b = branches_[i];
+        if (b.crossings == 0)
+            continue;
+        bool better = best.branch < 0 || b.crossings > best.crossings ||
+                      (b.crossings == best.crossings && depth_[i] < bestDepth);
+        if (!better)
+            continue;
+        best.branch = int(i);
+        best.id = tree_->branches[i].id;
+        best.crossings = b.crossings;
+        best.cutAt = arcAtSample(axisOf(tree_->branches[i].shape->outline), b.firstSegment, b.firstU);
+        bestDepth = depth_[i];
+    }
+    return best;
+}
+
+namespace {
+
+// The branch truncated at normalized arc length c; children beyond it go, those below keep their
+// place in the world (positions rescaled to the shorter axis).
+void cutBranch(SketchTree& tree, int index, double c)
+{
+    SketchBranch& b = tree.branches[size_t(index)];
+    Axis axis = axisOf(b.shape->outline);
+    double sample = sampleAt(axis, c);
+    BranchShape shape = *b.shape;
+    shape.outline = truncated(shape.outline, sample);
+    if (shape.drawn)
+        shape.drawn = truncated(*shape.drawn, sample);
+    b = withShape(b, std::move(shape));
+    const uint32_t id = b.id;
+    std::vector<char> gone(tree.branches.size(), 0);
+    for (size_t i = 0; i < tree.branches.size(); ++i) {
+        SketchBranch& child = tree.branches[i];
+        if (child.parent != id)
+            continue;
+        if (child.position > c)
+            gone[i] = 1;
+        else
+            child.position = std::min(1.0, child.position / c);
+    }
+    removeSubtrees(tree, std::move(gone));
+}
+
+} // namespace
+
+EditResult applyStroke(SketchTree& tree, const SketchCamera& camera, const Stroke& points)
+{
+    if (points.size() < 2)
+        return {false, "points", "a stroke needs at least 2 points"};
+    StrokeHitTest hits;
+    hits.begin(tree, camera);
+    for (glm::dvec2 p : points)
+        hits.add(p);
+    StrokeTarget t = hits.target();
+    if (t.branch < 0)
+        return {false, "points", "the stroke crosses no branch"};
+    const double length = axisOf(tree.branches[size_t(t.branch)].shape->outline).length();
+    if (t.erase() || t.cutAt * length < 1e-3) {
+        std::vector<char> gone(tree.branches.size(), 0);
+        gone[size_t(t.branch)] = 1;
+        removeSubtrees(tree, std::move(gone));
+        if (tree.branches.empty())
+            tree.spread = false;
+    } else {
+        cutBranch(tree, t.branch, t.cutAt);
+    }
+    return {};
+}
+
+} // namespace sketch

@@ -1,0 +1,60 @@
+#include "sketch_tree.h"
+
+#include <algorithm>
+
+namespace sketch {
+namespace {
+
+constexpr const char* kKindNames[] = {"sketched", "predicted", "picked"};
+
+} // namespace
+
+int findBranch(const SketchTree& tree, uint32_t id)
+{
+    auto it = std::lower_bound(tree.branches.begin(), tree.branches.end(), id,
+                               [](const SketchBranch& b, uint32_t v) { return b.id < v; });
+    return it != tree.branches.end() && it->id == id ? int(it - tree.branches.begin()) : -1;
+}
+
+std::vector<std::vector<int>> childrenOf(const SketchTree& tree)
+{
+    std::vector<std::vector<int>> children(tree.branches.size());
+    for (size_t i = 0; i < tree.branches.size(); ++i) {
+        int p = tree.branches[i].parent == kNoParent ? -1 : findBranch(tree, tree.branches[i].parent);
+        if (p >= 0)
+            children[size_t(p)].push_back(int(i));
+    }
+    return children;
+}
+
+void removeSubtrees(SketchTree& tree, std::vector<char> marked)
+{
+    marked.resize(tree.branches.size(), 0);
+    // Parents precede children, so one pass in order marks every descendant.
+    for (size_t i = 0; i < tree.branches.size(); ++i) {
+        if (marked[i] || tree.branches[i].parent == kNoParent)
+            continue;
+        int p = findBranch(tree, tree.branches[i].parent);
+        if (p < 0 || marked[size_t(p)])
+            marked[i] = 1;
+    }
+    size_t out = 0;
+    for (size_t i = 0; i < tree.branches.size(); ++i)
+        if (!marked[i])
+            tree.branches[out++] = std::move(tree.branches[i]);
+    tree.branches.resize(out);
+    if (findBranch(tree, tree.prediction.branch) < 0)
+        tree.prediction = {};
+}
+
+const char* kindName(BranchKind kind) { return kKindNames[int(kind)]; }
+
+std::optional<BranchKind> kindFromName(const std::string& name)
+{
+    for (int i = 0; i < 3; ++i)
+        if (name == kKindNames[i])
+            return BranchKind(i);
+    return std::nullopt;
+}
+
+} // namespace sketch
