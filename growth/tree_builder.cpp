@@ -31,14 +31,14 @@ void TreeBuilder::build(const TreeSpec& spec, TreeResult& out, const BuildOption
     if (spec.sketch) {
         if (!sketchMesher_)
             sketchMesher_ = std::make_unique<sketch::SketchMesher>();
-        sketchMesher_->build(*spec.sketch, spec.seed, options.mesh, out);
-    } else {
-        grower_.reset(spec);
-        out.skeleton = grower_.grow(options.maxSteps);
-        mesher_.mesh(out.skeleton, options.mesh, out.bark);
-        out.predictedVertices = out.predictedIndices = 0;
-        placeLeaves(out.skeleton, grower_.spec(), out.leaves);
+        sketchMesher_->build(*spec.sketch, spec.seed, options.mesh, out); // sets the bounds too
+        return;
     }
+    grower_.reset(spec);
+    out.skeleton = grower_.grow(options.maxSteps);
+    mesher_.mesh(out.skeleton, options.mesh, out.bark);
+    out.predictedVertices = out.predictedIndices = 0;
+    placeLeaves(out.skeleton, grower_.spec(), out.leaves);
     setBounds(out);
 }
 

@@ -21,16 +21,17 @@ void main()
     float dhdx = dFdx(height), dhdy = dFdy(height);
     vec3 r1 = cross(dpdy, n), r2 = cross(n, dpdx);
     float det = dot(dpdx, r1);
-    if (abs(det) > 1e-12) {
+    bool suggestion = barkColor.w > 1.5; // plain light blue: no bark texture, no bump
+    if (abs(det) > 1e-12 && !suggestion) {
         vec3 grad = sign(det) * (dhdx * r1 + dhdy * r2);
         n = normalize(abs(det) * n - 0.6 * grad);
     }
 
-    vec3 albedo = bark * barkColor.rgb * 1.2;
+    vec3 albedo = suggestion ? barkColor.rgb * 0.8 : bark * barkColor.rgb * 1.2;
     vec3 sun = frame.sunDirection.xyz;
     float diffuse = max(dot(n, sun), 0.0) * sunVisibility(barkLight);
     vec3 color = albedo * (ambient(n) + frame.sunColor.rgb * diffuse);
-    if (barkColor.w > 0.5)
+    if (mod(barkColor.w, 2.0) > 0.5)
         color = mix(color, vec3(1.0, 0.75, 0.2), 0.35);
     outColor = vec4(displayColor(mix(color, barkFog.rgb, barkFog.a)), 1.0);
 }

@@ -21,8 +21,8 @@ void main()
     barkNormal = rotateByQuaternion(inst.rotation, normalize(inNormal.xyz));
     barkUv = inUv;
     // A vertex whose normal has w > 0 belongs to a suggestion (a sketched tree's predicted branch):
-    // drawn light blue whatever the tree's bark.
-    barkColor = inNormal.w > 0.5 ? vec4(0.55, 0.78, 1.0, inst.barkColor.w) : inst.barkColor;
+    // drawn plain light blue whatever the tree's bark; w + 2 tells the fragment stage.
+    barkColor = inNormal.w > 0.5 ? vec4(0.55, 0.78, 1.0, inst.barkColor.w + 2.0) : inst.barkColor;
     barkLight = lightSpace(world, barkNormal);
     barkFog = fogAt(world);
     mat4 viewProj = draw.pass == kPassShadow ? frame.lightViewProj

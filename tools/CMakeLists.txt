@@ -33,6 +33,7 @@ add_library(sylva_app STATIC
   bench/bench_forest.cpp
   bench/bench_edit.cpp
   bench/bench_render.cpp
+  bench/bench_sketch.cpp
   bench/cmd_bench.cpp
   view/camera.cpp
   view/picking.cpp

@@ -247,6 +247,18 @@ private:
                 ok = readPick(j, ptr, c) && ok;
             if (op == SketchOp::Leaves)
                 ok = readLeaves(j, ptr, c.leaves) && ok;
+            if (op == SketchOp::Spread)
+                ok = r_.field(j, ptr, "rule", false, [&](const Json& v, const std::string& p) {
+                    std::string rule;
+                    if (!r_.string(v, p, rule))
+                        return false;
+                    if (rule != "bounded" && rule != "thesis") {
+                        r_.error(p, "expected \"bounded\" or \"thesis\", got \"" + rule + "\"");
+                        return false;
+                    }
+                    c.rule = rule == "thesis" ? sketch::SpreadRule::Thesis : sketch::SpreadRule::Bounded;
+                    return true;
+                }) && ok;
             return ok;
         });
     }
@@ -286,7 +298,7 @@ private:
 
     bool sketchBranch(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Branch, {"op", "tree", "camera", "left", "right"}, o); }
     bool stroke(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Stroke, {"op", "tree", "camera", "points"}, o); }
-    bool spread(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Spread, {"op", "tree", "camera"}, o); }
+    bool spread(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Spread, {"op", "tree", "camera", "rule"}, o); }
     bool predict(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Predict, {"op", "tree", "branch"}, o); }
     bool pick(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Pick, {"op", "tree", "branches", "lasso", "camera"}, o); }
     bool propagate(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Propagate, {"op", "tree", "branch"}, o); }
@@ -359,6 +371,8 @@ void sketchInto(Out& o, const SketchEdit& c)
         o["perBranch"] = c.leaves.perBranch;
         break;
     case SketchOp::Spread:
+        if (c.rule)
+            o["rule"] = *c.rule == sketch::SpreadRule::Thesis ? "thesis" : "bounded";
         break;
     }
 }

@@ -23,9 +23,9 @@ void add(Vec3& p, const Vec3& d)
 constexpr const char* kSketchOpNames[] = {"sketchBranch", "stroke", "spread", "predict", "pick", "propagate",
                                           "sketchLeaves"};
 
-// A world camera in the tree's own frame: the inverse of the placement the renderer applies (base on
-// the terrain, rotation about +Y, uniform scale).
-sketch::SketchCamera localCamera(const Scene& scene, const Tree& tree, const sketch::SketchCamera& world)
+} // namespace
+
+sketch::SketchCamera treeLocalSketchCamera(const Scene& scene, const Tree& tree, const sketch::SketchCamera& world)
 {
     glm::dvec3 base(tree.position[0],
                     double(terrainHeight(scene, float(tree.position[0]), float(tree.position[1]))), tree.position[1]);
@@ -37,12 +37,14 @@ sketch::SketchCamera localCamera(const Scene& scene, const Tree& tree, const ske
     return local;
 }
 
+namespace {
+
 sketch::EditResult runSketchOp(const Scene& scene, Tree& tree, const SketchEdit& c)
 {
     sketch::SketchTree& t = *tree.sketch;
     std::optional<sketch::SketchCamera> cam;
     if (c.camera)
-        cam = localCamera(scene, tree, *c.camera);
+        cam = treeLocalSketchCamera(scene, tree, *c.camera);
     auto needCamera = [&]() -> sketch::EditResult { return {false, "camera", "this operation needs a camera"}; };
     switch (c.op) {
     case SketchOp::Branch:
@@ -50,6 +52,8 @@ sketch::EditResult runSketchOp(const Scene& scene, Tree& tree, const SketchEdit&
     case SketchOp::Stroke:
         return cam ? sketch::applyStroke(t, *cam, c.points) : needCamera();
     case SketchOp::Spread:
+        if (c.rule)
+            t.spreadRule = *c.rule;
         return sketch::spreadTree(t, cam);
     case SketchOp::Predict:
         return sketch::predict(t, c.branch, treeSeed(scene, tree));

@@ -104,8 +104,14 @@ struct SketchEdit {
     uint32_t branch = 0;                        // Predict, Propagate
     std::vector<uint32_t> branches;             // Pick by id
     sketch::SketchLeaves leaves;                // Leaves
+    std::optional<sketch::SpreadRule> rule;     // Spread: the rule to spread by from now on (default: the tree's)
     bool operator==(const SketchEdit&) const = default;
 };
+
+// A camera given in world metres as tree `tree` sees it (tree-local: the inverse of the placement the
+// renderer applies: base on the terrain, rotation about +Y, uniform scale). What SketchEdit does with
+// its camera; the window uses it to preview what a stroke will do.
+sketch::SketchCamera treeLocalSketchCamera(const Scene& scene, const Tree& tree, const sketch::SketchCamera& world);
 
 // The script name of a sketch op ("sketchBranch", "stroke", "spread", "predict", "pick", "propagate",
 // "sketchLeaves").

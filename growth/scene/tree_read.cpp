@@ -296,8 +296,14 @@ TreeCheck checkTree(const Scene& scene, const Tree& tree, const std::string& fil
         // A sketch is checked apart: its numbers go through JSON unchanged, and writing thousands of
         // branches out and back for every edit would cost more than the edit.
         detail::TreeReader(r, scene.branchBudget, scene.terrain, species).readTree(detail::treeJson(tree, false), pointer, t, idOk);
+        // The same tree as the Document holds it now was checked when it got there: its unchanged
+        // outlines need no second look.
+        const sketch::SketchTree* before = nullptr;
+        for (const Tree& old : scene.trees)
+            if (old.id == tree.id && old.sketch)
+                before = &*old.sketch;
         if (tree.sketch)
-            if (sketch::SketchProblem p = sketch::checkSketch(*tree.sketch); !p.ok())
+            if (sketch::SketchProblem p = sketch::checkSketch(*tree.sketch, before); !p.ok())
                 check.errors.push_back({fileName, pointer + "/sketch" + p.pointer, p.reason});
         if (check.errors.empty()) {
             t.sketch = tree.sketch;

@@ -30,19 +30,26 @@ void StrokeHitTest::begin(const SketchTree& tree, const SketchCamera& camera)
 {
     tree_ = &tree;
     CameraModel cam(camera);
-    branches_.assign(tree.branches.size(), {});
-    depth_.assign(tree.branches.size(), 0);
+    const size_t n = tree.branches.size();
+    branches_.resize(n);
+    depth_.assign(n, 0);
     stroke_.clear();
-    for (size_t i = 0; i < tree.branches.size(); ++i) {
+    const std::vector<int> index = indexById(tree);
+    for (size_t i = 0; i < n; ++i) {
+        const Outline& o = tree.branches[i].shape->outline;
         Projected& p = branches_[i];
-        p.axis = projected(cam, axisOf(tree.branches[i].shape->outline).points);
+        p.axis.resize(o.left.size());
+        for (size_t k = 0; k < o.left.size(); ++k)
+            p.axis[k] = cam.project(0.5 * (o.left[k] + o.right[k]));
         p.lo = p.hi = p.axis.empty() ? glm::dvec2(0) : p.axis[0];
         for (glm::dvec2 q : p.axis) {
             p.lo = glm::min(p.lo, q);
             p.hi = glm::max(p.hi, q);
         }
-        int parent = tree.branches[i].parent == kNoParent ? -1 : findBranch(tree, tree.branches[i].parent);
-        depth_[i] = parent >= 0 ? depth_[size_t(parent)] + 1 : 0;
+        p.crossings = 0;
+        uint32_t parent = tree.branches[i].parent;
+        int pi = parent < index.size() ? index[parent] : -1;
+        depth_[i] = pi >= 0 ? depth_[size_t(pi)] + 1 : 0;
     }
 }
 

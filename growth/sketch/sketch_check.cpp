@@ -43,8 +43,13 @@ SketchProblem checkCamera(const SketchCamera& c)
     return {};
 }
 
-SketchProblem checkSketch(const SketchTree& t)
+SketchProblem checkSketch(const SketchTree& t, const SketchTree* before)
 {
+    const std::vector<int> index = indexById(t);
+    const std::vector<int> earlier = before ? indexById(*before) : std::vector<int>{};
+    auto checked = [&](const SketchBranch& b) {
+        return b.id < earlier.size() && earlier[b.id] >= 0 && before->branches[size_t(earlier[b.id])].shape == b.shape;
+    };
     if (t.view)
         if (SketchProblem p = checkCamera(*t.view); !p.ok())
             return {"/view" + p.pointer, p.reason};
@@ -60,19 +65,21 @@ SketchProblem checkSketch(const SketchTree& t)
         if ((i == 0) != (b.parent == kNoParent))
             return {at + "/parent", i == 0 ? "the first branch is the trunk: it has no parent"
                                            : "every branch but the first needs a parent"};
-        if (i > 0 && (b.parent >= b.id || findBranch(t, b.parent) < 0))
+        if (i > 0 && (b.parent >= b.id || index[b.parent] < 0))
             return {at + "/parent", "names no earlier branch"};
         if (!(b.position >= 0 && b.position <= 1))
             return {at + "/position", "must lie in [0, 1]"};
         if (!b.shape)
             return {at, "has no outlines"};
+        if (b.kind == BranchKind::Predicted && i > 0 && t.branches[size_t(index[b.parent])].kind == BranchKind::Predicted)
+            return {at + "/kind", "a prediction grows on an ordinary branch"};
+        if (checked(b))
+            continue;
         if (std::string e = outlineProblem(b.shape->outline); !e.empty())
             return {at + "/left", e};
         if (b.shape->drawn)
             if (std::string e = outlineProblem(*b.shape->drawn); !e.empty())
                 return {at + "/drawn/left", e};
-        if (b.kind == BranchKind::Predicted && i > 0 && t.branches[size_t(findBranch(t, b.parent))].kind == BranchKind::Predicted)
-            return {at + "/kind", "a prediction grows on an ordinary branch"};
     }
     if (t.prediction.branch != kNoParent && findBranch(t, t.prediction.branch) < 0)
         return {"/prediction/branch", "names no branch of this tree"};

@@ -18,7 +18,9 @@ struct SketchProblem {
     bool ok() const { return reason.empty(); }
 };
 
-SketchProblem checkSketch(const SketchTree& tree);
+// `before`, when given, is an earlier state of the same tree already checked: outlines it shares
+// (the same shape object under the same id) are not checked again, so an edit pays for what it changed.
+SketchProblem checkSketch(const SketchTree& tree, const SketchTree* before = nullptr);
 
 // Empty when the camera is usable, else why not (relative pointer and reason).
 SketchProblem checkCamera(const SketchCamera& camera);

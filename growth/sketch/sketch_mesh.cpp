@@ -8,6 +8,8 @@
 
 #include <glm/geometric.hpp>
 
+#include <glm/common.hpp>
+
 #include <cmath>
 #include <cstring>
 
@@ -74,9 +76,11 @@ void append(BarkMesh& to, const BarkMesh& from)
     const uint32_t base = uint32_t(to.vertices.size());
     to.vertices.insert(to.vertices.end(), from.vertices.begin(), from.vertices.end());
     const size_t first = to.indices.size();
-    to.indices.insert(to.indices.end(), from.indices.begin(), from.indices.end());
-    for (size_t i = first; i < to.indices.size(); ++i)
-        to.indices[i] += base;
+    to.indices.resize(first + from.indices.size());
+    uint32_t* dst = to.indices.data() + first;
+    const uint32_t* src = from.indices.data();
+    for (size_t i = 0; i < from.indices.size(); ++i)
+        dst[i] = src[i] + base;
 }
 
 } // namespace
@@ -108,12 +112,17 @@ std::vector<Node> branchNodes(const BranchShape& shape)
 SketchMesher::Chunk& SketchMesher::chunkFor(const SketchBranch& b, const growth::BarkMeshOptions& options,
                                             SketchMeshStats& stats)
 {
-    auto [it, inserted] = cache_.try_emplace(b.shape.get());
-    Chunk& c = it->second;
+    if (b.id >= byId_.size())
+        byId_.resize(size_t(b.id) + 1);
+    std::unique_ptr<Chunk>& slot = byId_[b.id];
+    if (!slot)
+        slot = std::make_unique<Chunk>();
+    Chunk& c = *slot;
     c.generation = generation_;
-    if (!inserted)
+    if (c.shape == b.shape)
         return c;
     c.shape = b.shape;
+    c.leafKey = 0;
     c.nodes = branchNodes(*b.shape);
     one_.branches.assign(1, growth::Branch{});
     one_.nodes = c.nodes;
@@ -121,6 +130,12 @@ SketchMesher::Chunk& SketchMesher::chunkFor(const SketchBranch& b, const growth:
     br.nodeCount = br.maxNodes = uint16_t(c.nodes.size());
     br.growing = false;
     mesher_.mesh(one_, options, c.mesh);
+    c.lo = glm::vec3(INFINITY);
+    c.hi = glm::vec3(-INFINITY);
+    for (const growth::BarkVertex& v : c.mesh.vertices) {
+        c.lo = glm::min(c.lo, v.position);
+        c.hi = glm::max(c.hi, v.position);
+    }
     stats.remeshed++;
     return c;
 }
@@ -130,24 +145,43 @@ SketchMeshStats SketchMesher::build(const SketchTree& tree, uint64_t seed, const
 {
     SketchMeshStats stats;
     ++generation_;
-    out.skeleton = {};
-    out.bark.vertices.clear();
-    out.bark.indices.clear();
-    out.leaves.clear();
-    growth::Skeleton& sk = out.skeleton;
-    std::vector<const Chunk*> predicted;
-    sk.branches.reserve(tree.branches.size());
-    std::vector<uint32_t> ordinaryChildren(tree.branches.size(), 0);
-    std::vector<int> parentOf(tree.branches.size(), -1);
-    for (size_t i = 0; i < tree.branches.size(); ++i) {
+    const size_t n = tree.branches.size();
+    // First the chunks and the sizes, so the output buffers (kept from the last build: fresh memory
+    // would cost a page fault every 4 KB) are filled without growing.
+    std::vector<Chunk*> chunks(n);
+    std::vector<uint32_t> ordinaryChildren(n, 0);
+    std::vector<int> parentOf(n, -1);
+    const std::vector<int> index = indexById(tree);
+    size_t nodes = 0, vertices = 0, indices = 0;
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (size_t i = 0; i < n; ++i) {
         const SketchBranch& b = tree.branches[i];
-        parentOf[i] = b.parent == kNoParent ? -1 : findBranch(tree, b.parent);
+        parentOf[i] = b.parent < index.size() ? index[b.parent] : -1;
         if (parentOf[i] >= 0 && b.kind != BranchKind::Predicted)
             ordinaryChildren[size_t(parentOf[i])]++;
+        chunks[i] = &chunkFor(b, options, stats);
+        lo = glm::min(lo, chunks[i]->lo);
+        hi = glm::max(hi, chunks[i]->hi);
+        nodes += chunks[i]->nodes.size();
+        vertices += chunks[i]->mesh.vertices.size();
+        indices += chunks[i]->mesh.indices.size();
     }
-    for (size_t i = 0; i < tree.branches.size(); ++i) {
+    growth::Skeleton& sk = out.skeleton;
+    sk.branches.clear();
+    sk.nodes.clear();
+    sk.steps = 0;
+    sk.budgetReached = false;
+    sk.branches.reserve(n);
+    sk.nodes.reserve(nodes);
+    out.bark.vertices.clear();
+    out.bark.indices.clear();
+    out.bark.vertices.reserve(vertices);
+    out.bark.indices.reserve(indices);
+    out.leaves.clear();
+    std::vector<const Chunk*> predicted;
+    for (size_t i = 0; i < n; ++i) {
         const SketchBranch& b = tree.branches[i];
-        Chunk& c = chunkFor(b, options, stats);
+        Chunk& c = *chunks[i];
         growth::Branch br;
         br.parent = parentOf[i];
         br.trunk = br.parent < 0;
@@ -183,9 +217,19 @@ SketchMeshStats SketchMesher::build(const SketchTree& tree, uint64_t seed, const
     out.predictedVertices = uint32_t(out.bark.vertices.size() - firstVertex);
     out.predictedIndices = uint32_t(out.bark.indices.size() - firstIndex);
     sk.trunkBaseRadius = sk.nodes.empty() ? 0.0f : sk.nodes[0].radius;
-    // Shapes no branch uses any more leave the cache.
-    for (auto it = cache_.begin(); it != cache_.end();)
-        it = it->second.generation == generation_ ? std::next(it) : cache_.erase(it);
+    // Bounds from the chunks' and the leaf cards' (a card's far corner is 1.118 sizes from its stalk).
+    for (const LeafInstance& l : out.leaves) {
+        lo = glm::min(lo, l.position - glm::vec3(1.1181f * l.size));
+        hi = glm::max(hi, l.position + glm::vec3(1.1181f * l.size));
+    }
+    if (lo.x > hi.x)
+        lo = hi = glm::vec3(0);
+    out.boundsMin = lo;
+    out.boundsMax = hi;
+    // Branches that are gone leave the cache.
+    for (std::unique_ptr<Chunk>& slot : byId_)
+        if (slot && slot->generation != generation_)
+            slot.reset();
     stats.branches = tree.branches.size();
     return stats;
 }

@@ -10,7 +10,7 @@
 #include "growth/tree_builder.h"
 
 #include <memory>
-#include <unordered_map>
+#include <vector>
 
 namespace sketch {
 
@@ -23,24 +23,27 @@ class SketchMesher {
 public:
     // Overwrites `out`: skeleton (one branch per sketch branch, in order; predicted ones too), bark of
     // the ordinary branches and then of the predicted ones (TreeResult::predictedVertices), leaves on terminal ordinary
-    // branches when the tree has leaves. `seed` (the tree's) seeds the leaves. Bounds are left to the caller.
+    // branches when the tree has leaves, and the bounds. `seed` (the tree's) seeds the leaves.
     SketchMeshStats build(const SketchTree& tree, uint64_t seed, const growth::BarkMeshOptions& options,
                           growth::TreeResult& out);
 
-    void clear() { cache_.clear(); }
+    void clear() { byId_.clear(); }
 
 private:
     struct Chunk {
         std::shared_ptr<const BranchShape> shape; // keeps the key alive
         std::vector<growth::Node> nodes;
         growth::BarkMesh mesh;
+        glm::vec3 lo{0}, hi{0};                   // the mesh's bounds
         std::vector<growth::LeafInstance> leaves; // valid for leafKey
         uint64_t leafKey = 0;                     // 0: none computed
         uint32_t generation = 0;
     };
     Chunk& chunkFor(const SketchBranch& branch, const growth::BarkMeshOptions& options, SketchMeshStats& stats);
 
-    std::unordered_map<const BranchShape*, Chunk> cache_;
+    // By branch id (ids are dense and never reused within a tree): reused while the shape is the same
+    // object. Another tree's branch of the same id just replaces the slot.
+    std::vector<std::unique_ptr<Chunk>> byId_;
     growth::BarkMesher mesher_;
     growth::Skeleton one_;
     uint32_t generation_ = 0;

@@ -16,11 +16,30 @@ int findBranch(const SketchTree& tree, uint32_t id)
     return it != tree.branches.end() && it->id == id ? int(it - tree.branches.begin()) : -1;
 }
 
+std::vector<int> indexById(const SketchTree& tree)
+{
+    uint32_t top = tree.branches.empty() ? 0 : tree.branches.back().id + 1;
+    std::vector<int> index(top, -1);
+    for (size_t i = 0; i < tree.branches.size(); ++i)
+        index[tree.branches[i].id] = int(i);
+    return index;
+}
+
+namespace {
+
+int parentIndex(const std::vector<int>& index, uint32_t parent)
+{
+    return parent < index.size() ? index[parent] : -1;
+}
+
+} // namespace
+
 std::vector<std::vector<int>> childrenOf(const SketchTree& tree)
 {
+    const std::vector<int> index = indexById(tree);
     std::vector<std::vector<int>> children(tree.branches.size());
     for (size_t i = 0; i < tree.branches.size(); ++i) {
-        int p = tree.branches[i].parent == kNoParent ? -1 : findBranch(tree, tree.branches[i].parent);
+        int p = parentIndex(index, tree.branches[i].parent);
         if (p >= 0)
             children[size_t(p)].push_back(int(i));
     }
@@ -30,11 +49,12 @@ std::vector<std::vector<int>> childrenOf(const SketchTree& tree)
 void removeSubtrees(SketchTree& tree, std::vector<char> marked)
 {
     marked.resize(tree.branches.size(), 0);
+    const std::vector<int> index = indexById(tree);
     // Parents precede children, so one pass in order marks every descendant.
     for (size_t i = 0; i < tree.branches.size(); ++i) {
         if (marked[i] || tree.branches[i].parent == kNoParent)
             continue;
-        int p = findBranch(tree, tree.branches[i].parent);
+        int p = parentIndex(index, tree.branches[i].parent);
         if (p < 0 || marked[size_t(p)])
             marked[i] = 1;
     }

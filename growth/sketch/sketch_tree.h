@@ -82,8 +82,8 @@ struct Prediction {
 
 struct SketchLeaves {
     glm::dvec3 color{0.23, 0.45, 0.12}; // linear RGB, each [0, 1]
-    double size = 0.12;                 // metres, (0, 5]
-    int perBranch = 10;                 // [0, 256]
+    double size = 0.25;                 // metres, (0, 5]
+    int perBranch = 20;                 // [0, 256]
     bool operator==(const SketchLeaves&) const = default;
 };
 
@@ -101,6 +101,9 @@ struct SketchTree {
 
 // Index of branch `id` in tree.branches, or -1.
 int findBranch(const SketchTree& tree, uint32_t id);
+
+// Every branch's index by id (-1 for ids not in the tree), for loops that look up many parents.
+std::vector<int> indexById(const SketchTree& tree);
 
 // For each branch index, the indices of its children (in id order).
 std::vector<std::vector<int>> childrenOf(const SketchTree& tree);

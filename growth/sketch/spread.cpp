@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace sketch {
 namespace {
@@ -98,26 +99,43 @@ Outline spreadOutline(const Outline& drawn, const SlotPlane& plane, const Camera
 class Spreader {
 public:
     Spreader(SketchTree& tree, const SketchCamera& camera)
-        : tree_(tree), cam_(camera), children_(childrenOf(tree)), oldAxes_(tree.branches.size()),
+        : tree_(tree), cam_(camera), children_(childrenOf(tree)), index_(indexById(tree)), oldAxes_(tree.branches.size()),
           newAxes_(tree.branches.size()), slot_(tree.branches.size(), 90.0), sign_(tree.branches.size(), 1.0)
     {
-        for (size_t i = 0; i < tree.branches.size(); ++i)
-            oldAxes_[i] = axisOf(tree.branches[i].shape->outline);
+        original_.reserve(tree.branches.size());
+        for (const SketchBranch& b : tree.branches)
+            original_.push_back(b.shape);
     }
 
     void run()
     {
         for (size_t i = 0; i < tree_.branches.size(); ++i) {
             SketchBranch& b = tree_.branches[i];
-            int p = b.parent == kNoParent ? -1 : findBranch(tree_, b.parent);
+            int p = b.parent < index_.size() ? index_[b.parent] : -1;
             if (p >= 0)
                 place(b, size_t(p), i);
-            newAxes_[i] = axisOf(b.shape->outline);
             planSlots(i);
         }
     }
 
 private:
+    // Axes are made only where needed: a subtree that does not move costs nothing.
+    const Axis& oldAxis(size_t i)
+    {
+        if (!oldAxes_[i])
+            oldAxes_[i] = axisOf(original_[i]->outline);
+        return *oldAxes_[i];
+    }
+
+    const Axis& newAxis(size_t i)
+    {
+        if (tree_.branches[i].shape == original_[i])
+            return oldAxis(i);
+        if (!newAxes_[i])
+            newAxes_[i] = axisOf(tree_.branches[i].shape->outline);
+        return *newAxes_[i];
+    }
+
     // Slots for the drawn children of branch i, now that i has its new axis.
     void planSlots(size_t i)
     {
@@ -126,7 +144,7 @@ private:
             const SketchBranch& child = tree_.branches[size_t(c)];
             if (!child.shape->drawn)
                 continue;
-            SightFrame f = sightFrame(newAxes_[i], child.position, cam_);
+            SightFrame f = sightFrame(newAxis(i), child.position, cam_);
             Axis drawn = axisOf(*child.shape->drawn);
             double s = glm::dot(drawn.points.back() - drawn.points.front(), f.side) >= 0 ? 1.0 : -1.0;
             sign_[size_t(c)] = s;
@@ -139,7 +157,7 @@ private:
     void place(SketchBranch& b, size_t p, size_t i)
     {
         if (b.shape->drawn) {
-            SightFrame f = sightFrame(newAxes_[p], b.position, cam_);
+            SightFrame f = sightFrame(newAxis(p), b.position, cam_);
             double theta = slot_[i] * kPi / 180.0;
             SlotPlane plane{f.anchor, f.tangent, std::cos(theta) * f.sight + std::sin(theta) * sign_[i] * f.side,
                             sign_[i] * f.side};
@@ -149,7 +167,9 @@ private:
             return;
         }
         // Placed and predicted branches ride on their parent rigidly.
-        Similarity map{frameAt(oldAxes_[p], b.position), frameAt(newAxes_[p], b.position), 1.0};
+        if (tree_.branches[p].shape == original_[p])
+            return;
+        Similarity map{frameAt(oldAxis(p), b.position), frameAt(newAxis(p), b.position), 1.0};
         if (map.from.origin == map.to.origin && map.from.basis == map.to.basis)
             return;
         b = withShape(b, BranchShape{transformed(b.shape->outline, map), b.shape->drawn});
@@ -158,7 +178,9 @@ private:
     SketchTree& tree_;
     CameraModel cam_;
     std::vector<std::vector<int>> children_;
-    std::vector<Axis> oldAxes_, newAxes_;
+    std::vector<int> index_;
+    std::vector<std::shared_ptr<const BranchShape>> original_;
+    std::vector<std::optional<Axis>> oldAxes_, newAxes_;
     std::vector<double> slot_, sign_;
 };
 

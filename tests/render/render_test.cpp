@@ -121,7 +121,12 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
                          ::testing::Values(GoldenCase{"fig3_two_line", "scenes/paper/fig3_two_line.json", {2, 0.0005}},
                                            GoldenCase{"fig4_independent", "scenes/paper/fig4_independent.json", {2, 0.0005}},
                                            GoldenCase{"fig7_tropisms", "scenes/paper/fig7_tropisms.json", {2, 0.0005}},
-                                           GoldenCase{"render_forest", "tests/scenes/render_forest.json", {2, 0.001}}),
+                                           GoldenCase{"render_forest", "tests/scenes/render_forest.json", {2, 0.001}},
+                                           // A sketched tree (scenes/scripts/sketch/fig3_1.json) before and after
+                                           // its spread, and with predictions (light blue) and leaves.
+                                           GoldenCase{"sketch_flat", "tests/scenes/sketch_flat.json", {2, 0.0005}},
+                                           GoldenCase{"sketch_spread", "tests/scenes/sketch_spread.json", {2, 0.0005}},
+                                           GoldenCase{"sketch_predicted", "tests/scenes/sketch_predicted.json", {2, 0.0005}}),
                          [](const ::testing::TestParamInfo<GoldenCase>& p) { return std::string(p.param.name); });
 
 TEST(Render, TheSameSceneTwiceIsBitIdentical)

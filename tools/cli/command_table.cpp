@@ -17,7 +17,7 @@ const std::array kCommands = {
                  runReplay},
     CommandEntry{"inspect", "SCENE --json", "every branch of a scene's trees as JSON (--tree ID for one)", runInspect},
     CommandEntry{"fit", "PHOTO", "propose stacked growth volumes from a tree's silhouette (-o SCENE.json)", runFit},
-    CommandEntry{"bench", "NAME", "measure speed: grow, forest, edit or render", runBench},
+    CommandEntry{"bench", "NAME", "measure speed: grow, forest, edit, render or sketch", runBench},
 };
 
 const std::array kBenchmarks = {
@@ -26,6 +26,8 @@ const std::array kBenchmarks = {
     CommandEntry{"edit", "", "from a volume edit to the regrown mesh, median and 95th percentile", runBenchEdit},
     CommandEntry{"render", "", "frame times of a scene, optionally along a fly-through or under edits",
                  runBenchRender},
+    CommandEntry{"sketch", "", "sketch edits on a 7,900-branch sketched tree, median and 95th percentile",
+                 runBenchSketch},
 };
 
 } // namespace

@@ -1,0 +1,149 @@
+// Sketched trees in the scene format (version 2), their edit commands' errors, and the mesh cache.
+#include "sketch_test_util.h"
+
+#include "growth/scene/expand.h"
+#include "growth/scene/scene_save.h"
+#include "growth/sketch/branch_axis.h"
+#include "growth/sketch/cut_stroke.h"
+#include "growth/sketch/sketch_camera.h"
+#include "growth/sketch/sketch_mesh.h"
+#include "growth/tree_builder.h"
+
+#include <cstring>
+
+namespace {
+
+using namespace sylva::sketch_testing;
+
+std::string firstError(const scene::LoadResult& r) { return r.errors.empty() ? "" : scene::formatError(r.errors[0]); }
+
+TEST(SketchFormat, ASketchedSceneSavesAsVersion2AndLoadsBackEqual)
+{
+    scene::Scene doc = replayed("scenes/scripts/sketch/fig3_8.json");
+    std::string text = scene::serializeScene(doc);
+    EXPECT_NE(text.find("\"version\": 2"), std::string::npos);
+    scene::LoadResult back = scene::parseScene(text, "saved.json");
+    ASSERT_TRUE(back.scene) << firstError(back);
+    EXPECT_EQ(*back.scene, doc);
+    EXPECT_EQ(scene::serializeScene(*back.scene), text);
+}
+
+TEST(SketchFormat, Version1FilesStayVersion1)
+{
+    scene::LoadResult r = scene::loadScene(source("scenes/forest.json"));
+    ASSERT_TRUE(r.scene) << firstError(r);
+    EXPECT_NE(scene::serializeScene(*r.scene).find("\"version\": 1"), std::string::npos);
+}
+
+const char* kHead = R"({"format": "sylva-scene", "version": )";
+
+scene::LoadResult withTree(int version, const std::string& tree)
+{
+    return scene::parseScene(std::string(kHead) + std::to_string(version) + R"(, "trees": [)" + tree + "]}", "x.json");
+}
+
+TEST(SketchFormat, BadSketchesNameTheirPointer)
+{
+    struct Case {
+        int version;
+        std::string tree, pointer, reason;
+    };
+    const std::string line = R"("left": [[0, 0, 0], [0, 1, 0]], "right": [[0.1, 0, 0], [0.1, 1, 0]])";
+    const Case cases[] = {
+        {1, R"({"id": 1, "position": [0, 0], "sketch": {}})", "/trees/0/sketch", "sketched trees need format version 2"},
+        {2, R"({"id": 1, "position": [0, 0], "species": "x", "sketch": {}})", "/trees/0/species", "unknown species \"x\""},
+        {2, R"({"id": 1, "position": [0, 0], "sketch": {"branches": [{"id": 0, "left": [[0, 0, 0], [0, 1, 0]], "right": [[0, 0, 0]]}]}})",
+         "/trees/0/sketch/branches/0/right", "an outline has 2 to 256 points, got 1"},
+        {2, R"({"id": 1, "position": [0, 0], "sketch": {"branches": [{"id": 0, )" + line + R"(}, {"id": 1, "parent": 5, "position": 0.5, )" + line + "}]}}",
+         "/trees/0/sketch/branches/1/parent", "names no earlier branch"},
+        {2, R"({"id": 1, "position": [0, 0], "sketch": {"branches": [{"id": 0, "left": [[0, 0, 0], [0, 2000, 0]], "right": [[0.1, 0, 0], [0.1, 1, 0]]}]}})",
+         "/trees/0/sketch/branches/0/left/1/1", "must be in [-1000, 1000], got 2000"},
+        {2, R"({"id": 1, "position": [0, 0], "sketch": {"branches": [{"id": 0, "kind": "grown", )" + line + "}]}}",
+         "/trees/0/sketch/branches/0/kind", "expected \"sketched\", \"predicted\" or \"picked\", got \"grown\""},
+        {2, R"({"id": 1, "position": [0, 0], "sketch": {"nextId": 0, "branches": [{"id": 0, )" + line + "}]}}",
+         "/trees/0/sketch/branches/0/id", "a branch id must be below nextId"},
+    };
+    for (const Case& c : cases) {
+        scene::LoadResult r = withTree(c.version, c.tree);
+        ASSERT_FALSE(r.scene) << c.tree;
+        ASSERT_FALSE(r.errors.empty());
+        EXPECT_EQ(r.errors[0].pointer, c.pointer) << c.tree;
+        EXPECT_EQ(r.errors[0].reason, c.reason) << c.tree;
+    }
+}
+
+scene::ApplyResult applyScript(scene::Scene& doc, const std::string& json)
+{
+    scene::ScriptLoadResult s = scene::parseScript(
+        std::string(R"({"format": "sylva-script", "version": 1, "commands": [)") + json + "]}", "s.json", doc);
+    EXPECT_TRUE(s.script) << (s.errors.empty() ? "" : scene::formatError(s.errors[0]));
+    if (!s.script)
+        return {};
+    return scene::applyCommand(doc, s.script->steps[0].command, {.file = "s.json", .pointer = "/commands/0"});
+}
+
+TEST(SketchFormat, SketchCommandsRefuseWhatTheyCannotDo)
+{
+    scene::Scene doc = replayed("scenes/scripts/sketch/fig3_1.json");
+    const scene::Scene before = doc;
+    const std::string cam = R"("camera": {"position": [0, 3, -12], "target": [0, 3, 0], "fovY": 50, "width": 1280, "height": 720})";
+    struct Case {
+        std::string command, pointer, reason;
+    };
+    const Case cases[] = {
+        {R"({"op": "predict", "tree": 1, "branch": 99})", "/commands/0/branch", "no branch with id 99"},
+        {R"({"op": "pick", "tree": 1, "branches": [1]})", "/commands/0/branches", "branch 1 is not a prediction"},
+        {R"({"op": "propagate", "tree": 1, "branch": 0})", "/commands/0/branch", "the trunk has no siblings to propagate to"},
+        {R"({"op": "stroke", "tree": 1, )" + cam + R"(, "points": [[10, 10], [20, 10]]})", "/commands/0/points", "the stroke crosses no branch"},
+        {R"({"op": "spread", "tree": 2})", "/commands/0/tree", "no tree with id 2"},
+    };
+    for (const Case& c : cases) {
+        scene::ApplyResult r = applyScript(doc, c.command);
+        EXPECT_FALSE(r.ok) << c.command;
+        EXPECT_EQ(r.error.pointer, c.pointer) << c.command;
+        EXPECT_EQ(r.error.reason, c.reason) << c.command;
+        EXPECT_EQ(doc, before);
+    }
+}
+
+growth::TreeResult build(const scene::Scene& doc, sketch::SketchMesher& mesher, sketch::SketchMeshStats* stats = nullptr)
+{
+    scene::ExpandResult e = scene::expandScene(doc);
+    EXPECT_EQ(e.trees.size(), 1u);
+    growth::TreeResult r;
+    sketch::SketchMeshStats s = mesher.build(*e.trees[0].spec.sketch, e.trees[0].spec.seed, {}, r);
+    if (stats)
+        *stats = s;
+    return r;
+}
+
+bool sameBytes(const growth::TreeResult& a, const growth::TreeResult& b)
+{
+    auto same = [](const auto& x, const auto& y) {
+        return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0;
+    };
+    return same(a.bark.vertices, b.bark.vertices) && same(a.bark.indices, b.bark.indices) && same(a.leaves, b.leaves) &&
+           same(a.skeleton.nodes, b.skeleton.nodes) && a.predictedIndices == b.predictedIndices;
+}
+
+TEST(SketchMesh, AfterAnEditOnlyChangedBranchesAreMeshedAndTheResultIsAsFromNothing)
+{
+    scene::Scene doc = replayed("scenes/scripts/sketch/fig3_8.json");
+    sketch::SketchMesher cached;
+    sketch::SketchMeshStats first, second;
+    build(doc, cached, &first);
+    EXPECT_EQ(first.remeshed, first.branches);
+    // Cut branch 2 near its base: it and nothing else changes shape.
+    scene::Tree& tree = doc.trees[0];
+    sketch::Axis axis = sketch::axisOf(tree.sketch->branches[size_t(sketch::findBranch(*tree.sketch, 2))].shape->outline);
+    sketch::CameraModel cam(*tree.sketch->view);
+    glm::dvec2 at = cam.project(sketch::pointAt(axis, 0.9)), dir = cam.project(sketch::pointAt(axis, 1.0)) - at;
+    glm::dvec2 across = glm::normalize(glm::dvec2(-dir.y, dir.x)) * 20.0;
+    ASSERT_TRUE(sketch::applyStroke(*tree.sketch, *tree.sketch->view, {at - across, at + across}).ok);
+    growth::TreeResult incremental = build(doc, cached, &second);
+    EXPECT_EQ(second.remeshed, 1u);
+    sketch::SketchMesher fresh;
+    EXPECT_TRUE(sameBytes(incremental, build(doc, fresh)));
+}
+
+} // namespace
