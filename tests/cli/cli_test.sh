@@ -20,7 +20,7 @@ check bench-unknown 2 "$sylva" bench frobnicate
 expect bench-unknown-lists-benchmarks grep -q "forest" "$tmp/err"
 check bench-help 0 "$sylva" bench --help
 # Every command of the command table is in the usage, and each answers --help.
-for command in validate view grow render export replay fit bench; do
+for command in validate view grow render export replay inspect fit bench; do
   expect "usage-lists-$command" grep -q "^  $command " <("$sylva" --help)
 done
 check view-help 0 "$sylva" view --help
@@ -111,5 +111,30 @@ echo "not an image" >"$tmp/text.png"
 check fit-not-an-image 2 "$sylva" fit "$tmp/text.png"
 check fit-bad-height 2 "$sylva" fit tests/golden/fig7_tropisms.png --height -1
 check fit-bad-volumes 2 "$sylva" fit tests/golden/fig7_tropisms.png --volumes 0
+
+
+# Sketched trees: replay a figure of the thesis, read it back through inspect (scenes/README.md,
+# "Sketch commands"), and the inspect contract for grown trees.
+sk=scenes/scripts/sketch
+check sketch-replay 0 "$sylva" replay $sk/canvas.json $sk/fig3_8.json -o "$tmp/sketched.json"
+expect sketch-saved-as-version-2 jq -e '.version == 2 and (.trees[0].sketch.branches | length == 21)' "$tmp/sketched.json"
+check sketch-validate 0 "$sylva" validate "$tmp/sketched.json"
+check sketch-inspect 0 "$sylva" inspect "$tmp/sketched.json" --json
+expect sketch-inspect-keys jq -e '.trees[0].kind == "sketched" and .trees[0].branchCount == 21 and .trees[0].spread and
+  (.trees[0].branches | all(has("id") and has("parent") and has("kind") and has("position") and has("length") and
+  has("baseRadius") and has("baseDirection") and has("azimuth")))' "$tmp/out"
+expect sketch-inspect-propagated jq -e '[.trees[0].branches[] | select(.parent == 2)] | length == 3' "$tmp/out"
+check sketch-grow 0 "$sylva" grow "$tmp/sketched.json" --json
+expect sketch-grow-leaves jq -e '.trees[0].leaves > 0 and .trees[0].triangles > 1000' "$tmp/out"
+check sketch-replay-again 0 "$sylva" replay $sk/canvas.json $sk/fig3_8.json -o "$tmp/sketched2.json"
+expect sketch-replay-deterministic cmp -s "$tmp/sketched.json" "$tmp/sketched2.json"
+check sketch-inspect-no-json 2 "$sylva" inspect "$tmp/sketched.json"
+check sketch-inspect-missing 2 "$sylva" inspect "$tmp/none.json"
+check sketch-inspect-unknown-tree 2 "$sylva" inspect "$tmp/sketched.json" --json --tree 77
+check inspect-grown 0 "$sylva" inspect scenes/paper/fig3_two_line.json --json
+expect inspect-grown-kind jq -e '.trees[0].kind == "grown" and .trees[0].branchCount > 10 and
+  (.trees[0].branches | all(.kind == "grown"))' "$tmp/out"
+printf '{"format": "sylva-script", "version": 1, "commands": [{"op": "predict", "tree": 1, "branch": 0}]}' >"$tmp/bad.json"
+check sketch-command-on-grown-tree 2 "$sylva" replay scenes/paper/fig3_two_line.json "$tmp/bad.json"
 
 finish cli

@@ -191,6 +191,8 @@ TEST(ExportFiles, WriteEveryVariantForTheValidator)
     cases.push_back({smallForest(), "small_forest_plain.glb", sylva::GltfFormat::Binary, true, false});
     cases.push_back({smallForest(), "small_forest_bark.glb", sylva::GltfFormat::Binary, false, true});
     cases.push_back({smallForest(), "small_forest_terrain.gltf", sylva::GltfFormat::Text, true, true, true});
+    // A sketched tree with predictions (left out of the file) and leaves.
+    cases.push_back({sourceDir() / "tests/scenes/sketch_predicted.json", "sketch_predicted.glb", sylva::GltfFormat::Binary});
 
     for (const Case& c : cases) {
         auto grown = growScene(c.scene);

@@ -185,11 +185,12 @@ uint64_t expectedGeometryHash(const Grown& grown, bool leaves)
 {
     uint64_t h = 0x5917a;
     for (const growth::TreeResult& tree : grown.results) {
+        // Without a sketched tree's predicted branches (the bark's tail), which export leaves out.
         std::vector<glm::vec3> positions;
-        for (const growth::BarkVertex& v : tree.bark.vertices)
-            positions.push_back(v.position);
+        for (size_t i = 0; i < tree.bark.vertices.size() - tree.predictedVertices; ++i)
+            positions.push_back(tree.bark.vertices[i].position);
         h = hashVector(positions, h);
-        h = hashVector(tree.bark.indices, h);
+        h = hashVector(std::vector<uint32_t>(tree.bark.indices.begin(), tree.bark.indices.end() - tree.predictedIndices), h);
         if (leaves) {
             h = hashVector(leafCorners(tree), h);
             h = hashVector(leafIndices(tree.leaves.size()), h);
@@ -242,11 +243,14 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
         const std::string& name = templates[k].name;
         EXPECT_TRUE(names.insert(name).second) << "two templates named " << name;
         growth::TreeStats treeStats = growth::statsOf(tree);
-        expectedVertices += options.leaves ? treeStats.vertices : tree.bark.vertices.size();
-        expectedTriangles += options.leaves ? treeStats.triangles : tree.bark.triangleCount();
+        // A sketched tree's predicted branches (the bark's tail) are not exported.
+        const size_t barkVertices = tree.bark.vertices.size() - tree.predictedVertices;
+        const std::vector<uint32_t> barkIndices(tree.bark.indices.begin(), tree.bark.indices.end() - tree.predictedIndices);
+        expectedVertices += (options.leaves ? treeStats.vertices : tree.bark.vertices.size()) - tree.predictedVertices;
+        expectedTriangles += (options.leaves ? treeStats.triangles : tree.bark.triangleCount()) - tree.predictedIndices / 3;
 
         const tinygltf::Mesh* bark = findMesh(model, name + " bark");
-        ASSERT_EQ(bark != nullptr, !tree.bark.indices.empty()) << name;
+        ASSERT_EQ(bark != nullptr, !barkIndices.empty()) << name;
         tally.lo = glm::vec3(INFINITY);
         tally.hi = glm::vec3(-INFINITY);
         if (bark) {
@@ -259,7 +263,7 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
             auto uvs = readAccessor<glm::vec2>(model, p.attributes.at("TEXCOORD_0"));
             auto indices = readAccessor<uint32_t>(model, p.indices);
             EXPECT_EQ(model.accessors[size_t(p.indices)].componentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
-            ASSERT_EQ(positions.size(), tree.bark.vertices.size()) << name;
+            ASSERT_EQ(positions.size(), barkVertices) << name;
             ASSERT_EQ(normals.size(), positions.size());
             ASSERT_EQ(uvs.size(), positions.size());
             size_t mismatched = 0, badNormals = 0;
@@ -273,7 +277,7 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
             }
             EXPECT_EQ(mismatched, 0u) << name;
             EXPECT_EQ(badNormals, 0u) << name;
-            EXPECT_EQ(indices, tree.bark.indices) << name;
+            EXPECT_EQ(indices, barkIndices) << name;
             checkPrimitive(model, p, positions, normals, indices, name + " bark");
             tally.add(positions, indices);
             const tinygltf::Material& m = model.materials[size_t(p.material)];
