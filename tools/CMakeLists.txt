@@ -42,6 +42,7 @@ add_library(sylva_app STATIC
   view/edit_panel.cpp
   view/select_tool.cpp
   view/volume_tool.cpp
+  view/sketch_tool.cpp
   view/keyboard.cpp
   view/key_bindings.cpp
   view/reference_photo.cpp

@@ -46,11 +46,15 @@ std::string LiveForest::apply(const scene::Command& command, bool replaceLast)
         scene::HistoryStep undone = history_.undo(grown_.scene);
         if (!undone.ok)
             return undone.error.reason;
+        notify(scene::ScriptStep::Kind::Undo);
+        lastReplaceable_ = false;
+        schedule(undone.touched);
     }
     scene::ApplyResult r = history_.apply(grown_.scene, command);
     if (!r.ok)
         return r.error.reason;
     lastReplaceable_ = true;
+    notify(scene::ScriptStep::Kind::Apply, &command);
     schedule(r.touched);
     return {};
 }
@@ -67,8 +71,20 @@ std::string LiveForest::step(bool back)
     lastReplaceable_ = false;
     if (!s.ok)
         return s.error.reason;
+    notify(back ? scene::ScriptStep::Kind::Undo : scene::ScriptStep::Kind::Redo);
     schedule(s.touched);
     return {};
+}
+
+void LiveForest::notify(scene::ScriptStep::Kind kind, const scene::Command* command)
+{
+    if (!listener_)
+        return;
+    scene::ScriptStep step;
+    step.kind = kind;
+    if (command)
+        step.command = *command;
+    listener_(step);
 }
 
 void LiveForest::schedule(const std::vector<uint32_t>& ids)
@@ -77,9 +93,19 @@ void LiveForest::schedule(const std::vector<uint32_t>& ids)
     snapshot_ = grown_.scene;
     for (uint32_t id : ids) {
         std::optional<size_t> i = indexOf(id);
-        if (!i)
-            continue; // added or deleted trees change the forest's shape: not regrown live
-        uint64_t version = ++versions_[*i];
+        const bool exists = scene::hasTree(grown_.scene, id);
+        if (i && !exists) {
+            // Deleted (or an added tree undone): hidden at once; its slot stays, so indices into
+            // grown.trees held elsewhere (the selection) stay valid.
+            grown_.trees[*i].scale = 0;
+            ++versions_[*i];
+            hidden_ = true;
+            continue;
+        }
+        if (!exists)
+            continue;
+        // A tree added live is grown like an edited one and joins the forest when it is done.
+        uint64_t version = i ? ++versions_[*i] : ++newVersions_[id];
         // A newer version supersedes any queued job for the same tree.
         std::erase_if(queue_, [&](const Job& j) { return j.id == id; });
         queue_.push_back({id, version});
@@ -144,8 +170,12 @@ int LiveForest::update(double now, double settleSeconds)
     bool rebuild = false;
     for (Done& d : finished) {
         std::optional<size_t> i = indexOf(d.id);
-        if (!i || d.version <= shown_[*i])
-            continue; // older than what is on screen
+        if (!i) {
+            rebuild = join(d) || rebuild;
+            continue;
+        }
+        if (d.version <= shown_[*i] || !scene::hasTree(grown_.scene, d.id))
+            continue; // older than what is on screen, or deleted since (a hidden tree stays hidden)
         shown_[*i] = d.version;
         size_t result = grown_.resultOfTree[*i];
         bool shared = false;
@@ -170,13 +200,30 @@ int LiveForest::update(double now, double settleSeconds)
         ++swaps_;
         lastSwap_ = now;
     }
-    if (rebuild) {
+    if (rebuild || hidden_) {
+        hidden_ = false;
         uploadScene(grown_, renderer_);
         lastSwap_ = now;
     }
     if (renderer_.shadowsStale() && pending() == 0 && now - lastSwap_ >= settleSeconds)
         renderer_.refreshShadowsAndImpostors();
     return swapped;
+}
+
+bool LiveForest::join(Done& d)
+{
+    auto it = newVersions_.find(d.id);
+    if (it == newVersions_.end() || it->second != d.version || !scene::hasTree(grown_.scene, d.id))
+        return false; // superseded, or no longer in the document
+    newVersions_.erase(it);
+    grown_.trees.push_back(std::move(d.tree));
+    grown_.resultOfTree.push_back(grown_.results.size());
+    grown_.results.push_back(std::move(d.result));
+    grown_.seconds.push_back(d.seconds);
+    versions_.push_back(d.version);
+    shown_.push_back(d.version);
+    ++swaps_;
+    return true;
 }
 
 std::string LiveForest::save(const std::string& path)

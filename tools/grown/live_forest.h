@@ -1,5 +1,6 @@
 // The living forest (docs/forest.md, "Live regrowth in the window"): the window's document, its edit
-// history, and the background regrowth of edited trees. Edits go through scene commands; each touched tree gets a new
+// history, and the background regrowth of edited trees. A tree added live is grown the same way and
+// joins the end of grown.trees when done; a deleted one is hidden (scale 0) and keeps its slot. Edits go through scene commands; each touched tree gets a new
 // version and a regrowth job on a worker thread; a queued job is superseded by a newer one for the
 // same tree; a finished result is swapped in when it is newer than what is shown (ours: dropping
 // everything older than the current version would show nothing while edits arrive every
@@ -9,13 +10,16 @@
 #include "grown/grown_scene.h"
 
 #include "engine/renderer.h"
+#include "growth/scene/command_json.h"
 #include "growth/scene/edit_command.h"
 #include "growth/scene/edit_history.h"
 
 #include <atomic>
 #include <condition_variable>
+#include <functional>
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -36,6 +40,12 @@ public:
     std::string apply(const scene::Command& command, bool replaceLast = false);
     std::string undo();
     std::string redo();
+
+    // Called after every successful change of the document, with the step as an edit script gives it
+    // (a replaced command is an undo and then the new command), so `sylva replay` of the steps gives
+    // the same document: the window's --command-log.
+    using StepListener = std::function<void(const scene::ScriptStep&)>;
+    void setListener(StepListener listener) { listener_ = std::move(listener); }
     bool canUndo() const { return history_.undoCount() > 0; }
     bool canRedo() const { return history_.redoCount() > 0; }
 
@@ -74,6 +84,7 @@ private:
     };
 
     std::string step(bool back); // undo (back) or redo
+    bool join(Done& done);        // a tree added live joins grown.trees (at the end); false if superseded
     void schedule(const std::vector<uint32_t>& ids);
     void work();
 
@@ -81,6 +92,8 @@ private:
     engine::Renderer& renderer_;
     scene::EditHistory history_;
     bool lastReplaceable_ = false;
+    StepListener listener_;
+    void notify(scene::ScriptStep::Kind kind, const scene::Command* command = nullptr);
 
     mutable std::mutex mutex_;
     std::condition_variable wake_;
@@ -88,6 +101,8 @@ private:
     std::vector<Done> done_;
     std::vector<uint64_t> versions_; // per grown.trees index: the newest version requested
     std::vector<uint64_t> shown_;    // per grown.trees index: the version on screen
+    std::map<uint32_t, uint64_t> newVersions_; // trees added live, not grown yet: the newest version
+    bool hidden_ = false;            // a tree was hidden (deleted): upload again
     scene::Scene snapshot_;          // the document the worker expands from (copied under the mutex)
     size_t running_ = 0;
     bool stop_ = false;

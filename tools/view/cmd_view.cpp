@@ -25,7 +25,7 @@ namespace {
 
 const char* kViewUsage = R"(usage: sylva view [SCENE] [--device D] [--validate] [--hide-ui] [--camera NAME]
                   [--width W] [--height H] [--screenshot-dir DIR] [--save PATH] [--export PATH]
-                  [--reference PHOTO]
+                  [--reference PHOTO] [--command-log FILE]
 
 Opens SCENE (default scenes/forest.json) in a window and flies through it.
   --device D          lavapipe, a 0-based device index (digits only), or a name substring (any case)
@@ -34,6 +34,9 @@ Opens SCENE (default scenes/forest.json) in a window and flies through it.
   --reference PHOTO   a reference photo as a backdrop behind the selected tree, to trace volumes
                       over (Kim 2013, Fig. 8); its panel (R) sets its opacity and scale and loads others
   --hide-ui           start with the UI and overlays hidden (H shows them)
+  --command-log FILE  write every edit the window made, with its undos and redos, as a sylva-script
+                      to FILE (atomically, on exit and on Ctrl+S): `sylva replay SCENE FILE` gives
+                      the document the window saved
 
 Keys and mouse (F1 or ? in the window shows the same list):
 )";
@@ -74,6 +77,8 @@ void printReport(const ViewReport& r, uint32_t validationErrors)
     for (const glm::vec3& p : r.tools.lastDrawn)
         lastDrawn.push_back({p.x, p.y, p.z});
     out["last_drawn"] = lastDrawn; // world end points of the last drawn volume: bottom line, top line
+    out["sketch_edits"] = r.tools.sketchEdits;
+    out["command_log_steps"] = r.logged;
     out["saved"] = orNull(r.saved);
     out["exported"] = orNull(r.exported);
     out["validation_errors"] = validationErrors;
@@ -84,7 +89,8 @@ void printReport(const ViewReport& r, uint32_t validationErrors)
 
 int runView(int argc, char** argv)
 {
-    CliArgs args(argc, argv, {"device", "camera", "width", "height", "screenshot-dir", "save", "export", "reference"},
+    CliArgs args(argc, argv,
+                 {"device", "camera", "width", "height", "screenshot-dir", "save", "export", "reference", "command-log"},
                  {"validate", "hide-ui", "help"});
     if (args.flag("help")) {
         printUsage(stdout);
@@ -106,6 +112,7 @@ int runView(int argc, char** argv)
         args.value("export").value_or(std::filesystem::path(options.scene).replace_extension(".glb").string());
     options.screenshotDir = args.value("screenshot-dir").value_or(".");
     options.reference = args.value("reference").value_or("");
+    options.commandLog = args.value("command-log").value_or("");
     options.showUi = !args.flag("hide-ui");
     if (!checkScene(options.scene, options.camera))
         return 2;

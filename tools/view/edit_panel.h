@@ -12,7 +12,8 @@ struct EditUiState {
     int volume = 0;            // the selected volume of the selected tree
     unsigned activeWidget = 0; // ImGui id of the widget being dragged: its edits replace each other
     std::string status;        // the last message (an error, "saved ...")
-    int toolRequest = 0;       // set by the panel's tool buttons: 1 draw a stacked volume, 2 an independent one
+    int toolRequest = 0;       // set by the panels' tool buttons: 1 draw a stacked volume, 2 an independent one,
+                               // 3 the sketch tool (the scene panel)
 };
 
 // Draws the panel for tree `treeIndex` (into grown.trees) and applies what the user changes.

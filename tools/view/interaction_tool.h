@@ -9,6 +9,8 @@
 #include "grown/live_forest.h"
 #include "view/edit_panel.h"
 
+#include "growth/scene/command_json.h"
+
 #include "engine/render_types.h"
 
 #include <glm/vec2.hpp>
@@ -37,6 +39,7 @@ struct PointerEvent {
     bool leftReleased = false; // went up this frame
     bool rightDown = false;
     uint8_t modifiers = kNoModifier;
+    double time = 0; // seconds (glfwGetTime), for double clicks
     engine::Camera camera;
     PickRay ray; // the world-space ray through `position`
 };
@@ -45,6 +48,26 @@ struct PointerEvent {
 struct ToolReport {
     int drawnVolumes = 0;               // volumes made by drawing two lines
     std::vector<glm::vec3> lastDrawn;   // world end points of the last drawn volume: bottom, then top line
+    int sketchEdits = 0;                // sketch commands the sketch tool applied
+};
+
+// Every step the window applied to the document, in order, as a sylva-script (`sylva view
+// --command-log`): `sylva replay SCENE LOG` then gives the document the window holds. A replaced
+// command (replaceLast: one drag, one undo step) is logged as an undo and the new command, as the
+// history did it. Edits that go to the LiveForest directly are not logged; complete() tells, by
+// replaying the log on a copy of the starting document as it goes. Implemented in view_app.cpp.
+// The window's --command-log: every step LiveForest reports (LiveForest::setListener), as a script.
+class CommandLog {
+public:
+    void record(scene::ScriptStep step)
+    {
+        step.pointer = "/commands/" + std::to_string(script_.steps.size());
+        script_.steps.push_back(std::move(step));
+    }
+    const scene::Script& script() const { return script_; }
+
+private:
+    scene::Script script_;
 };
 
 // What a tool may read and change: the grown scene, the live document (every change is a command
@@ -57,6 +80,7 @@ struct ToolContext {
     ToolReport& report;
     bool overlaysVisible = true;
 };
+
 
 class InteractionTool {
 public:

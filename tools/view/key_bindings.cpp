@@ -40,6 +40,16 @@ const std::array kBindings = {
                "independent-branch tool: click the trunk, then drag the two lines of a volume that grows its "
                "own sub-trunk from there; B again to leave",
                [](App& a) { a.toggleTool(ViewApp::Tool::DrawIndependent); }},
+    KeyBinding{Trigger::Press, GLFW_KEY_K, kNoModifier, "K",
+               "sketch tool: click the terrain to plant a sketched tree; two outline strokes draw a branch, a "
+               "stroke across a branch cuts it (crossing twice erases it), a loop picks predicted branches, a "
+               "click picks one, a double click grows suggestions; turning the view spreads the sketch in 3D; "
+               "K again to leave",
+               [](App& a) { a.toggleTool(ViewApp::Tool::Sketch); }},
+    KeyBinding{Trigger::Press, GLFW_KEY_G, kNoModifier, "G",
+               "grow suggestions at the pointer (the sketch tool's double click, for pens): predict on a branch, "
+               "pick a predicted one, propagate from the branch last predicted on",
+               [](App& a) { a.growSuggestions(); }},
     KeyBinding{Trigger::Press, GLFW_KEY_RIGHT_BRACKET, kNoModifier, "]", "widen the selected volume's top",
                [](App& a) { a.editVolume(GLFW_KEY_RIGHT_BRACKET); }},
     KeyBinding{Trigger::Press, GLFW_KEY_LEFT_BRACKET, kNoModifier, "[", "narrow the selected volume's top",

@@ -29,6 +29,8 @@ void drawScenePanel(const ScenePanel& panel)
         ImGui::SameLine();
         ImGui::Checkbox("reference photo (R)", panel.showReference);
     }
+    if (panel.toolRequest && ImGui::Button("sketch tool (K)"))
+        *panel.toolRequest = 3;
     ImGui::Separator();
     if (!selected) {
         ImGui::TextDisabled("click a tree to select it");

@@ -22,6 +22,7 @@ struct ScenePanel {
     std::optional<uint32_t> selected;
     bool* showHelp = nullptr;      // the key help overlay (F1)
     bool* showReference = nullptr; // the reference photo panel (R)
+    int* toolRequest = nullptr;    // set to 3 by the sketch tool's button (EditUiState::toolRequest)
 };
 
 void drawScenePanel(const ScenePanel& panel);

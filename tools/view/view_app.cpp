@@ -7,6 +7,7 @@
 
 #include "engine/textures/texture_gen.h"
 #include "growth/scene/atomic_file.h"
+#include "growth/scene/command_json.h"
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -34,6 +35,10 @@ ViewApp::ViewApp(engine::Window& window, engine::Renderer& renderer, GrownScene&
       camera_(sceneCamera(grown, options.camera).value_or(engine::Camera{})), lighting_(sceneLighting(grown)),
       showUi_(options.showUi), reference_(renderer)
 {
+    if (!options.commandLog.empty()) {
+        log_.emplace();
+        live_.setListener([this](const scene::ScriptStep& step) { log_->record(step); });
+    }
     if (!options.reference.empty()) {
         reference_.load(options.reference);
         reference_.place(grown_, selected_, camera_.camera());
@@ -46,6 +51,7 @@ void ViewApp::run()
 {
     while (!window_.shouldClose())
         frame();
+    writeCommandLog();
 }
 
 ViewReport ViewApp::report() const
@@ -61,6 +67,7 @@ ViewReport ViewApp::report() const
     r.tools = toolReport_;
     r.saved = saved_;
     r.exported = exportJob_.exported();
+    r.logged = log_ ? log_->script().steps.size() : 0;
     return r;
 }
 
@@ -109,7 +116,9 @@ void ViewApp::handleKeys(float dt)
     camera_.fly(glm::clamp(move_, glm::vec3(-1), glm::vec3(1)), dt);
     // A tool request from the edit panel's buttons.
     if (editUi_.toolRequest != 0)
-        toggleTool(editUi_.toolRequest == 1 ? Tool::DrawStacked : Tool::DrawIndependent);
+        toggleTool(editUi_.toolRequest == 1   ? Tool::DrawStacked
+                   : editUi_.toolRequest == 2 ? Tool::DrawIndependent
+                                              : Tool::Sketch);
     editUi_.toolRequest = 0;
 }
 
@@ -118,7 +127,9 @@ ToolContext ViewApp::toolContext()
     return ToolContext{grown_, live_, editUi_, selected_, toolReport_, showUi_};
 }
 
-void ViewApp::handlePointer()
+// Window pixels for the position and the size alike (the sketch camera's pixels are these). The buttons
+// are left to handlePointer: reading a sticky button twice a frame would lose a click.
+PointerEvent ViewApp::pointerNow() const
 {
     GLFWwindow* w = window_.handle();
     glm::dvec2 cursor;
@@ -127,16 +138,24 @@ void ViewApp::handlePointer()
     glfwGetWindowSize(w, &winW, &winH);
     PointerEvent e;
     e.position = glm::vec2(cursor);
-    e.delta = glm::vec2(cursor - lastCursor_);
     e.windowSize = glm::vec2(float(std::max(winW, 1)), float(std::max(winH, 1)));
-    e.leftDown = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-    e.leftPressed = e.leftDown && !leftWasDown_;
-    e.leftReleased = !e.leftDown && leftWasDown_;
-    e.rightDown = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
     e.modifiers = keys_.modifiers();
+    e.time = glfwGetTime();
     e.camera = camera_.camera();
     e.ray = viewRay(e.camera, e.position, e.windowSize);
-    lastCursor_ = cursor;
+    return e;
+}
+
+void ViewApp::handlePointer()
+{
+    PointerEvent e = pointerNow();
+    GLFWwindow* w = window_.handle();
+    e.leftDown = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    e.rightDown = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+    e.delta = e.position - glm::vec2(lastCursor_);
+    e.leftPressed = e.leftDown && !leftWasDown_;
+    e.leftReleased = !e.leftDown && leftWasDown_;
+    lastCursor_ = glm::dvec2(e.position);
     leftWasDown_ = e.leftDown;
 
     const ImGuiIO& io = ImGui::GetIO();
@@ -170,18 +189,19 @@ void ViewApp::finishJobs()
 void ViewApp::drawOverlays(uint32_t slot)
 {
     std::vector<engine::LineVertex> lines;
-    if (selected_) {
+    if (selected_)
         appendTreeOverlay(grown_, *selected_, editUi_.volume, lines);
-        ToolContext context = toolContext();
-        tool(activeTool_).appendOverlay(context, camera_.camera(), lines);
-    }
+    // Tools that work on the selection draw nothing without one; the sketch tool draws its tree.
+    ToolContext context = toolContext();
+    tool(activeTool_).appendOverlay(context, camera_.camera(), lines);
     renderer_.setLines(slot, lines);
     renderer_.setOverlaysVisible(showUi_);
 }
 
 void ViewApp::drawUi()
 {
-    drawScenePanel({grown_, window_.device(), stats_, frameMs_, camera_, selected_, &showHelp_, &showReference_});
+    drawScenePanel({grown_, window_.device(), stats_, frameMs_, camera_, selected_, &showHelp_, &showReference_,
+                    &editUi_.toolRequest});
     InteractionTool& active = tool(activeTool_);
     if (*active.prompt()) {
         ImGui::SetNextWindowPos(ImVec2(400, 60), ImGuiCond_Always);
@@ -194,8 +214,15 @@ void ViewApp::drawUi()
     if (showHelp_)
         drawKeyHelp(&showHelp_);
     exportJob_.drawProgress();
-    if (selected_)
+    if (activeTool_ == Tool::Sketch) {
+        const std::optional<uint32_t> before = selected_;
+        ToolContext context = toolContext();
+        sketchTool_.drawPanel(context);
+        if (selected_ != before)
+            uploadInstances(grown_, renderer_, selected_);
+    } else if (selected_) {
         drawEditPanel(live_, grown_, *selected_, options_.savePath, editUi_);
+    }
 }
 
 InteractionTool& ViewApp::tool(Tool which)
@@ -203,6 +230,7 @@ InteractionTool& ViewApp::tool(Tool which)
     switch (which) {
     case Tool::DrawStacked: return stackedTool_;
     case Tool::DrawIndependent: return independentTool_;
+    case Tool::Sketch: return sketchTool_;
     case Tool::Select: break;
     }
     return selectTool_;
@@ -238,6 +266,24 @@ void ViewApp::save()
         saved_ = options_.savePath;
     else
         std::fprintf(stderr, "save failed: %s\n", error.c_str());
+    writeCommandLog();
+}
+
+void ViewApp::growSuggestions()
+{
+    if (activeTool_ != Tool::Sketch || ImGui::GetIO().WantCaptureMouse)
+        return;
+    ToolContext context = toolContext();
+    sketchTool_.suggest(pointerNow(), context);
+}
+
+void ViewApp::writeCommandLog()
+{
+    if (!log_)
+        return;
+    scene::WriteResult w = scene::writeFileAtomic(options_.commandLog, scene::serializeScript(log_->script()));
+    if (!w.ok)
+        std::fprintf(stderr, "command log %s: %s\n", options_.commandLog.c_str(), w.error.c_str());
 }
 
 void ViewApp::editVolume(int key)

@@ -1,7 +1,8 @@
 // The window application behind `sylva view`: one object owns the window's state (camera, selection,
 // the live forest, the interaction tools, panels, background jobs) and runs the frame loop. Keys reach
 // it through the key table (view/key_bindings.h) as the actions below; the pointer goes to the active
-// InteractionTool.
+// InteractionTool. With --command-log, every step the live forest reports (LiveForest::setListener) goes
+// into a CommandLog (view/interaction_tool.h), written as a sylva-script on exit and on Ctrl+S.
 #pragma once
 
 #include "view/camera.h"
@@ -11,6 +12,7 @@
 #include "view/keyboard.h"
 #include "view/reference_photo.h"
 #include "view/select_tool.h"
+#include "view/sketch_tool.h"
 #include "view/volume_tool.h"
 
 #include "grown/live_forest.h"
@@ -32,6 +34,7 @@ struct ViewOptions {
     std::string exportPath;     // where X exports
     std::string screenshotDir;  // where P saves
     std::string reference;      // a reference photo to load, empty for none
+    std::string commandLog;     // where the command log is written (on exit and Ctrl+S), empty for none
     bool showUi = true;
 };
 
@@ -44,11 +47,12 @@ struct ViewReport {
     uint64_t regrown = 0;
     ToolReport tools;
     std::string saved, exported; // empty when nothing was
+    size_t logged = 0;           // steps in the command log
 };
 
 class ViewApp {
 public:
-    enum class Tool { Select, DrawStacked, DrawIndependent };
+    enum class Tool { Select, DrawStacked, DrawIndependent, Sketch };
 
     // `grown` is the grown scene, which the renderer already shows (uploadScene).
     ViewApp(engine::Window& window, engine::Renderer& renderer, GrownScene& grown, const ViewOptions& options);
@@ -71,6 +75,8 @@ public:
     void undo() { editUi_.status = live_.undo(); }
     void redo() { editUi_.status = live_.redo(); }
     void save();
+    // G: the sketch tool's double-click action at the pointer (for pens).
+    void growSuggestions();
     // A keyboard edit of the selected volume (a GLFW key: [ ] , . Tab; see applyKeyEdit).
     void editVolume(int key);
 
@@ -78,12 +84,15 @@ private:
     void frame();
     void handleKeys(float dt);
     void handlePointer();
+    // The pointer as it is now; the buttons and the motion are left to handlePointer.
+    PointerEvent pointerNow() const;
     void finishJobs();
     void drawOverlays(uint32_t slot);
     void drawUi();
     void saveScreenshot(const std::vector<uint8_t>& pixels);
     InteractionTool& tool(Tool which);
     ToolContext toolContext();
+    void writeCommandLog();
 
     engine::Window& window_;
     engine::Renderer& renderer_;
@@ -98,8 +107,10 @@ private:
     SelectTool selectTool_;
     VolumeTool stackedTool_{VolumeTool::Mode::Stacked};
     VolumeTool independentTool_{VolumeTool::Mode::Independent};
+    SketchTool sketchTool_;
     Tool activeTool_ = Tool::Select;
     ToolReport toolReport_;
+    std::optional<CommandLog> log_; // with --command-log
 
     Keyboard keys_;
     glm::vec3 move_{0};
