@@ -19,6 +19,7 @@ add_library(sylva_growth STATIC
   sketch/cut_stroke.cpp
   sketch/predict.cpp
   sketch/propagate.cpp
+  sketch/envelope.cpp
   sketch/sketch_mesh.cpp
   sketch/branch_info.cpp
 )

@@ -227,7 +227,8 @@ private:
                     return detail::readStroke(r_, v, p, least, into);
                 }) && ok;
             };
-            bool needCamera = op == SketchOp::Branch || op == SketchOp::Stroke || (op == SketchOp::Pick && j.contains("lasso"));
+            bool needCamera = op == SketchOp::Branch || op == SketchOp::Stroke || op == SketchOp::Twig ||
+                              op == SketchOp::Envelope || (op == SketchOp::Pick && j.contains("lasso"));
             ok = r_.field(j, ptr, "camera", needCamera, [&](const Json& v, const std::string& p) {
                 sketch::SketchCamera cam;
                 if (!detail::readSketchCamera(r_, v, p, cam))
@@ -239,8 +240,10 @@ private:
                 stroke("left", true, 2, c.left);
                 stroke("right", true, 2, c.right);
             }
-            if (op == SketchOp::Stroke)
+            if (op == SketchOp::Stroke || op == SketchOp::Twig)
                 stroke("points", true, 2, c.points);
+            if (op == SketchOp::Envelope)
+                stroke("points", true, 3, c.points);
             if (op == SketchOp::Predict || op == SketchOp::Propagate)
                 ok = r_.field(j, ptr, "branch", true, [&](const Json& v, const std::string& p) { return r_.u32(v, p, c.branch); }) && ok;
             if (op == SketchOp::Pick)
@@ -302,6 +305,8 @@ private:
     bool predict(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Predict, {"op", "tree", "branch"}, o); }
     bool pick(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Pick, {"op", "tree", "branches", "lasso", "camera"}, o); }
     bool propagate(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Propagate, {"op", "tree", "branch"}, o); }
+    bool sketchTwig(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Twig, {"op", "tree", "camera", "points"}, o); }
+    bool envelope(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Envelope, {"op", "tree", "camera", "points"}, o); }
     bool sketchLeaves(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Leaves, {"op", "tree", "color", "size", "perBranch"}, o); }
 
     struct CommandReader {
@@ -327,7 +332,8 @@ std::span<const ScriptReader::CommandReader> ScriptReader::commandReaders()
         {"sketchBranch", &ScriptReader::sketchBranch}, {"stroke", &ScriptReader::stroke},
         {"spread", &ScriptReader::spread},             {"predict", &ScriptReader::predict},
         {"pick", &ScriptReader::pick},                 {"propagate", &ScriptReader::propagate},
-        {"sketchLeaves", &ScriptReader::sketchLeaves},
+        {"sketchLeaves", &ScriptReader::sketchLeaves}, {"sketchTwig", &ScriptReader::sketchTwig},
+        {"envelope", &ScriptReader::envelope},
     };
     return readers;
 }
@@ -353,6 +359,8 @@ void sketchInto(Out& o, const SketchEdit& c)
         o["right"] = detail::strokeJson(c.right);
         break;
     case SketchOp::Stroke:
+    case SketchOp::Twig:
+    case SketchOp::Envelope:
         o["points"] = detail::strokeJson(c.points);
         break;
     case SketchOp::Predict:

@@ -21,7 +21,7 @@ void add(Vec3& p, const Vec3& d)
 }
 
 constexpr const char* kSketchOpNames[] = {"sketchBranch", "stroke", "spread", "predict", "pick", "propagate",
-                                          "sketchLeaves"};
+                                          "sketchLeaves", "sketchTwig", "envelope"};
 
 } // namespace
 
@@ -66,6 +66,10 @@ sketch::EditResult runSketchOp(const Scene& scene, Tree& tree, const SketchEdit&
     case SketchOp::Leaves:
         t.leaves = c.leaves;
         return {};
+    case SketchOp::Twig:
+        return cam ? sketch::sketchTwig(t, *cam, c.points) : needCamera();
+    case SketchOp::Envelope:
+        return cam ? sketch::fitEnvelope(t, *cam, c.points) : needCamera();
     }
     return {false, "op", "unknown sketch operation"};
 }

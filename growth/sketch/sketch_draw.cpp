@@ -1,4 +1,5 @@
-// sketchBranch(): two outline strokes become a branch (docs/sketch-model.md, "Drawing a branch").
+// sketchBranch(): two outline strokes become a branch; sketchTwig(): one stroke becomes a thin one
+// (docs/sketch-model.md, "Drawing a branch").
 #include "branch_axis.h"
 #include "sketch_camera.h"
 #include "sketch_edit.h"
@@ -15,6 +16,7 @@ constexpr double kPixelsPerSample = 10; // outline samples every 10 px of the lo
 constexpr int kMinDrawnSamples = 4;
 constexpr int kMaxDrawnSamples = 64;
 constexpr double kMinStrokePixels = 3;
+constexpr double kTwigRadiusShare = 0.5; // a twig starts at half its parent's radius there
 
 struct Pair {
     Stroke left, right;
@@ -108,6 +110,43 @@ EditResult checkStrokes(const Stroke& left, const Stroke& right)
     return {};
 }
 
+// Appends a child of branch `parent` at normalized position t with `outline` (flat: also its drawn
+// outline when the tree is not spread yet).
+void appendChild(SketchTree& tree, int parent, double t, Outline outline)
+{
+    SketchBranch b;
+    b.id = tree.nextId++;
+    b.parent = tree.branches[size_t(parent)].id;
+    b.position = t;
+    b.kind = BranchKind::Sketched;
+    BranchShape shape{std::move(outline), std::nullopt};
+    if (!tree.spread)
+        shape.drawn = shape.outline;
+    b.shape = std::make_shared<const BranchShape>(std::move(shape));
+    tree.branches.push_back(std::move(b));
+}
+
+// A twig's outlines around its lifted axis: in the drawing plane, the radius tapering linearly from
+// `base` to 15% of it at the tip.
+Outline twigOutline(const std::vector<glm::dvec3>& axis, glm::dvec3 forward, double base)
+{
+    Outline o;
+    double total = 0;
+    std::vector<double> arc(axis.size(), 0.0);
+    for (size_t i = 1; i < axis.size(); ++i)
+        arc[i] = total += glm::length(axis[i] - axis[i - 1]);
+    for (size_t i = 0; i < axis.size(); ++i) {
+        glm::dvec3 tangent = axis[std::min(i + 1, axis.size() - 1)] - axis[i > 0 ? i - 1 : 0];
+        glm::dvec3 side = glm::cross(forward, tangent);
+        double l = glm::length(side);
+        side = l > 1e-12 ? side / l : glm::dvec3(1, 0, 0);
+        double r = base * (1.0 - 0.85 * (total > 0 ? arc[i] / total : 0.0));
+        o.left.push_back(axis[i] + r * side);
+        o.right.push_back(axis[i] - r * side);
+    }
+    return o;
+}
+
 } // namespace
 
 EditResult sketchBranch(SketchTree& tree, const SketchCamera& camera, const Stroke& left, const Stroke& right)
@@ -116,34 +155,50 @@ EditResult sketchBranch(SketchTree& tree, const SketchCamera& camera, const Stro
         return e;
     CameraModel cam(camera);
     Pair pair = pairStrokes(left, right);
-    SketchBranch b;
-    BranchShape shape;
     if (tree.branches.empty()) {
         // The trunk grows from the lower end on screen, at the tree's base.
         if (endMid(pair, false).y < endMid(pair, true).y)
             reversePair(pair);
-        shape.outline = liftOnto(pair, cam, glm::dvec3(0));
+        SketchBranch b;
+        b.id = tree.nextId++;
+        b.shape = std::make_shared<const BranchShape>(BranchShape{liftOnto(pair, cam, glm::dvec3(0)), std::nullopt});
+        tree.branches.push_back(std::move(b));
         tree.view = camera;
         tree.spread = false;
-        b.parent = kNoParent;
-    } else {
-        Attach at = nearestBranch(tree, cam, pair);
-        if (at.branch < 0)
-            return {false, "left", "there is no branch to grow from (predicted branches must be picked first)"};
-        if (at.tipFirst)
-            reversePair(pair);
-        const SketchBranch& parent = tree.branches[size_t(at.branch)];
-        glm::dvec3 anchor = pointAt(axisOf(parent.shape->outline), at.t);
-        shape.outline = liftOnto(pair, cam, anchor);
-        if (!tree.spread)
-            shape.drawn = shape.outline;
-        b.parent = parent.id;
-        b.position = at.t;
+        return {};
     }
-    b.id = tree.nextId++;
-    b.kind = BranchKind::Sketched;
-    b.shape = std::make_shared<const BranchShape>(std::move(shape));
-    tree.branches.push_back(std::move(b));
+    Attach at = nearestBranch(tree, cam, pair);
+    if (at.branch < 0)
+        return {false, "left", "there is no branch to grow from (predicted branches must be picked first)"};
+    if (at.tipFirst)
+        reversePair(pair);
+    glm::dvec3 anchor = pointAt(axisOf(tree.branches[size_t(at.branch)].shape->outline), at.t);
+    appendChild(tree, at.branch, at.t, liftOnto(pair, cam, anchor));
+    return {};
+}
+
+EditResult sketchTwig(SketchTree& tree, const SketchCamera& camera, const Stroke& points)
+{
+    if (EditResult e = checkStrokes(points, points); !e.ok)
+        return {false, "points", e.error};
+    if (tree.branches.empty())
+        return {false, "points", "draw the trunk first (two outline strokes): a twig grows from a branch"};
+    CameraModel cam(camera);
+    Pair pair = pairStrokes(points, points);
+    Attach at = nearestBranch(tree, cam, pair);
+    if (at.branch < 0)
+        return {false, "points", "there is no branch to grow from (predicted branches must be picked first)"};
+    if (at.tipFirst)
+        reversePair(pair);
+    const Axis parent = axisOf(tree.branches[size_t(at.branch)].shape->outline);
+    const glm::dvec3 anchor = pointAt(parent, at.t);
+    std::vector<glm::dvec3> axis;
+    for (glm::dvec2 q : pair.left)
+        axis.push_back(cam.onScreenPlane(q, anchor));
+    const glm::dvec3 shift = anchor - axis[0];
+    for (glm::dvec3& q : axis)
+        q += shift;
+    appendChild(tree, at.branch, at.t, twigOutline(axis, cam.forward(), kTwigRadiusShare * radiusAt(parent, at.t)));
     return {};
 }
 

@@ -27,6 +27,15 @@ struct EditResult {
 // in the plane through the attach point parallel to the screen.
 EditResult sketchBranch(SketchTree& tree, const SketchCamera& camera, const Stroke& left, const Stroke& right);
 
+// A fine branch from one stroke (its axis): a child of the nearest branch as for sketchBranch, its radius
+// tapering from half the parent's radius there to 15% of that at the tip.
+EditResult sketchTwig(SketchTree& tree, const SketchCamera& camera, const Stroke& points);
+
+// Stretches the trunk's children (each with its subtree, lengths only: radii stay) so their tips,
+// seen from `camera`, touch the closed polygon drawn around the tree; children whose base lies outside
+// it stay.
+EditResult fitEnvelope(SketchTree& tree, const SketchCamera& camera, const Stroke& polygon);
+
 // Spreads the branches drawn before the first spread around their parents in 3D (spread.cpp), keeping
 // the sketch as `camera` (default: the first view) sees it. Recomputed from the drawn outlines, so
 // spreading twice gives the same tree.

@@ -237,3 +237,74 @@ TEST(SketchFigures, Fig3_8PredictOnAChildLassoAndPropagate)
 }
 
 } // namespace
+
+namespace {
+
+double distanceToPolyline(const std::vector<glm::dvec2>& line, glm::dvec2 p, bool closed)
+{
+    double best = 1e300;
+    const size_t n = line.size();
+    for (size_t i = 0; i + (closed ? 0 : 1) < n; ++i) {
+        glm::dvec2 a = line[i], b = line[(i + 1) % n], d = b - a;
+        double u = std::clamp(glm::dot(p - a, d) / glm::dot(d, d), 0.0, 1.0);
+        best = std::min(best, glm::length(p - (a + u * d)));
+    }
+    return best;
+}
+
+std::vector<glm::dvec2> strokeOf(const scene::Scene& doc, const std::string& script, size_t command)
+{
+    scene::ScriptLoadResult s = scene::loadScript(source(script), doc);
+    const auto* edit = std::get_if<scene::SketchEdit>(&s.script->steps[command].command);
+    if (!edit || edit->points.empty()) {
+        ADD_FAILURE() << "command " << command << " of " << script << " has no stroke";
+        return {{0, 0}};
+    }
+    return edit->points;
+}
+
+TEST(SketchWishes, ATwigFromOneStrokeAndAnEnvelopeThatStretchesTheLimbs)
+{
+    const std::string script = "scenes/scripts/sketch/wishes.json";
+    scene::Scene doc = sylva::sketch_testing::canvas();
+    scene::EditHistory history;
+    replay(doc, script, history);
+    const scene::Scene fitted = doc;
+    ASSERT_TRUE(history.undo(doc).ok);
+    const scene::Scene spread = doc;
+    ASSERT_TRUE(history.undo(doc).ok);
+    const scene::Scene twig = doc;
+
+    // The twig: one stroke, a child of the branch it starts on, half its parent's radius there,
+    // tapering to 15%, lying on the stroke in the first view.
+    const sketch::SketchTree& t = sketchOf(twig);
+    const sketch::SketchBranch& b = t.branches.back();
+    EXPECT_EQ(b.parent, 1u);
+    sketch::Axis axis = sketch::axisOf(b.shape->outline);
+    sketch::Axis parent = sketch::axisOf(t.branches[1].shape->outline);
+    EXPECT_NEAR(axis.radius.front(), 0.5 * sketch::radiusAt(parent, b.position), 1e-9);
+    EXPECT_NEAR(axis.radius.back(), 0.15 * axis.radius.front(), 1e-9);
+    sketch::CameraModel view(*t.view);
+    const std::vector<glm::dvec2> stroke = strokeOf(twig, script, 7);
+    const glm::dvec2 shift = view.project(axis.points.front()) - stroke.front(); // the base snapped onto the branch
+    EXPECT_LT(glm::length(shift), 3.0);
+    for (glm::dvec3 p : axis.points)
+        EXPECT_LT(distanceToPolyline(stroke, view.project(p) - shift, false), 0.5);
+
+    // The envelope: every limb's tip on the polygon as the first view sees it, its radii unchanged,
+    // and its children still on it.
+    const std::vector<glm::dvec2> polygon = strokeOf(twig, script, 9);
+    const sketch::SketchTree &before = sketchOf(spread), &after = sketchOf(fitted);
+    for (uint32_t id = 1; id <= 5; ++id) {
+        sketch::Axis was = sketch::axisOf(before.branches[id].shape->outline);
+        sketch::Axis now = sketch::axisOf(after.branches[id].shape->outline);
+        EXPECT_LT(distanceToPolyline(polygon, view.project(now.points.back()), true), 1.0) << id;
+        EXPECT_GT(now.length(), was.length()) << id;
+        EXPECT_NEAR(now.radius.front(), was.radius.front(), 1e-9) << id;
+    }
+    sketch::Axis limb = sketch::axisOf(after.branches[1].shape->outline);
+    sketch::Axis child = sketch::axisOf(after.branches.back().shape->outline);
+    EXPECT_LT(glm::length(child.points.front() - sketch::pointAt(limb, after.branches.back().position)), 1e-9);
+}
+
+} // namespace

@@ -82,6 +82,12 @@ def main():
                                             {"op": "pick", "tree": 1, "lasso": lasso(0, 0, 1280, 720), "camera": FRONT},
                                             {"op": "propagate", "tree": 1, "branch": 1},
                                             {"op": "sketchLeaves", "tree": 1, "color": [0.25, 0.5, 0.15]}])
+    # What the thesis's users asked for (Ch. 5): a fine branch from one stroke, and an envelope drawn
+    # around the tree that rescales its limbs to fit.
+    twig = {"op": "sketchTwig", "tree": 1, "camera": FRONT, "points": line((700, 436), (760, 380), 8)}
+    envelope = {"op": "envelope", "tree": 1, "camera": FRONT,
+                "points": [[640, 150], [900, 250], [900, 560], [380, 560], [380, 250]]}
+    script("wishes.json", first_sketch() + [twig, spread, envelope])
     script("large_tree.json", large_tree())
 
 

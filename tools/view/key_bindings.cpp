@@ -50,6 +50,10 @@ const std::array kBindings = {
                "grow suggestions at the pointer (the sketch tool's double click, for pens): predict on a branch, "
                "pick a predicted one, propagate from the branch last predicted on",
                [](App& a) { a.growSuggestions(); }},
+    KeyBinding{Trigger::Pointer, 0, kNoModifier, "Shift+drag (sketch)",
+               "a twig from one stroke, tapering from half its parent's radius", nullptr},
+    KeyBinding{Trigger::Pointer, 0, kNoModifier, "Alt+drag (sketch)",
+               "an envelope around the tree: the trunk's branches stretch to reach it", nullptr},
     KeyBinding{Trigger::Press, GLFW_KEY_RIGHT_BRACKET, kNoModifier, "]", "widen the selected volume's top",
                [](App& a) { a.editVolume(GLFW_KEY_RIGHT_BRACKET); }},
     KeyBinding{Trigger::Press, GLFW_KEY_LEFT_BRACKET, kNoModifier, "[", "narrow the selected volume's top",

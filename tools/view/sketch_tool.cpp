@@ -276,6 +276,7 @@ void SketchTool::press(const PointerEvent& event, ToolContext& context)
         return;
     }
     drawing_ = true;
+    strokeModifiers_ = event.modifiers;
     stroke_ = {at};
     strokeWorld_ = worldCamera(event.camera, event.windowSize);
     strokeLocal_ = scene::treeLocalSketchCamera(context.live.document(), *tree, strokeWorld_);
@@ -333,6 +334,14 @@ void SketchTool::finishStroke(ToolContext& context, const scene::Tree& tree)
 {
     scene::SketchEdit edit = sketchEdit(tree.id, scene::SketchOp::Stroke);
     edit.camera = strokeWorld_;
+    if (strokeModifiers_ & (kShift | kAlt)) {
+        // Shift: a twig from this one stroke; Alt: an envelope the limbs stretch to.
+        edit.op = (strokeModifiers_ & kShift) ? scene::SketchOp::Twig : scene::SketchOp::Envelope;
+        edit.points = stroke_;
+        waiting_.reset();
+        apply(context, edit);
+        return;
+    }
     const bool cut = cuts();
     if (cut || lassoes()) {
         edit.op = cut ? scene::SketchOp::Stroke : scene::SketchOp::Pick;

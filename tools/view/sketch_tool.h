@@ -71,6 +71,7 @@ private:
     std::vector<std::pair<uint32_t, sketch::SketchCamera>> spread_;
 
     bool drawing_ = false;
+    uint8_t strokeModifiers_ = kNoModifier; // held when the stroke began: Shift a twig, Alt an envelope
     std::vector<glm::dvec2> stroke_;   // window pixels, from press to now
     sketch::SketchCamera strokeWorld_; // the camera the stroke is drawn in, world and tree-local
     sketch::SketchCamera strokeLocal_;
