@@ -252,14 +252,10 @@ private:
                 ok = readLeaves(j, ptr, c.leaves) && ok;
             if (op == SketchOp::Spread)
                 ok = r_.field(j, ptr, "rule", false, [&](const Json& v, const std::string& p) {
-                    std::string rule;
-                    if (!r_.string(v, p, rule))
+                    sketch::SpreadRule rule{};
+                    if (!detail::readSpreadRule(r_, v, p, rule))
                         return false;
-                    if (rule != "bounded" && rule != "thesis") {
-                        r_.error(p, "expected \"bounded\" or \"thesis\", got \"" + rule + "\"");
-                        return false;
-                    }
-                    c.rule = rule == "thesis" ? sketch::SpreadRule::Thesis : sketch::SpreadRule::Bounded;
+                    c.rule = rule;
                     return true;
                 }) && ok;
             return ok;

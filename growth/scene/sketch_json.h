@@ -22,6 +22,9 @@ bool readSketch(Reader& r, const Json& j, const std::string& ptr, sketch::Sketch
 // {position, target, fovY, width, height}.
 bool readSketchCamera(Reader& r, const Json& j, const std::string& ptr, sketch::SketchCamera& out);
 
+// "bounded" or "thesis".
+bool readSpreadRule(Reader& r, const Json& j, const std::string& ptr, sketch::SpreadRule& out);
+
 // An array of [x, y] pixel positions, at least `least` of them.
 bool readStroke(Reader& r, const Json& j, const std::string& ptr, size_t least, std::vector<glm::dvec2>& out);
 

@@ -148,6 +148,19 @@ bool readSketchCamera(Reader& r, const Json& j, const std::string& ptr, sketch::
     return ok;
 }
 
+bool readSpreadRule(Reader& r, const Json& j, const std::string& ptr, sketch::SpreadRule& out)
+{
+    std::string s;
+    if (!r.string(j, ptr, s))
+        return false;
+    if (s != "bounded" && s != "thesis") {
+        r.error(ptr, "expected \"bounded\" or \"thesis\", got \"" + s + "\"");
+        return false;
+    }
+    out = s == "thesis" ? sketch::SpreadRule::Thesis : sketch::SpreadRule::Bounded;
+    return true;
+}
+
 bool readStroke(Reader& r, const Json& j, const std::string& ptr, size_t least, std::vector<glm::dvec2>& out)
 {
     if (!j.is_array()) {
@@ -181,17 +194,8 @@ bool readSketch(Reader& r, const Json& j, const std::string& ptr, sketch::Sketch
         out.view = c;
         return true;
     });
-    r.field(j, ptr, "spreadRule", false, [&](const Json& v, const std::string& p) {
-        std::string s;
-        if (!r.string(v, p, s))
-            return false;
-        if (s != "bounded" && s != "thesis") {
-            r.error(p, "expected \"bounded\" or \"thesis\", got \"" + s + "\"");
-            return false;
-        }
-        out.spreadRule = s == "thesis" ? sketch::SpreadRule::Thesis : sketch::SpreadRule::Bounded;
-        return true;
-    });
+    r.field(j, ptr, "spreadRule", false,
+            [&](const Json& v, const std::string& p) { return readSpreadRule(r, v, p, out.spreadRule); });
     r.field(j, ptr, "spread", false, [&](const Json& v, const std::string& p) { return boolean(r, v, p, out.spread); });
     bool hasNext = r.field(j, ptr, "nextId", false, [&](const Json& v, const std::string& p) { return r.u32(v, p, out.nextId); }) &&
                    j.contains("nextId");

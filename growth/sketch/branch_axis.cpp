@@ -151,6 +151,17 @@ Outline transformed(const Outline& o, const Similarity& map)
     return out;
 }
 
+void moveBaseTo(Outline& o, glm::dvec3 base)
+{
+    if (o.left.empty() || o.right.empty())
+        return;
+    const glm::dvec3 shift = base - 0.5 * (o.left[0] + o.right[0]);
+    for (glm::dvec3& p : o.left)
+        p += shift;
+    for (glm::dvec3& p : o.right)
+        p += shift;
+}
+
 std::vector<glm::dvec2> resample(const std::vector<glm::dvec2>& stroke, int n) { return resampleAny(stroke, n); }
 std::vector<glm::dvec3> resample(const std::vector<glm::dvec3>& line, int n) { return resampleAny(line, n); }
 

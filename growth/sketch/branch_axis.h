@@ -46,6 +46,9 @@ struct Similarity {
 };
 Outline transformed(const Outline& outline, const Similarity& map);
 
+// Moves the outline so its base midpoint is `base`.
+void moveBaseTo(Outline& outline, glm::dvec3 base);
+
 // A polyline resampled into n >= 2 points evenly spaced by arc length (both ends kept).
 std::vector<glm::dvec2> resample(const std::vector<glm::dvec2>& stroke, int n);
 std::vector<glm::dvec3> resample(const std::vector<glm::dvec3>& line, int n);

@@ -208,32 +208,32 @@ private:
         p_.all.push_back({int(tree_.branches.size() - 1), t, length, down * 180.0 / kPi, az});
     }
 
-    // A random existing sibling's outlines, turned onto `dir` and scaled to `length`; a plain taper
-    // when the parent has no children yet.
-    Outline outlineFor(glm::dvec3 base, glm::dvec3 dir, double length, double t)
+    // A child's base frame: its direction, and the parent's overall direction made perpendicular to it
+    // (world up, then +X, when they are parallel).
+    Frame baseFrame(glm::dvec3 origin, glm::dvec3 dir) const
     {
-        Frame to;
-        to.origin = base;
         glm::dvec3 n = perpTo(p_.axis.points.back() - p_.axis.points.front(), dir);
         if (glm::length(n) < 0.5)
             n = perpTo(glm::dvec3(0, 1, 0), dir);
         if (glm::length(n) < 0.5)
             n = perpTo(glm::dvec3(1, 0, 0), dir);
-        to.basis = glm::dmat3(dir, n, glm::cross(dir, n));
+        Frame f;
+        f.origin = origin;
+        f.basis = glm::dmat3(dir, n, glm::cross(dir, n));
+        return f;
+    }
+
+    // A random existing sibling's outlines, turned onto `dir` and scaled to `length`; a plain taper
+    // when the parent has no children yet.
+    Outline outlineFor(glm::dvec3 base, glm::dvec3 dir, double length, double t)
+    {
+        const Frame to = baseFrame(base, dir);
         if (p_.existing.empty())
             return taper(to, length, 0.6 * radiusAt(p_.axis, t));
         const Sibling& s = p_.existing[size_t(rng_.uniformInt(0, int(p_.existing.size()) - 1))];
         const SketchBranch& sib = tree_.branches[size_t(s.index)];
         Axis axis = axisOf(sib.shape->outline);
-        Frame from;
-        from.origin = axis.points.front();
-        glm::dvec3 d = baseDirection(axis);
-        glm::dvec3 m = perpTo(p_.axis.points.back() - p_.axis.points.front(), d);
-        if (glm::length(m) < 0.5)
-            m = perpTo(glm::dvec3(0, 1, 0), d);
-        if (glm::length(m) < 0.5)
-            m = perpTo(glm::dvec3(1, 0, 0), d);
-        from.basis = glm::dmat3(d, m, glm::cross(d, m));
+        const Frame from = baseFrame(axis.points.front(), baseDirection(axis));
         return transformed(sib.shape->outline, {from, to, s.length > 1e-9 ? length / s.length : 1.0});
     }
 

@@ -56,11 +56,7 @@ Outline liftOnto(const Pair& p, const CameraModel& cam, glm::dvec3 anchor)
         o.left.push_back(cam.onScreenPlane(q, anchor));
     for (glm::dvec2 q : p.right)
         o.right.push_back(cam.onScreenPlane(q, anchor));
-    glm::dvec3 shift = anchor - 0.5 * (o.left[0] + o.right[0]);
-    for (glm::dvec3& q : o.left)
-        q += shift;
-    for (glm::dvec3& q : o.right)
-        q += shift;
+    moveBaseTo(o, anchor);
     return o;
 }
 

@@ -88,11 +88,7 @@ Outline spreadOutline(const Outline& drawn, const SlotPlane& plane, const Camera
         o.left.push_back(spreadPoint(p, plane, cam, rule));
     for (glm::dvec3 p : drawn.right)
         o.right.push_back(spreadPoint(p, plane, cam, rule));
-    glm::dvec3 shift = plane.anchor - 0.5 * (o.left[0] + o.right[0]);
-    for (glm::dvec3& p : o.left)
-        p += shift;
-    for (glm::dvec3& p : o.right)
-        p += shift;
+    moveBaseTo(o, plane.anchor);
     return o;
 }
 
