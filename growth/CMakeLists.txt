@@ -21,6 +21,7 @@ add_library(sylva_growth STATIC
   sketch/propagate.cpp
   sketch/sketch_mesh.cpp
   sketch/branch_info.cpp
+  sketch/sketch_hosts.cpp
 )
 target_include_directories(sylva_growth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sylva_growth PUBLIC glm::glm TBB::tbb)

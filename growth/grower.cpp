@@ -35,6 +35,8 @@ constexpr float kMinWallDenominator = 0.2f;
 constexpr uint64_t kTrunkVolumeStream = 100;   // trunk child plans: one stream per stack volume
 constexpr uint64_t kIndependentSeed = 1000;    // sub-trunk seed: hash64(treeSeed, 1000 + volume)
 constexpr uint32_t kChildIndexStride = 4096;   // trunk child index: stack position * stride + i
+constexpr uint64_t kSeedBranchStream = 0x5eedb7a9c4ull; // a seed branch's seed: hash64(treeSeed, this, index)
+constexpr float kHostShare = 0.5f;       // a grown branch on a seed branch: at most half its radius there
 
 
 float lerp(float a, float b, float t) { return a + (b - a) * t; }
@@ -69,6 +71,7 @@ void TreeGrower::reset(const TreeSpec& spec)
     skeleton_.budgetReached = false;
     state_.clear();
     plans_.clear();
+    seedCount_ = spec_.seeds.size();
 
     const size_t n = spec_.volumes.size();
     stackNext_.assign(n, -1);
@@ -78,6 +81,11 @@ void TreeGrower::reset(const TreeSpec& spec)
     for (size_t i = 1; i < n; ++i)
         if (spec_.volumes[i].kind == VolumeKind::Stacked)
             stackNext_[size_t(spec_.volumes[i].parent)] = int(i);
+
+    if (seedCount_ > 0) {
+        resetSeeds();
+        return;
+    }
 
     // Algorithm 2 (ours in detail): an independent volume is snapped before growth onto its host
     // stack's guide polyline (the bottom centre, then each top centre), translating its own stack with
@@ -150,6 +158,44 @@ void TreeGrower::reset(const TreeSpec& spec)
     plan(0);
 }
 
+void TreeGrower::resetSeeds()
+{
+    // A sketched tree with volumes (docs/sketch-model.md, "Growth volumes on a sketched tree"): no
+    // trunks grow and independent volumes are not snapped (there is no grown trunk to snap onto). Every
+    // seed branch is a finished branch; the hosts among them (those with a volume) plan their children
+    // now, in seed order, as a grown branch of their level plans its own.
+    size_t nodes = 0;
+    for (const SeedBranch& sb : spec_.seeds)
+        nodes += sb.nodes.size();
+    skeleton_.nodes.reserve(nodes);
+    for (size_t i = 0; i < seedCount_; ++i) {
+        const SeedBranch& sb = spec_.seeds[i];
+        Branch br;
+        br.parent = sb.parent;
+        br.volume = sb.volume;
+        br.order = sb.level;
+        br.level = sb.level;
+        br.trunk = false;
+        br.growing = false;
+        br.firstNode = uint32_t(skeleton_.nodes.size());
+        br.nodeCount = br.maxNodes = uint16_t(sb.nodes.size());
+        br.length = sb.nodes.back().arc;
+        br.internode = sb.nodes.size() > 1 ? br.length / float(sb.nodes.size() - 1) : 0.0f;
+        br.seed = hash64(spec_.seed, kSeedBranchStream, uint64_t(i));
+        skeleton_.nodes.insert(skeleton_.nodes.end(), sb.nodes.begin(), sb.nodes.end());
+        skeleton_.branches.push_back(br);
+
+        BranchState st;
+        st.rng = Pcg32(br.seed);
+        const glm::vec3 last = sb.nodes.size() > 1 ? sb.nodes.back().position - sb.nodes[sb.nodes.size() - 2].position : kUp;
+        st.dir = glm::length(last) > 1e-9f ? glm::normalize(last) : kUp;
+        st.forceNext = false;
+        state_.push_back(st);
+        plan(int(i));
+    }
+    skeleton_.trunkBaseRadius = spec_.seeds[0].nodes[0].radius;
+}
+
 void TreeGrower::plan(int b)
 {
     Branch& br = skeleton_.branches[size_t(b)];
@@ -178,14 +224,14 @@ void TreeGrower::plan(int b)
             }
             base += v.height;
         }
-    } else {
+    } else if (br.volume >= 0) { // (a seed branch outside every volume grows nothing)
         const Volume& v = spec_.volumes[size_t(br.volume)];
         const VolumeParams& p = v.params;
         Pcg32& rng = st.rng;
         int count = 0;
         if (br.level < p.maxLevel) {
             int drawn = rng.uniformInt(p.secondBuds.min, p.secondBuds.max);
-            if (br.level <= 1) {
+            if (br.level <= 1 || br.parent < 0) {
                 count = drawn;
             } else {
                 // Error diffusion among siblings (tree-gen's fractional counts): the fractional part
@@ -244,6 +290,10 @@ void TreeGrower::sprout(int parent, const ChildPlan& cp, uint32_t childIndex)
 
     int owner = pb.trunk ? ownerOfTrunkChild(parent, start) : pb.volume;
     const Volume& v = spec_.volumes[size_t(owner)];
+    // A seed branch's bud outside its volume does not sprout (its draws were taken all the same, so
+    // moving the volume keeps the other buds' seeds and places).
+    if (size_t(parent) < seedCount_ && !contains(v, start))
+        return;
     const VolumeParams& p = v.params;
     AxialCoords c = axialCoords(v, start);
     float s = std::clamp(c.s, 0.0f, 1.0f);
@@ -517,6 +567,10 @@ bool TreeGrower::step()
 
 void TreeGrower::computeRadii()
 {
+    if (seedCount_ > 0) {
+        computeGrownRadii();
+        return;
+    }
     // Pipe model: every tip carries weight 1 and a node carries the tips beyond it; r = r_tip sqrt(w),
     // so r_parent^2 = sum of r_child^2. Children follow their parents in creation order, so one
     // backward pass sees every child before its parent.
@@ -538,6 +592,38 @@ void TreeGrower::computeRadii()
     for (const Branch& br : skeleton_.branches)
         for (uint32_t j = 0; j < br.nodeCount; ++j)
             nodes[br.firstNode + j].radius = tipRadius * std::sqrt(nodes[br.firstNode + j].radius);
+}
+
+void TreeGrower::computeGrownRadii()
+{
+    // Seed branches keep their sketched radii. Grown branches follow the pipe model among themselves
+    // (tips equal, r_parent^2 = sum r_child^2); the tip radius is the largest that keeps every grown
+    // branch on a seed branch at most kHostShare times that branch's radius at its attach node.
+    std::vector<Node>& nodes = skeleton_.nodes;
+    const size_t n = skeleton_.branches.size();
+    for (size_t b = seedCount_; b < n; ++b) {
+        const Branch& br = skeleton_.branches[b];
+        for (uint32_t j = 0; j < br.nodeCount; ++j)
+            nodes[br.firstNode + j].radius = 0.0f;
+    }
+    float tipRadius = INFINITY;
+    for (size_t b = n; b-- > seedCount_;) {
+        const Branch& br = skeleton_.branches[b];
+        Node* nd = nodes.data() + br.firstNode;
+        nd[br.nodeCount - 1].radius += 1.0f;
+        for (uint32_t j = br.nodeCount - 1; j-- > 0;)
+            nd[j].radius += nd[j + 1].radius;
+        const Branch& pb = skeleton_.branches[size_t(br.parent)];
+        if (size_t(br.parent) >= seedCount_)
+            nodes[pb.firstNode + br.attachNode].radius += nd[0].radius;
+        else
+            tipRadius = std::min(tipRadius, kHostShare * nodes[pb.firstNode + br.attachNode].radius / std::sqrt(nd[0].radius));
+    }
+    for (size_t b = seedCount_; b < n; ++b) {
+        const Branch& br = skeleton_.branches[b];
+        for (uint32_t j = 0; j < br.nodeCount; ++j)
+            nodes[br.firstNode + j].radius = tipRadius * std::sqrt(nodes[br.firstNode + j].radius);
+    }
 }
 
 const Skeleton& TreeGrower::grow(int maxSteps)

@@ -29,7 +29,8 @@ public:
     const Skeleton& grow(int maxSteps = -1);
 
     // Pipe-model radii (r_parent^2 = sum r_child^2, tips equal, trunk base r1 = H / 80) of the
-    // skeleton as grown so far. grow() calls it.
+    // skeleton as grown so far. grow() calls it. With seed branches (TreeSpec::seeds) those come first
+    // in the skeleton, keep their radii, and the grown branches' tips are sized by their hosts.
     void computeRadii();
 
     const Skeleton& skeleton() const { return skeleton_; }
@@ -53,6 +54,8 @@ private:
         bool forceNext = true;   // apply e_s + e_g to the next internode
     };
 
+    void resetSeeds();
+    void computeGrownRadii();
     void plan(int branch);
     void sprout(int parent, const ChildPlan& plan, uint32_t childIndex);
     void sproutIndependent(int volume);
@@ -69,6 +72,7 @@ private:
     std::vector<int> trunkOfVolume_;  // per stack root volume: the trunk branch growing it, or -1
     std::vector<float> stackHeight_;  // per stack root volume: summed heights of its stack
     std::vector<uint8_t> independentStarted_;
+    size_t seedCount_ = 0;            // spec_.seeds.size(): branches [0, seedCount_) are seed branches
 };
 
 // Convenience: grows a whole tree.

@@ -4,6 +4,8 @@
 
 #include <glm/common.hpp>
 
+#include <cassert>
+
 namespace growth {
 
 TreeStats statsOf(const TreeResult& r)
@@ -32,6 +34,8 @@ void TreeBuilder::build(const TreeSpec& spec, TreeResult& out, const BuildOption
         if (!sketchMesher_)
             sketchMesher_ = std::make_unique<sketch::SketchMesher>();
         sketchMesher_->build(*spec.sketch, spec.seed, options.mesh, out); // sets the bounds too
+        if (!spec.seeds.empty())
+            addGrown(spec, out, options);
         return;
     }
     grower_.reset(spec);
@@ -39,6 +43,57 @@ void TreeBuilder::build(const TreeSpec& spec, TreeResult& out, const BuildOption
     mesher_.mesh(out.skeleton, options.mesh, out.bark);
     out.predictedVertices = out.predictedIndices = 0;
     placeLeaves(out.skeleton, grower_.spec(), out.leaves);
+    setBounds(out);
+}
+
+void TreeBuilder::addGrown(const TreeSpec& spec, TreeResult& out, const BuildOptions& options)
+{
+    // docs/sketch-model.md, "Growth volumes on a sketched tree". The grower's first branches are the
+    // seed branches, one per sketch branch in the sketch's order, as the sketch mesher's skeleton is.
+    const size_t seeds = spec.seeds.size();
+    assert(seeds == out.skeleton.branches.size());
+    grower_.reset(spec);
+    const Skeleton& g = grower_.grow(options.maxSteps);
+
+    // The grown branches alone for the bark mesher and the leaves (neither looks at parents).
+    grown_.branches.assign(g.branches.begin() + std::ptrdiff_t(seeds), g.branches.end());
+    grown_.nodes = g.nodes;
+    mesher_.mesh(grown_, options.mesh, grownBark_);
+    placeLeaves(grown_, grower_.spec(), grownLeaves_);
+
+    // Skeleton: the sketch's branches, then the grown ones. Parent indices are the same in both
+    // numberings; the grown nodes move to the end of the sketch's.
+    Skeleton& sk = out.skeleton;
+    const uint32_t seedNodes = g.branches.size() > seeds ? g.branches[seeds].firstNode : uint32_t(g.nodes.size());
+    const int64_t shift = int64_t(sk.nodes.size()) - int64_t(seedNodes);
+    for (size_t b = 0; b < seeds; ++b)
+        sk.branches[b].childCount += g.branches[b].childCount;
+    sk.branches.reserve(g.branches.size());
+    for (size_t b = seeds; b < g.branches.size(); ++b) {
+        Branch br = g.branches[b];
+        br.firstNode = uint32_t(int64_t(br.firstNode) + shift);
+        sk.branches.push_back(br);
+    }
+    sk.nodes.insert(sk.nodes.end(), g.nodes.begin() + seedNodes, g.nodes.end());
+    sk.steps = g.steps;
+    sk.budgetReached = g.budgetReached;
+
+    // Bark: sketched, grown, then the predicted tail (TreeResult::predictedVertices keeps its meaning).
+    BarkMesh& bark = out.bark;
+    const size_t firstPredictedVertex = bark.vertices.size() - out.predictedVertices;
+    const size_t firstPredictedIndex = bark.indices.size() - out.predictedIndices;
+    const uint32_t added = uint32_t(grownBark_.vertices.size());
+    for (size_t i = firstPredictedIndex; i < bark.indices.size(); ++i)
+        bark.indices[i] += added;
+    bark.vertices.insert(bark.vertices.begin() + std::ptrdiff_t(firstPredictedVertex), grownBark_.vertices.begin(),
+                         grownBark_.vertices.end());
+    bark.indices.insert(bark.indices.begin() + std::ptrdiff_t(firstPredictedIndex), grownBark_.indices.begin(),
+                        grownBark_.indices.end());
+    for (size_t i = 0; i < grownBark_.indices.size(); ++i)
+        bark.indices[firstPredictedIndex + i] += uint32_t(firstPredictedVertex);
+
+    // Leaves: the sketch's, then the grown ones; bounds over everything (as the sketch mesher's own).
+    out.leaves.insert(out.leaves.end(), grownLeaves_.begin(), grownLeaves_.end());
     setBounds(out);
 }
 

@@ -58,7 +58,10 @@ public:
     TreeBuilder(TreeBuilder&&) noexcept;
     TreeBuilder& operator=(TreeBuilder&&) noexcept;
 
-    // Requires validateSpec(spec) == nullptr. Overwrites `out`, reusing its buffers.
+    // Requires validateSpec(spec) == nullptr. Overwrites `out`, reusing its buffers. A sketched tree
+    // with volumes (TreeSpec::seeds) gets the sketch's branches first (skeleton, bark and leaves as the
+    // sketch mesher makes them) and then those the grower adds in the volumes, with the predicted
+    // branches' bark still last.
     void build(const TreeSpec& spec, TreeResult& out, const BuildOptions& options = {});
 
     // The phases alone, for benchmarks: grow() leaves the skeleton in grower().
@@ -66,9 +69,14 @@ public:
     BarkMesher& mesher() { return mesher_; }
 
 private:
+    void addGrown(const TreeSpec& spec, TreeResult& out, const BuildOptions& options);
+
     TreeGrower grower_;
     BarkMesher mesher_;
     std::unique_ptr<sketch::SketchMesher> sketchMesher_; // made for the first sketched tree
+    Skeleton grown_;                                     // a sketched tree's grown branches alone
+    BarkMesh grownBark_;
+    std::vector<LeafInstance> grownLeaves_;
 };
 
 } // namespace growth

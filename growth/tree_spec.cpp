@@ -12,8 +12,20 @@ bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && st
 
 const char* validateSpec(const TreeSpec& spec)
 {
-    if (spec.sketch)
-        return spec.volumes.empty() ? nullptr : "a sketched tree has no volumes";
+    // A sketched tree may have volumes; its seed branches (sketch::hostSeeds) go with them.
+    if (!spec.seeds.empty() && (!spec.sketch || spec.volumes.empty()))
+        return "seed branches belong to a sketched tree with volumes";
+    for (size_t i = 0; i < spec.seeds.size(); ++i) {
+        const SeedBranch& s = spec.seeds[i];
+        if (s.nodes.empty() || s.nodes.size() > 65535 || (s.volume >= 0 && s.nodes.size() < 2))
+            return "a seed branch needs 1 to 65535 nodes (a host at least 2)";
+        if (s.parent < -1 || s.parent >= int(i))
+            return "a seed branch's parent must be an earlier seed branch";
+        if (s.volume < -1 || s.volume >= int(spec.volumes.size()))
+            return "a seed branch names no volume";
+    }
+    if (spec.sketch && spec.volumes.empty())
+        return nullptr;
     if (spec.volumes.empty())
         return "a tree needs at least one volume";
     if (spec.volumes.size() > 4096)

@@ -5,6 +5,7 @@
 #include "terrain.h"
 
 #include "growth/rng.h"
+#include "growth/sketch/sketch_hosts.h"
 #include "growth/two_line.h"
 
 #include <algorithm>
@@ -159,6 +160,10 @@ public:
             t.templateKey = growth::hash64(growth::hash64(seed, kExplicitKeySalt), tree.id);
             t.spec.seed = seed;
             t.spec.sketch = std::make_shared<const sketch::SketchTree>(*tree.sketch);
+            if (!tree.volumes.empty()) { // both methods: the volumes grow from the sketch's branches
+                t.spec.volumes = toGrowthVolumes(tree.volumes);
+                t.spec.seeds = sketch::hostSeeds(*t.spec.sketch, t.spec.volumes);
+            }
         } else if (!tree.volumes.empty()) {
             t.species = tree.species.value_or("");
             t.rotation = tree.rotation ? rad(*tree.rotation) : 0.0f;

@@ -263,8 +263,10 @@ bool TreeReader::readTree(const Json& j, const std::string& ptr, Tree& t, bool& 
             r_.error(p, "sketched trees need format version 2");
             return false;
         }
-        if (j.contains("volumes") || j.contains("species")) {
-            r_.error(p, "a sketched tree has no volumes or species");
+        // Volumes may go with a sketch (they grow a crown from its branches, docs/sketch-model.md); a
+        // species may not.
+        if (j.contains("species")) {
+            r_.error(p, "a sketched tree has no species (its own volumes may go with it)");
             return false;
         }
         sketch::SketchTree sk;

@@ -61,6 +61,8 @@ Json treeJson(const scene::ExpandedTree& t, const growth::TreeResult& r)
     o["triangles"] = r.bark.triangleCount();
     o["predictedTriangles"] = r.predictedIndices / 3;
     o["leaves"] = r.leaves.size();
+    if (sk && !t.spec.volumes.empty()) // both methods: the branches the volumes grew on the sketch's
+        o["grownBranches"] = r.skeleton.branches.size() - sk->branches.size();
     if (sk) {
         o["spread"] = sk->spread;
         o["spreadRule"] = sk->spreadRule == sketch::SpreadRule::Thesis ? "thesis" : "bounded";
