@@ -82,6 +82,11 @@ def main():
                                             {"op": "pick", "tree": 1, "lasso": lasso(0, 0, 1280, 720), "camera": FRONT},
                                             {"op": "propagate", "tree": 1, "branch": 1},
                                             {"op": "sketchLeaves", "tree": 1, "color": [0.25, 0.5, 0.15]}])
+    # Both methods on one tree: the first sketch, spread, and a stacked growth volume (tree-local metres)
+    # around the upper limbs; the trunk is 5.5 m tall and the lowest limb ends below the volume. The
+    # crown grows from the trunk and the limbs whose tips are inside it.
+    crown = {"name": "crown", "cb": [0, 2.6, 0], "ct": [0, 6.6, 0], "wb": 5.0, "wt": 1.2}
+    script("both_methods.json", first_sketch() + [spread, {"op": "addVolume", "tree": 1, "volume": crown}])
     script("large_tree.json", large_tree())
 
 
