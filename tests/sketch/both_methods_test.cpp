@@ -44,6 +44,8 @@ struct Fixture {
     scene::EditHistory history;
 };
 
+const scene::ApplyOptions kWhere{.file = "test", .pointer = ""};
+
 Fixture both()
 {
     Fixture f{canvas(), {}};
@@ -190,7 +192,7 @@ TEST(BothMethods, VolumeEditsWorkOnTheSketchedTree)
 {
     Fixture f = both();
     const uint64_t before = growth::hashTree(grow(f.doc).result);
-    const scene::ApplyOptions where{.file = "test", .pointer = ""};
+    const scene::ApplyOptions& where = kWhere;
     scene::ApplyResult moved = f.history.apply(f.doc, scene::MoveVolume{1, 0, {0.3, 0, 0}}, where);
     ASSERT_TRUE(moved.ok) << scene::formatError(moved.error);
     EXPECT_NE(growth::hashTree(grow(f.doc).result), before);
@@ -198,6 +200,175 @@ TEST(BothMethods, VolumeEditsWorkOnTheSketchedTree)
     EXPECT_EQ(growth::hashTree(grow(f.doc).result), before);
     scene::ApplyResult gone = f.history.apply(f.doc, scene::DeleteVolume{1, 0}, where);
     EXPECT_FALSE(gone.ok); // volume 0 is the root
+}
+
+scene::Volume crown()
+{
+    scene::Volume v;
+    v.name = "crown";
+    v.shape = scene::Frustum{{0, 2.6, 0}, {0, 6.6, 0}, 5.0, 1.2};
+    return v;
+}
+
+void apply(Fixture& f, const scene::Command& c)
+{
+    scene::ApplyResult r = f.history.apply(f.doc, c, kWhere);
+    ASSERT_TRUE(r.ok) << scene::formatError(r.error);
+}
+
+// Every grown branch's nodes are in its volume; returns how many grown branches sit on sketch branch `host`.
+size_t grownOn(const Grown& g, size_t host)
+{
+    const growth::Skeleton& s = g.result.skeleton;
+    const size_t sketched = g.spec.sketch->branches.size();
+    size_t n = 0;
+    for (size_t b = sketched; b < s.branches.size(); ++b) {
+        const growth::Branch& br = s.branches[b];
+        n += size_t(br.parent) == host;
+        const growth::Volume& v = g.spec.volumes[size_t(br.volume)];
+        for (const growth::Node* p = s.begin(br); p != s.end(br); ++p)
+            EXPECT_TRUE(growth::contains(v, p->position, kWallTolerance)) << "branch " << b;
+    }
+    return n;
+}
+
+TEST(BothMethods, EveryVolumeCommandEditsTheSketchedTreesVolumes)
+{
+    Fixture f = both();
+    const uint64_t one = growth::hashTree(grow(f.doc).result);
+    EXPECT_EQ(grownOn(grow(f.doc), 1), 0u);
+
+    // An independent volume around the lowest limb's tip: that limb becomes its host. It is not
+    // snapped onto a trunk (there is no grown one) and grows no sub-trunk.
+    scene::Volume side;
+    side.kind = scene::VolumeKind::Independent;
+    side.parent = 0;
+    side.attach = scene::Vec3{0, 1.3, 0};
+    side.shape = scene::Frustum{{-1.7, 1.6, -1.7}, {-1.7, 3.4, -1.7}, 1.8, 1.0};
+    apply(f, scene::AddVolume{1, side});
+    Grown two = grow(f.doc);
+    ASSERT_EQ(two.spec.volumes.size(), 2u);
+    EXPECT_EQ(sketch::hostSeeds(*two.spec.sketch, two.spec.volumes)[1].volume, 1);
+    EXPECT_GT(grownOn(two, 1), 0u);
+    for (size_t b = two.spec.sketch->branches.size(); b < two.result.skeleton.branches.size(); ++b)
+        EXPECT_FALSE(two.result.skeleton.branches[b].trunk);
+
+    // setVolumeParams: maxLevel 2 on the crown: its grown branches stop at level 2.
+    scene::SetVolumeParams params{1, 0, {}, uint32_t(scene::ParamField::MaxLevel)};
+    params.params.maxLevel = 2;
+    apply(f, params);
+    Grown capped = grow(f.doc);
+    size_t crownBranches = 0;
+    for (size_t b = capped.spec.sketch->branches.size(); b < capped.result.skeleton.branches.size(); ++b) {
+        const growth::Branch& br = capped.result.skeleton.branches[b];
+        if (br.volume == 0) {
+            crownBranches++;
+            EXPECT_LE(br.level, 2);
+        }
+    }
+    EXPECT_GT(crownBranches, 20u);
+
+    // setVolume and moveVolume: a narrower crown holds fewer limb tips; the grown branches follow.
+    apply(f, scene::SetVolume{1, 0, scene::Frustum{{0, 3.5, 0}, {0, 6.6, 0}, 3.0, 1.0}});
+    Grown narrow = grow(f.doc);
+    std::vector<growth::SeedBranch> seeds = sketch::hostSeeds(*narrow.spec.sketch, narrow.spec.volumes);
+    EXPECT_EQ(seeds[2].volume, -1); // its tip is at 3.3 m, under the new bottom
+    EXPECT_EQ(grownOn(narrow, 2), 0u);
+    EXPECT_GT(grownOn(narrow, 0), 0u);
+    apply(f, scene::MoveVolume{1, 0, {0, 0.2, 0}});
+    grownOn(grow(f.doc), 0);
+
+    // deleteVolume of the side volume, then undo everything back to the script's tree.
+    apply(f, scene::DeleteVolume{1, 1});
+    EXPECT_EQ(grow(f.doc).spec.volumes.size(), 1u);
+    for (int i = 0; i < 5; ++i)
+        ASSERT_TRUE(f.history.undo(f.doc, kWhere).ok);
+    EXPECT_EQ(growth::hashTree(grow(f.doc).result), one);
+}
+
+TEST(BothMethods, PredictionsStayTheTailAndHostNothing)
+{
+    // Fig. 3.6: nine predictions on the trunk, the last one still shown (predicted branches).
+    Fixture f{canvas(), {}};
+    replay(f.doc, "scenes/scripts/sketch/fig3_6.json", f.history);
+    Grown without = grow(f.doc);
+    ASSERT_GT(without.result.predictedVertices, 0u);
+    scene::Volume v = crown();
+    apply(f, scene::AddVolume{1, v});
+    Grown with = grow(f.doc);
+    const sketch::SketchTree& sk = *with.spec.sketch;
+    size_t predictedInside = 0;
+    for (size_t i = 0; i < sk.branches.size(); ++i)
+        if (sk.branches[i].kind == sketch::BranchKind::Predicted) {
+            EXPECT_EQ(with.spec.seeds[i].volume, -1);
+            predictedInside += growth::contains(with.spec.volumes[0], with.spec.seeds[i].nodes.back().position);
+        }
+    EXPECT_GT(predictedInside, 0u); // so the rule, not the geometry, keeps them from hosting
+    const growth::Skeleton& s = with.result.skeleton;
+    for (size_t b = sk.branches.size(); b < s.branches.size(); ++b) {
+        if (size_t(s.branches[b].parent) < sk.branches.size()) {
+            EXPECT_NE(sk.branches[size_t(s.branches[b].parent)].kind, sketch::BranchKind::Predicted);
+        }
+    }
+
+    // The bark: the sketched ordinary branches, the grown ones, then the same predicted tail.
+    const growth::BarkMesh& a = without.result.bark;
+    const growth::BarkMesh& b = with.result.bark;
+    const uint32_t pv = without.result.predictedVertices, pi = without.result.predictedIndices;
+    ASSERT_EQ(with.result.predictedVertices, pv);
+    ASSERT_EQ(with.result.predictedIndices, pi);
+    const size_t grownVertices = b.vertices.size() - a.vertices.size();
+    ASSERT_GT(grownVertices, 0u);
+    const size_t ordinary = a.vertices.size() - pv, ordinaryIndices = a.indices.size() - pi;
+    EXPECT_EQ(0, std::memcmp(a.vertices.data(), b.vertices.data(), ordinary * sizeof(growth::BarkVertex)));
+    EXPECT_EQ(0, std::memcmp(a.vertices.data() + ordinary, b.vertices.data() + b.vertices.size() - pv, pv * sizeof(growth::BarkVertex)));
+    for (size_t i = 0; i < ordinaryIndices; ++i)
+        ASSERT_EQ(a.indices[i], b.indices[i]);
+    for (size_t i = 0; i < pi; ++i)
+        ASSERT_EQ(a.indices[ordinaryIndices + i] + grownVertices, b.indices[b.indices.size() - pi + i]);
+    for (size_t i = ordinaryIndices; i < b.indices.size() - pi; ++i) {
+        ASSERT_GE(b.indices[i], ordinary);
+        ASSERT_LT(b.indices[i], ordinary + grownVertices);
+    }
+    for (size_t i = ordinary; i < ordinary + grownVertices; ++i)
+        ASSERT_NE(b.vertices[i].normal[3], 127);
+}
+
+TEST(BothMethods, AGrowthAnimationStopsPartWay)
+{
+    Fixture f = both();
+    scene::ExpandResult e = scene::expandScene(f.doc, "doc");
+    ASSERT_TRUE(e.errors.empty());
+    growth::TreeBuilder builder;
+    growth::TreeResult full, part;
+    builder.build(e.trees[0].spec, full);
+    growth::BuildOptions options;
+    options.maxSteps = 3;
+    builder.build(e.trees[0].spec, part, options);
+    EXPECT_EQ(part.skeleton.steps, 3);
+    EXPECT_LT(part.skeleton.branches.size(), full.skeleton.branches.size());
+    EXPECT_GT(part.skeleton.branches.size(), e.trees[0].spec.seeds.size());
+    // The same builder again gives the full tree bit for bit.
+    growth::TreeResult again;
+    builder.build(e.trees[0].spec, again);
+    EXPECT_EQ(growth::hashTree(again), growth::hashTree(full));
+}
+
+TEST(BothMethods, AHandWrittenFileChecksItsVolumes)
+{
+    const std::string head = R"({"format": "sylva-scene", "version": 2, "trees": [{"id": 1, "position": [0, 0], "sketch": {"branches": [{"id": 0, "left": [[-0.1, 0, 0], [-0.05, 5, 0]], "right": [[0.1, 0, 0], [0.05, 5, 0]]}]}, "volumes": )";
+    scene::LoadResult good = scene::parseScene(head + R"([{"cb": [0, 2, 0], "ct": [0, 6, 0], "wb": 4, "wt": 1}]}]})", "x.json");
+    ASSERT_TRUE(good.scene) << (good.errors.empty() ? "" : scene::formatError(good.errors[0]));
+    Grown g = grow(*good.scene);
+    EXPECT_EQ(g.spec.seeds.size(), 1u);
+    EXPECT_EQ(g.spec.seeds[0].volume, 0);
+    EXPECT_GT(g.result.skeleton.branches.size(), 1u);
+    scene::LoadResult bad = scene::parseScene(head + R"([{"cb": [0, 2, 0], "ct": [0, 6, 0], "wb": 4, "wt": 1}, {"parent": 3, "cb": [0, 2, 0], "ct": [0, 6, 0], "wb": 4, "wt": 1}]}]})", "x.json");
+    ASSERT_FALSE(bad.scene);
+    ASSERT_FALSE(bad.errors.empty());
+    EXPECT_EQ(bad.errors[0].pointer, "/trees/0/volumes/1/parent");
+    scene::LoadResult v1 = scene::parseScene(R"({"format": "sylva-scene", "version": 1, "trees": [{"id": 1, "position": [0, 0], "sketch": {}, "volumes": [{"cb": [0, 2, 0], "ct": [0, 6, 0], "wb": 4, "wt": 1}]}]})", "x.json");
+    EXPECT_FALSE(v1.scene);
 }
 
 TEST(BothMethods, ASketchedTreeMayNotHaveASpecies)
