@@ -136,5 +136,13 @@ expect inspect-grown-kind jq -e '.trees[0].kind == "grown" and .trees[0].branchC
   (.trees[0].branches | all(.kind == "grown"))' "$tmp/out"
 printf '{"format": "sylva-script", "version": 1, "commands": [{"op": "predict", "tree": 1, "branch": 0}]}' >"$tmp/bad.json"
 check sketch-command-on-grown-tree 2 "$sylva" replay scenes/paper/fig3_two_line.json "$tmp/bad.json"
+# Both methods on one tree: a growth volume on a sketched tree grows branches from its limbs.
+check both-replay 0 "$sylva" replay $sk/canvas.json $sk/both_methods.json -o "$tmp/both.json"
+expect both-saved jq -e '.version == 2 and (.trees[0].sketch.branches | length == 6) and (.trees[0].volumes | length == 1)' "$tmp/both.json"
+check both-validate 0 "$sylva" validate "$tmp/both.json"
+check both-inspect 0 "$sylva" inspect "$tmp/both.json" --json
+expect both-inspect-grown jq -e '.trees[0].kind == "sketched" and .trees[0].branchCount == 6 and .trees[0].grownBranches > 200' "$tmp/out"
+check both-grow 0 "$sylva" grow "$tmp/both.json" --json
+expect both-grow-more jq -e '.trees[0].branches > 200 and .trees[0].leaves > 1000' "$tmp/out"
 
 finish cli
