@@ -25,7 +25,8 @@ Prints every branch of SCENE's explicit trees (or of tree ID alone, scattered tr
 object: {"trees": [{"id", "kind" ("sketched" or "grown"), "branchCount", "triangles", "leaves",
 "branches": [{"id", "parent", "kind", "position", "length", "baseRadius", "baseDirection", "azimuth",
 "children", ...}]}]}. Sketched trees add "spread", "spreadRule", "prediction" and, per branch,
-"sightAzimuth" (degrees from the first view's sight vector around the parent) and "drawnLength".
+"sightAzimuth" (degrees from the first view's sight vector around the parent) and "drawnLength"; a
+sketched tree with volumes adds "grownBranches" (the branches its volumes grew on the sketch's).
 Positions are normalized arc lengths on the parent, lengths and radii metres, angles degrees.
 )";
 
