@@ -88,6 +88,11 @@ def main():
     envelope = {"op": "envelope", "tree": 1, "camera": FRONT,
                 "points": [[640, 150], [900, 250], [900, 560], [380, 560], [380, 250]]}
     script("wishes.json", first_sketch() + [twig, spread, envelope])
+    # Both methods on one tree: the first sketch, spread, and a stacked growth volume (tree-local metres)
+    # around the upper limbs; the trunk is 5.5 m tall and the lowest limb ends below the volume. The
+    # crown grows from the trunk and the limbs whose tips are inside it.
+    crown = {"name": "crown", "cb": [0, 2.6, 0], "ct": [0, 6.6, 0], "wb": 5.0, "wt": 1.2}
+    script("both_methods.json", first_sketch() + [spread, {"op": "addVolume", "tree": 1, "volume": crown}])
     script("large_tree.json", large_tree())
 
 
