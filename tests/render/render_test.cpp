@@ -126,7 +126,9 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
                                            // its spread, and with predictions (light blue) and leaves.
                                            GoldenCase{"sketch_flat", "tests/scenes/sketch_flat.json", {2, 0.0005}},
                                            GoldenCase{"sketch_spread", "tests/scenes/sketch_spread.json", {2, 0.0005}},
-                                           GoldenCase{"sketch_predicted", "tests/scenes/sketch_predicted.json", {2, 0.0005}}),
+                                           GoldenCase{"sketch_predicted", "tests/scenes/sketch_predicted.json", {2, 0.0005}},
+                                           // Both methods: a growth volume's crown on the sketched limbs.
+                                           GoldenCase{"sketch_both", "tests/scenes/sketch_both.json", {2, 0.0005}}),
                          [](const ::testing::TestParamInfo<GoldenCase>& p) { return std::string(p.param.name); });
 
 TEST(Render, TheSameSceneTwiceIsBitIdentical)

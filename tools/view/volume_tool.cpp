@@ -114,15 +114,17 @@ std::optional<scene::Command> VolumeTool::finishLine(const ToolContext& context,
         return std::nullopt;
     const scene::ExpandedTree& tree = context.grown.trees[*context.selected];
     scene::Volume v;
-    if (mode_ == Mode::Independent && attach_) {
+    if (mode_ == Mode::Independent && attach_ && !documentTree.volumes.empty()) {
         v.kind = scene::VolumeKind::Independent;
         v.parent = std::clamp(host_, 0, int(documentTree.volumes.size()) - 1);
         v.attach = toVec3(*attach_);
     } else {
         v.kind = scene::VolumeKind::Stacked;
-        v.parent = stackTop(documentTree);
+        // A sketched tree may have no volume yet: the first one drawn on it is its root.
+        v.parent = documentTree.volumes.empty() ? -1 : stackTop(documentTree);
     }
-    v.params = documentTree.volumes[size_t(v.parent)].params;
+    if (v.parent >= 0)
+        v.params = documentTree.volumes[size_t(v.parent)].params;
     v.shape = localLines(tree, points_, planeNormal_);
     context.report.lastDrawn = points_;
     points_.clear();
