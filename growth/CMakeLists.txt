@@ -20,6 +20,7 @@ add_library(sylva_growth STATIC
   sketch/predict.cpp
   sketch/propagate.cpp
   sketch/envelope.cpp
+  sketch/grow_in.cpp
   sketch/sketch_mesh.cpp
   sketch/branch_info.cpp
   sketch/sketch_hosts.cpp

@@ -1,5 +1,6 @@
 #include "tree_builder.h"
 
+#include "sketch/grow_in.h"
 #include "sketch/sketch_mesh.h"
 
 #include <glm/common.hpp>
@@ -33,7 +34,9 @@ void TreeBuilder::build(const TreeSpec& spec, TreeResult& out, const BuildOption
     if (spec.sketch) {
         if (!sketchMesher_)
             sketchMesher_ = std::make_unique<sketch::SketchMesher>();
-        sketchMesher_->build(*spec.sketch, spec.seed, options.mesh, out); // sets the bounds too
+        const sketch::GrowIn growIn{options.sketchGrowFrom, options.sketchGrowFraction};
+        sketchMesher_->build(growIn.active() ? sketch::grownIn(*spec.sketch, growIn) : *spec.sketch, spec.seed,
+                             options.mesh, out); // sets the bounds too
         if (!spec.seeds.empty())
             addGrown(spec, out, options);
         return;

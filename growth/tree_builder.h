@@ -48,6 +48,9 @@ void setBounds(TreeResult& result);
 
 struct BuildOptions {
     int maxSteps = -1; // stop growth after this many steps (negative: grow to the end)
+    // A sketched tree's newest branches part grown (sketch/grow_in.h): the window's animation frames.
+    uint32_t sketchGrowFrom = UINT32_MAX;
+    float sketchGrowFraction = 1;
     BarkMeshOptions mesh;
 };
 

@@ -8,7 +8,9 @@
 #include "engine/headless.h"
 #include "engine/lod.h"
 #include "engine/vk/device.h"
+#include "growth/scene/expand.h"
 #include "growth/tree_builder.h"
+#include "growth/tree_hash.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -185,8 +187,9 @@ TEST(Render, LevelsOfDetailLeaveNoHoles)
     EXPECT_GT(skyPixels(full), 0.2) << "the view must show sky for the test to mean anything";
 }
 
-// The Fig. 3 tree grown, uploaded and rendered once at 320x180: what the live tests start from. When
-// the scene does not grow or has no camera, ready is false (and the test has failed): ASSERT on it.
+// The Fig. 3 tree (or another scene) grown, uploaded and rendered once at 320x180: what the live tests
+// start from. When the scene does not grow or has no camera, ready is false (and the test has failed):
+// ASSERT on it.
 struct Fig3View {
     GrownScene grown;
     std::unique_ptr<engine::Renderer> renderer;
@@ -194,12 +197,12 @@ struct Fig3View {
     engine::Camera camera;
     bool ready = false;
 
-    Fig3View()
+    explicit Fig3View(const char* scene = "scenes/paper/fig3_two_line.json")
     {
         std::vector<std::string> errors;
         GrowSceneOptions options;
         options.progress = false;
-        if (!growScene(sourcePath("scenes/paper/fig3_two_line.json"), options, grown, errors)) {
+        if (!growScene(sourcePath(scene), options, grown, errors)) {
             ADD_FAILURE() << "the Fig. 3 scene does not grow: " << (errors.empty() ? "" : errors[0]);
             return;
         }
@@ -286,6 +289,48 @@ TEST(Render, ARegrowingTreeKeepsItsOldMeshUntilOneSwap)
     EXPECT_EQ(swaps, 1);
     EXPECT_EQ(live.swaps(), 1u);
     EXPECT_NE(target.pixels(), original) << "after the swap the wider tree is drawn";
+}
+
+TEST(Render, PredictedBranchesGrowInOverAFractionOfASecond)
+{
+    // A prediction on a sketched tree in the window: animation frames with the new branches part grown
+    // are swapped in a tenth of a second apart, then the tree itself; the frame loop never waits.
+    Fig3View view("tests/scenes/sketch_spread.json");
+    ASSERT_TRUE(view.ready);
+    LiveForest live(view.grown, *view.renderer);
+    scene::SketchEdit predict;
+    predict.tree = 1;
+    predict.op = scene::SketchOp::Predict;
+    predict.branch = 0;
+    ASSERT_EQ(live.apply(predict), "");
+    auto start = std::chrono::steady_clock::now();
+    std::vector<float> extents; // of the predicted branches, per swap
+    std::vector<double> times;
+    while (std::chrono::steady_clock::now() - start < std::chrono::seconds(10)) {
+        double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (live.update(now, 1e9) > 0) {
+            const growth::TreeResult& r = view.grown.results[view.grown.resultOfTree[0]];
+            glm::vec3 lo(INFINITY), hi(-INFINITY);
+            for (size_t v = r.bark.vertices.size() - r.predictedVertices; v < r.bark.vertices.size(); ++v) {
+                lo = glm::min(lo, r.bark.vertices[v].position);
+                hi = glm::max(hi, r.bark.vertices[v].position);
+            }
+            extents.push_back(glm::length(hi - lo));
+            times.push_back(now);
+        }
+        view.target->renderFrame(*view.renderer, view.camera, true);
+        if (!extents.empty() && live.pending() == 0 && now - times.back() > 0.5)
+            break;
+    }
+    ASSERT_GE(extents.size(), 3u) << "frames of the branches growing, then the tree";
+    for (size_t k = 1; k < extents.size(); ++k)
+        EXPECT_GT(extents[k], extents[k - 1]) << "frame " << k;
+    EXPECT_GE(times.back() - times.front(), 0.15) << "spread over a fraction of a second";
+    // The last one is the tree itself, as a build from nothing gives it.
+    scene::ExpandResult e = scene::expandTree(live.document(), 1);
+    growth::TreeResult fresh;
+    growth::TreeBuilder().build(e.trees[0].spec, fresh);
+    EXPECT_EQ(growth::hashTree(view.grown.results[view.grown.resultOfTree[0]]), growth::hashTree(fresh));
 }
 
 TEST(Render, AnUpdatedMeshDrawsLikeTheSameMeshUploadedWhole)

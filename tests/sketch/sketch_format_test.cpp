@@ -5,6 +5,7 @@
 #include "growth/scene/scene_save.h"
 #include "growth/sketch/branch_axis.h"
 #include "growth/sketch/cut_stroke.h"
+#include "growth/sketch/grow_in.h"
 #include "growth/sketch/sketch_camera.h"
 #include "growth/sketch/sketch_mesh.h"
 #include "growth/tree_builder.h"
@@ -144,6 +145,35 @@ TEST(SketchMesh, AfterAnEditOnlyChangedBranchesAreMeshedAndTheResultIsAsFromNoth
     EXPECT_EQ(second.remeshed, 1u);
     sketch::SketchMesher fresh;
     EXPECT_TRUE(sameBytes(incremental, build(doc, fresh)));
+}
+
+} // namespace
+
+namespace {
+
+TEST(SketchGrowIn, NewSubtreesScaleAboutTheirBaseAndOldBranchesKeepTheirShapes)
+{
+    scene::Scene doc = replayed("scenes/scripts/sketch/fig3_8.json"); // propagation made ids 9 and up
+    const sketch::SketchTree& t = doc.trees[0].sketch.value();
+    const uint32_t first = 9;
+    sketch::SketchTree half = sketch::grownIn(t, {first, 0.5f});
+    ASSERT_EQ(half.branches.size(), t.branches.size());
+    size_t grown = 0;
+    for (size_t i = 0; i < t.branches.size(); ++i) {
+        const sketch::SketchBranch &was = t.branches[i], &now = half.branches[i];
+        if (was.id < first) {
+            EXPECT_EQ(was.shape, now.shape) << "old branch " << was.id << " keeps its shape object";
+            continue;
+        }
+        ++grown;
+        sketch::Axis a = sketch::axisOf(was.shape->outline), b = sketch::axisOf(now.shape->outline);
+        EXPECT_NEAR(b.length(), 0.5 * a.length(), 1e-9);
+        if (was.parent < first) { // a subtree's root keeps its base on the parent
+            EXPECT_LT(glm::length(b.points.front() - a.points.front()), 1e-12);
+        }
+    }
+    EXPECT_GT(grown, 3u);
+    EXPECT_EQ(sketch::grownIn(t, {first, 1.0f}), t);
 }
 
 } // namespace

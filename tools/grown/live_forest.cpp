@@ -50,12 +50,19 @@ std::string LiveForest::apply(const scene::Command& command, bool replaceLast)
         lastReplaceable_ = false;
         schedule(undone.touched);
     }
+    // Predictions and propagations grow in over a fraction of a second (docs/sketch-model.md).
+    const auto* sketchEdit = std::get_if<scene::SketchEdit>(&command);
+    const bool growsIn = sketchEdit && (sketchEdit->op == scene::SketchOp::Predict || sketchEdit->op == scene::SketchOp::Propagate);
+    const std::optional<uint32_t> growFrom = growsIn ? sketchNextId(sketchEdit->tree) : std::nullopt;
     scene::ApplyResult r = history_.apply(grown_.scene, command);
     if (!r.ok)
         return r.error.reason;
     lastReplaceable_ = true;
     notify(scene::ScriptStep::Kind::Apply, &command);
-    schedule(r.touched);
+    if (growFrom && indexOf(sketchEdit->tree))
+        scheduleGrowIn(sketchEdit->tree, *growFrom);
+    else
+        schedule(r.touched);
     return {};
 }
 
@@ -106,10 +113,36 @@ void LiveForest::schedule(const std::vector<uint32_t>& ids)
             continue;
         // A tree added live is grown like an edited one and joins the forest when it is done.
         uint64_t version = i ? ++versions_[*i] : ++newVersions_[id];
-        // A newer version supersedes any queued job for the same tree.
+        // A newer version supersedes any queued job for the same tree (and animation frames not shown yet).
         std::erase_if(queue_, [&](const Job& j) { return j.id == id; });
+        std::erase_if(done_, [&](const Done& d) { return d.id == id && d.showAt > Clock::now(); });
         queue_.push_back({id, version});
     }
+    wake_.notify_one();
+}
+
+std::optional<uint32_t> LiveForest::sketchNextId(uint32_t id) const
+{
+    for (const scene::Tree& t : grown_.scene.trees)
+        if (t.id == id && t.sketch)
+            return t.sketch->nextId;
+    return std::nullopt;
+}
+
+void LiveForest::scheduleGrowIn(uint32_t id, uint32_t growFrom)
+{
+    // Three frames a tenth of a second apart, then the tree itself; the worker makes them at once
+    // and update() swaps each in at its time.
+    constexpr float kFractions[] = {0.25f, 0.5f, 0.75f, 1.0f};
+    constexpr auto kStep = std::chrono::milliseconds(100);
+    std::lock_guard lock(mutex_);
+    snapshot_ = grown_.scene;
+    const size_t i = *indexOf(id);
+    std::erase_if(queue_, [&](const Job& j) { return j.id == id; });
+    std::erase_if(done_, [&](const Done& d) { return d.id == id; });
+    const Clock::time_point start = Clock::now();
+    for (int k = 0; k < 4; ++k)
+        queue_.push_back({id, ++versions_[i], kFractions[k] < 1 ? growFrom : UINT32_MAX, kFractions[k], start + k * kStep});
     wake_.notify_one();
 }
 
@@ -139,11 +172,14 @@ void LiveForest::work()
             std::this_thread::sleep_for(std::chrono::duration<double>(delay));
         auto t0 = std::chrono::steady_clock::now();
         scene::ExpandResult expanded = scene::expandTree(document, job.id, grown_.path);
-        Done done{job.id, job.version, {}, {}, {}, 0};
+        Done done{job.id, job.version, {}, {}, {}, 0, job.showAt};
         bool ok = expanded.errors.empty() && expanded.trees.size() == 1;
         if (ok) {
             done.tree = std::move(expanded.trees[0]);
-            builder.build(done.tree.spec, done.result);
+            growth::BuildOptions options;
+            options.sketchGrowFrom = job.growFrom;
+            options.sketchGrowFraction = job.growFraction;
+            builder.build(done.tree.spec, done.result, options);
             engine::TreeMeshDesc mesh = meshDesc(done.result);
             done.bark = engine::quickSimplifiedBark(mesh.vertices, mesh.indices);
         }
@@ -161,8 +197,12 @@ int LiveForest::update(double now, double settleSeconds)
         return 0;
     std::vector<Done> finished;
     {
+        // Animation frames wait for their time.
         std::lock_guard lock(mutex_);
-        finished.swap(done_);
+        const Clock::time_point t = Clock::now();
+        auto due = std::stable_partition(done_.begin(), done_.end(), [&](const Done& d) { return d.showAt <= t; });
+        finished.assign(std::make_move_iterator(done_.begin()), std::make_move_iterator(due));
+        done_.erase(done_.begin(), due);
     }
     // Newest first per tree, so one frame swaps each tree at most once.
     std::stable_sort(finished.begin(), finished.end(), [](const Done& a, const Done& b) { return a.version > b.version; });

@@ -15,6 +15,7 @@
 #include "growth/scene/edit_history.h"
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <cstdint>
@@ -70,9 +71,13 @@ public:
     std::optional<size_t> indexOf(uint32_t id) const;
 
 private:
+    using Clock = std::chrono::steady_clock;
     struct Job {
         uint32_t id;
         uint64_t version;
+        uint32_t growFrom = UINT32_MAX; // an animation frame: sketch branches from this id part grown
+        float growFraction = 1;
+        Clock::time_point showAt{};     // not swapped in before this
     };
     struct Done {
         uint32_t id;
@@ -81,11 +86,17 @@ private:
         growth::TreeResult result;
         engine::SimplifiedBark bark;
         double seconds;
+        Clock::time_point showAt{};
     };
 
     std::string step(bool back); // undo (back) or redo
     bool join(Done& done);        // a tree added live joins grown.trees (at the end); false if superseded
     void schedule(const std::vector<uint32_t>& ids);
+    // Regrows tree `id` as schedule() does, after animation frames in which its branches from id
+    // `growFrom` on grow in (a prediction or propagation of a sketched tree).
+    void scheduleGrowIn(uint32_t id, uint32_t growFrom);
+    // The next id of tree `id`'s sketch, if it is a sketched tree of the document.
+    std::optional<uint32_t> sketchNextId(uint32_t id) const;
     void work();
 
     GrownScene& grown_;
