@@ -7,10 +7,14 @@
 #include "growth/sketch/cut_stroke.h"
 #include "growth/sketch/grow_in.h"
 #include "growth/sketch/sketch_camera.h"
+#include "growth/sketch/sketch_edit.h"
 #include "growth/sketch/sketch_mesh.h"
+#include "growth/rng.h"
 #include "growth/tree_builder.h"
 
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 namespace {
 
@@ -174,6 +178,53 @@ TEST(SketchGrowIn, NewSubtreesScaleAboutTheirBaseAndOldBranchesKeepTheirShapes)
     }
     EXPECT_GT(grown, 3u);
     EXPECT_EQ(sketch::grownIn(t, {first, 1.0f}), t);
+}
+
+} // namespace
+
+namespace {
+
+std::string readAll(const std::filesystem::path& p)
+{
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+TEST(SketchRobustness, MutatedSketchesLoadCleanlyAndEveryOperationCopesWithWhatLoads)
+{
+    // Random byte changes in a sketched scene: the loader gives a whole scene or errors, and whatever
+    // loads (degenerate outlines, coincident points, odd positions) grows, meshes and takes every
+    // operation without crashing.
+    const std::string text = readAll(source("tests/scenes/sketch_predicted.json"));
+    ASSERT_TRUE(scene::parseScene(text, "whole.json").scene);
+    growth::Pcg32 rng(2026);
+    int loaded = 0;
+    for (int trial = 0; trial < 1500; ++trial) {
+        std::string mutated = text;
+        for (int e = rng.uniformInt(1, 3); e > 0; --e)
+            mutated[size_t(rng.uniformInt(0, int(mutated.size()) - 1))] = "0123456789.-e,]["[rng.uniformInt(0, 15)];
+        scene::LoadResult r = scene::parseScene(mutated, "mutated.json");
+        ASSERT_EQ(r.scene.has_value(), r.errors.empty());
+        if (!r.scene || r.scene->trees.empty() || !r.scene->trees[0].sketch)
+            continue;
+        ++loaded;
+        sketch::SketchTree t = *r.scene->trees[0].sketch;
+        growth::TreeResult built;
+        sketch::SketchMesher().build(t, 1, {}, built);
+        if (t.branches.empty())
+            continue;
+        sketch::SketchCamera cam = t.view.value_or(sketch::SketchCamera{});
+        sketch::spreadTree(t, cam);
+        sketch::predict(t, t.branches[0].id, 3);
+        sketch::applyStroke(t, cam, {{0, 0}, {1280, 720}});
+        if (t.branches.size() > 1)
+            sketch::propagate(t, t.branches.back().id);
+        sketch::fitEnvelope(t, cam, {{100, 100}, {1100, 100}, {1100, 700}, {100, 700}});
+        sketch::SketchMesher().build(t, 1, {}, built);
+    }
+    EXPECT_GT(loaded, 100); // many changes only move numbers
 }
 
 } // namespace
