@@ -24,6 +24,7 @@ add_library(sylva_growth STATIC
   sketch/sketch_mesh.cpp
   sketch/branch_info.cpp
   sketch/sketch_hosts.cpp
+  sketch/leaf_shape.cpp
 )
 target_include_directories(sylva_growth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sylva_growth PUBLIC glm::glm TBB::tbb)

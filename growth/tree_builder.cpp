@@ -45,6 +45,7 @@ void TreeBuilder::build(const TreeSpec& spec, TreeResult& out, const BuildOption
     out.skeleton = grower_.grow(options.maxSteps);
     mesher_.mesh(out.skeleton, options.mesh, out.bark);
     out.predictedVertices = out.predictedIndices = 0;
+    out.leafBlade.clear();
     placeLeaves(out.skeleton, grower_.spec(), out.leaves);
     setBounds(out);
 }

@@ -28,6 +28,9 @@ struct TreeResult {
     uint32_t predictedVertices = 0;
     uint32_t predictedIndices = 0;
     std::vector<LeafInstance> leaves;
+    // The leaves' drawn blade (a sketched tree's SketchLeaves::blade, as floats: 16 half-widths from
+    // stalk to tip in card units); empty for the procedural blade.
+    std::vector<float> leafBlade;
     glm::vec3 boundsMin = {0, 0, 0}; // tree-local axis-aligned bounds of bark and leaf cards
     glm::vec3 boundsMax = {0, 0, 0};
 };

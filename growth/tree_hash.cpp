@@ -34,6 +34,8 @@ uint64_t hashTree(const TreeResult& r)
     h = hashBytes(r.bark.vertices.data(), r.bark.vertices.size() * sizeof(BarkVertex), h);
     h = hashBytes(r.bark.indices.data(), r.bark.indices.size() * sizeof(uint32_t), h);
     h = hashBytes(r.leaves.data(), r.leaves.size() * sizeof(LeafInstance), h);
+    if (!r.leafBlade.empty()) // only a drawn blade: trees without one hash as before it existed
+        h = hashBytes(r.leafBlade.data(), r.leafBlade.size() * sizeof(float), h);
     return h;
 }
 

@@ -242,7 +242,7 @@ private:
             }
             if (op == SketchOp::Stroke || op == SketchOp::Twig)
                 stroke("points", true, 2, c.points);
-            if (op == SketchOp::Envelope)
+            if (op == SketchOp::Envelope || op == SketchOp::LeafShape)
                 stroke("points", true, 3, c.points);
             if (op == SketchOp::Predict || op == SketchOp::Propagate)
                 ok = r_.field(j, ptr, "branch", true, [&](const Json& v, const std::string& p) { return r_.u32(v, p, c.branch); }) && ok;
@@ -304,6 +304,7 @@ private:
     bool sketchTwig(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Twig, {"op", "tree", "camera", "points"}, o); }
     bool envelope(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Envelope, {"op", "tree", "camera", "points"}, o); }
     bool sketchLeaves(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Leaves, {"op", "tree", "color", "size", "perBranch"}, o); }
+    bool sketchLeafShape(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::LeafShape, {"op", "tree", "points"}, o); }
 
     struct CommandReader {
         const char* op;
@@ -329,7 +330,7 @@ std::span<const ScriptReader::CommandReader> ScriptReader::commandReaders()
         {"spread", &ScriptReader::spread},             {"predict", &ScriptReader::predict},
         {"pick", &ScriptReader::pick},                 {"propagate", &ScriptReader::propagate},
         {"sketchLeaves", &ScriptReader::sketchLeaves}, {"sketchTwig", &ScriptReader::sketchTwig},
-        {"envelope", &ScriptReader::envelope},
+        {"envelope", &ScriptReader::envelope},         {"sketchLeafShape", &ScriptReader::sketchLeafShape},
     };
     return readers;
 }
@@ -357,6 +358,7 @@ void sketchInto(Out& o, const SketchEdit& c)
     case SketchOp::Stroke:
     case SketchOp::Twig:
     case SketchOp::Envelope:
+    case SketchOp::LeafShape:
         o["points"] = detail::strokeJson(c.points);
         break;
     case SketchOp::Predict:

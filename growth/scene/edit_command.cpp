@@ -6,6 +6,7 @@
 #include "terrain.h"
 
 #include "growth/sketch/sketch_camera.h"
+#include "growth/sketch/leaf_shape.h"
 #include "growth/sketch/sketch_edit.h"
 
 #include <algorithm>
@@ -21,7 +22,7 @@ void add(Vec3& p, const Vec3& d)
 }
 
 constexpr const char* kSketchOpNames[] = {"sketchBranch", "stroke", "spread", "predict", "pick", "propagate",
-                                          "sketchLeaves", "sketchTwig", "envelope"};
+                                          "sketchLeaves", "sketchTwig", "envelope", "sketchLeafShape"};
 
 } // namespace
 
@@ -63,9 +64,22 @@ sketch::EditResult runSketchOp(const Scene& scene, Tree& tree, const SketchEdit&
         return cam ? sketch::pickLasso(t, *cam, c.points) : needCamera();
     case SketchOp::Propagate:
         return sketch::propagate(t, c.branch);
-    case SketchOp::Leaves:
+    case SketchOp::Leaves: {
+        std::vector<double> blade = t.leaves ? t.leaves->blade : std::vector<double>{};
         t.leaves = c.leaves;
+        t.leaves->blade = std::move(blade); // a drawn leaf shape stays
         return {};
+    }
+    case SketchOp::LeafShape: {
+        // Only the stroke's 2D shape matters: no camera. A tree without leaves gets the default ones.
+        std::optional<std::vector<double>> blade = sketch::bladeProfile(c.points);
+        if (!blade)
+            return {false, "points", "the leaf shape has no length or no width"};
+        if (!t.leaves)
+            t.leaves = sketch::SketchLeaves{};
+        t.leaves->blade = std::move(*blade);
+        return {};
+    }
     case SketchOp::Twig:
         return cam ? sketch::sketchTwig(t, *cam, c.points) : needCamera();
     case SketchOp::Envelope:
@@ -322,6 +336,8 @@ const char* commandName(const Command& command)
                       },
                       command);
 }
+
+static_assert(std::size(kSketchOpNames) == size_t(SketchOp::LeafShape) + 1, "one name per SketchOp");
 
 const char* sketchOpName(SketchOp op) { return kSketchOpNames[int(op)]; }
 

@@ -93,17 +93,17 @@ struct DeleteTree {
 // commands"). Cameras are in world metres and strokes in that camera's pixels, exactly what the window
 // saw, so replaying a logged drawing gives the same tree. Which fields an op reads: kSketchOps in
 // edit_command.cpp and the script reader.
-enum class SketchOp : uint8_t { Branch, Stroke, Spread, Predict, Pick, Propagate, Leaves, Twig, Envelope };
+enum class SketchOp : uint8_t { Branch, Stroke, Spread, Predict, Pick, Propagate, Leaves, Twig, Envelope, LeafShape };
 
 struct SketchEdit {
     uint32_t tree = 0;
     SketchOp op = SketchOp::Branch;
     std::optional<sketch::SketchCamera> camera; // Branch, Stroke, Twig, Envelope, a lasso Pick; Spread optionally
     std::vector<glm::dvec2> left, right;        // Branch: the two outline strokes
-    std::vector<glm::dvec2> points;             // Stroke, Twig: the stroke; Pick: a lasso; Envelope: a polygon
+    std::vector<glm::dvec2> points;             // Stroke, Twig: the stroke; Pick: a lasso; Envelope, LeafShape: a polygon
     uint32_t branch = 0;                        // Predict, Propagate
     std::vector<uint32_t> branches;             // Pick by id
-    sketch::SketchLeaves leaves;                // Leaves
+    sketch::SketchLeaves leaves;                // Leaves (its blade is not used: a drawn shape stays)
     std::optional<sketch::SpreadRule> rule;     // Spread: the rule to spread by from now on (default: the tree's)
     bool operator==(const SketchEdit&) const = default;
 };
@@ -114,7 +114,7 @@ struct SketchEdit {
 sketch::SketchCamera treeLocalSketchCamera(const Scene& scene, const Tree& tree, const sketch::SketchCamera& world);
 
 // The script name of a sketch op ("sketchBranch", "stroke", "spread", "predict", "pick", "propagate",
-// "sketchLeaves", "sketchTwig", "envelope").
+// "sketchLeaves", "sketchTwig", "envelope", "sketchLeafShape").
 const char* sketchOpName(SketchOp op);
 
 using Command = std::variant<SetVolume, MoveVolume, SetVolumeParams, AddVolume, DeleteVolume, SetTreeSeed, AddTree,

@@ -103,7 +103,7 @@ void readPrediction(Reader& r, const Json& j, const std::string& ptr, sketch::Pr
 
 void readLeaves(Reader& r, const Json& j, const std::string& ptr, sketch::SketchLeaves& out)
 {
-    if (!r.object(j, ptr, {"color", "size", "perBranch"}))
+    if (!r.object(j, ptr, {"color", "size", "perBranch", "blade"}))
         return;
     r.field(j, ptr, "color", false, [&](const Json& v, const std::string& p) {
         Vec3 c{};
@@ -114,6 +114,25 @@ void readLeaves(Reader& r, const Json& j, const std::string& ptr, sketch::Sketch
     });
     r.optNumber(j, ptr, "size", {0, 5, true}, out.size);
     r.field(j, ptr, "perBranch", false, [&](const Json& v, const std::string& p) { return r.integer(v, p, 0, 256, out.perBranch); });
+    r.field(j, ptr, "blade", false, [&](const Json& v, const std::string& p) {
+        if (!v.is_array() || v.size() != size_t(sketch::kBladeStations)) {
+            r.wrongType(v, p, "an array of 16 half-widths");
+            return false;
+        }
+        std::vector<double> blade(v.size());
+        bool ok = true, any = false;
+        for (size_t i = 0; i < v.size(); ++i) {
+            ok = r.number(v[i], idx(p, i), {0, sketch::kBladeMaxHalfWidth}, blade[i]) && ok;
+            any = any || blade[i] > 0;
+        }
+        if (ok && !any) {
+            r.error(p, "a blade must have some width (all half-widths are 0)");
+            return false;
+        }
+        if (ok)
+            out.blade = std::move(blade);
+        return ok;
+    });
 }
 
 bool boolean(Reader& r, const Json& v, const std::string& p, bool& out)

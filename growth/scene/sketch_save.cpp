@@ -71,8 +71,11 @@ Out sketchJson(const sketch::SketchTree& t)
         o["prediction"] = Out{{"branch", t.prediction.branch},
                               {"shape", sketch::shapeName(t.prediction.shape)},
                               {"fresh", t.prediction.fresh}};
-    if (t.leaves)
+    if (t.leaves) {
         o["leaves"] = Out{{"color", pointJson(t.leaves->color)}, {"size", t.leaves->size}, {"perBranch", t.leaves->perBranch}};
+        if (!t.leaves->blade.empty())
+            o["leaves"]["blade"] = t.leaves->blade;
+    }
     Out branches = Out::array();
     for (const sketch::SketchBranch& b : t.branches)
         branches.push_back(branchJson(b));

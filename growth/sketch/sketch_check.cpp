@@ -91,6 +91,18 @@ SketchProblem checkSketch(const SketchTree& t, const SketchTree* before)
             return {"/leaves/size", "must lie in (0, 5] metres"};
         if (l.perBranch < 0 || l.perBranch > 256)
             return {"/leaves/perBranch", "must lie in [0, 256]"};
+        if (!l.blade.empty()) {
+            if (l.blade.size() != size_t(kBladeStations))
+                return {"/leaves/blade", "must hold " + std::to_string(kBladeStations) + " half-widths"};
+            bool any = false;
+            for (size_t i = 0; i < l.blade.size(); ++i) {
+                if (!(l.blade[i] >= 0 && l.blade[i] <= kBladeMaxHalfWidth))
+                    return {"/leaves/blade/" + std::to_string(i), "must lie in [0, 0.37]"};
+                any = any || l.blade[i] > 0;
+            }
+            if (!any)
+                return {"/leaves/blade", "must not be all 0"};
+        }
     }
     return {};
 }

@@ -178,6 +178,9 @@ SketchMeshStats SketchMesher::build(const SketchTree& tree, uint64_t seed, const
     out.bark.vertices.reserve(vertices);
     out.bark.indices.reserve(indices);
     out.leaves.clear();
+    out.leafBlade.clear();
+    if (tree.leaves)
+        out.leafBlade.assign(tree.leaves->blade.begin(), tree.leaves->blade.end());
     std::vector<const Chunk*> predicted;
     for (size_t i = 0; i < n; ++i) {
         const SketchBranch& b = tree.branches[i];

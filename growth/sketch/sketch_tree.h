@@ -80,10 +80,18 @@ struct Prediction {
     bool operator==(const Prediction&) const = default;
 };
 
+// A drawn leaf shape (docs/sketch-model.md, "Leaf shape"): the blade's half-width at kBladeStations
+// stations from the stalk to the tip, station i at (i + 0.5) / kBladeStations of the blade, in units of
+// the card's size (the blade spans the card from 0.12 to 0.97 of its height, as the procedural one).
+constexpr int kBladeStations = 16;
+constexpr double kBladeMaxHalfWidth = 0.37; // the renderer's card is trimmed to |x| <= 0.38
+
 struct SketchLeaves {
     glm::dvec3 color{0.23, 0.45, 0.12}; // linear RGB, each [0, 1]
     double size = 0.25;                 // metres, (0, 5]
     int perBranch = 20;                 // [0, 256]
+    std::vector<double> blade;          // empty: the procedural blade; else kBladeStations half-widths,
+                                        // each [0, kBladeMaxHalfWidth], not all 0
     bool operator==(const SketchLeaves&) const = default;
 };
 
