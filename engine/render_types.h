@@ -5,6 +5,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
@@ -29,11 +30,17 @@ struct LeafCard {
 };
 static_assert(sizeof(LeafCard) == 36);
 
+// A drawn leaf blade: its half-width at this many stations from the stalk to the tip (station i at
+// (i + 0.5) / kLeafBladeStations of the blade, which spans the card from 0.12 to 0.97 of its height),
+// in units of the card's size, each in [0, 0.37] (shaders/leaf_blade.glsl).
+constexpr size_t kLeafBladeStations = 16;
+
 // One tree shape, drawn by any number of instances. Spans are read during the call that takes them.
 struct TreeMeshDesc {
     std::span<const MeshVertex> vertices;
     std::span<const uint32_t> indices; // triangle list into `vertices`
     std::span<const LeafCard> leaves;
+    std::span<const float> leafBlade;  // empty: the procedural blade; else kLeafBladeStations half-widths
     glm::vec3 boundsMin{0}, boundsMax{0}; // tree-local
 };
 

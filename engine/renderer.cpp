@@ -26,7 +26,8 @@ static_assert(sizeof(shader::FrameUniforms) == 3 * 64 + 9 * 16);
 static_assert(offsetof(shader::FrameUniforms, cameraPosition) == 192);
 static_assert(offsetof(shader::FrameUniforms, atlasParams) == 192 + 8 * 16);
 static_assert(sizeof(shader::TreeInstance) == 64);
-static_assert(sizeof(shader::MeshInfo) == 32);
+static_assert(sizeof(shader::MeshInfo) == 96);
+static_assert(shader::kLeafBladeStations == kLeafBladeStations);
 static_assert(sizeof(shader::DrawConstants) == 80 && offsetof(shader::DrawConstants, captureViewProj) == 16);
 static_assert(sizeof(LeafCard) == shader::kLeafWords * 4);
 
@@ -49,7 +50,7 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
         {shader::kBindingLeaves, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
         {shader::kBindingBarkTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {shader::kBindingShadowMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kAllGraphics, nullptr},
-        {shader::kBindingMeshes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+        {shader::kBindingMeshes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {shader::kBindingImpostors, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {shader::kBindingBackdrop, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
     };
@@ -275,7 +276,20 @@ Renderer::MeshRange Renderer::placeMesh(const TreeMeshDesc& d, const SimplifiedB
     r.boundsMin = d.boundsMin;
     r.boundsMax = d.boundsMax;
     r.impostorCell = -1;
+    r.hasLeafBlade = d.leafBlade.size() == kLeafBladeStations;
+    for (size_t i = 0; i < kLeafBladeStations; ++i)
+        r.leafBlade[i] = r.hasLeafBlade ? std::clamp(d.leafBlade[i], 0.0f, 0.37f) : 0.0f;
     return r;
+}
+
+shader::MeshInfo Renderer::meshInfo(const MeshRange& r)
+{
+    shader::MeshInfo info{};
+    info.boundsMin = glm::vec4(r.boundsMin, float(r.impostorCell));
+    info.boundsMax = glm::vec4(r.boundsMax, r.hasLeafBlade ? 1.0f : 0.0f);
+    for (size_t i = 0; i < kLeafBladeStations; ++i)
+        info.leafBlade[i / 4][int(i % 4)] = r.leafBlade[i];
+    return info;
 }
 
 void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
@@ -350,8 +364,7 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
     for (uint32_t m = 0; m < meshes_.size(); ++m) {
         if (options_.lod1Pixels > 0 && m < cells)
             meshes_[m].impostorCell = int32_t(m);
-        infos[m].boundsMin = glm::vec4(meshes_[m].boundsMin, float(meshes_[m].impostorCell));
-        infos[m].boundsMax = glm::vec4(meshes_[m].boundsMax, 0);
+        infos[m] = meshInfo(meshes_[m]);
     }
 
     for (Buffer* b : {&barkVertices_, &barkIndices_, &leafCards_, &meshInfos_})
@@ -451,7 +464,7 @@ bool Renderer::updateTreeMesh(uint32_t mesh, const TreeMeshDesc& d, const Simpli
     std::vector<LeafCard> leaves(d.leaves.size());
     spreadLeaves(d.leaves, leaves.data());
     stage(leafCards_.buffer, leafUsed_ * sizeof(LeafCard), leaves.data(), leaves.size() * sizeof(LeafCard));
-    shader::MeshInfo info{glm::vec4(r.boundsMin, float(r.impostorCell)), glm::vec4(r.boundsMax, 0)};
+    shader::MeshInfo info = meshInfo(r);
     stage(meshInfos_.buffer, mesh * sizeof(shader::MeshInfo), &info, sizeof(info));
     vertexUsed_ += d.vertices.size();
     indexUsed_ += indexCount;

@@ -127,7 +127,10 @@ private:
         float leafSize;                        // mean leaf card size, mesh units
         glm::vec3 boundsMin, boundsMax;
         int32_t impostorCell;                  // -1: no impostor (level 1 instead)
+        bool hasLeafBlade;                     // the leaves have a drawn blade (TreeMeshDesc::leafBlade)
+        float leafBlade[kLeafBladeStations];
     };
+    static shader::MeshInfo meshInfo(const MeshRange& r);
     VkDrawIndexedIndirectCommand leafCommand(const MeshRange& r, uint32_t leaves, uint32_t instances,
                                              uint32_t firstInstance) const;
     // A mesh's ranges for its vertices, bark levels and leaves starting at these arena elements; the

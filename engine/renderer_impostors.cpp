@@ -62,7 +62,7 @@ void Renderer::captureImpostors()
             // Bottom and top swapped: Vulkan's framebuffer y points down (off-centre, so flipping
             // proj[1][1] alone would also need the translation flipped).
             glm::mat4 proj = glm::ortho(-halfWidth, halfWidth, r.boundsMax.y, r.boundsMin.y, 0.0f, 2.0f * depthRange);
-            shader::DrawConstants c{shader::kPassCapture, 0, 0, 0, proj * view};
+            shader::DrawConstants c{shader::kPassCapture, uint32_t(&r - meshes_.data()), 0, 0, proj * view};
             vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(c), &c);
             bindPipeline(cmd, kBarkCapturePipeline);
             if (r.indexCount[kReducedBark] > 0)

@@ -66,16 +66,19 @@ struct TreeInstance {
                            // y = mesh index, zw unused
 };
 
-// Per tree mesh. std430.
+SYLVA_CONST kLeafBladeStations = 16;   // a drawn leaf blade's half-widths (engine/render_types.h)
+
+// Per tree mesh. std430. Read by the impostors' vertex stage and the leaves' fragment stages.
 struct MeshInfo {
     vec4 boundsMin;        // tree-local bounds; w = impostor atlas cell, or -1 without one
-    vec4 boundsMax;        // w unused
+    vec4 boundsMax;        // w = 1 when the leaves have a drawn blade (leafBlade), else 0
+    vec4 leafBlade[4];     // the drawn blade's kLeafBladeStations half-widths, stalk to tip
 };
 
 // Push constants.
 struct DrawConstants {
     uint pass;             // kPassMain, kPassShadow, kPassCapture or kPassBackdrop
-    uint padding0;
+    uint captureMesh;      // kPassCapture: the mesh drawn (its MeshInfo; the capture instance is shared)
     uint padding1;
     uint padding2;
     mat4 captureViewProj;  // kPassCapture: the impostor cell's orthographic view; kPassBackdrop: the

@@ -8,6 +8,7 @@
 // (blade and vein) encoded there; the fragment stage draws the blade and mixes them.
 layout(location = 0) out vec4 outUvBlade;  // xy uv, zw encoded blade colour rg
 layout(location = 1) out vec4 outBladeVein; // x blade b, yzw encoded vein colour
+layout(location = 2) flat out uint outMesh; // the tree mesh (its drawn blade, if any)
 
 void main()
 {
@@ -28,6 +29,7 @@ void main()
     vec3 vein = min(blade * kVeinOverBlade, vec3(1.0));
     outUvBlade = vec4(c.uv, blade.rg);
     outBladeVein = vec4(blade.b, vein);
+    outMesh = leafMesh();
     mat4 viewProj = draw.pass == kPassCapture ? draw.captureViewProj : frame.viewProj;
     gl_Position = viewProj * vec4(c.world, 1.0);
 }

@@ -4,18 +4,48 @@
 // of a leaf's shading, for fragments that were mostly discarded.
 // uv: x across the card (0..1), y down it (0 at the tip's end, 1 at the stalk's).
 
+// A tree mesh's drawn blade (a sketched tree's leaf shape, docs/sketch-model.md "Leaf shape"): its
+// MeshInfo's boundsMax.w is 1 and leafBlade holds kLeafBladeStations half-widths, station i at
+// (i + 0.5) / kLeafBladeStations along the blade.
+layout(std430, set = 0, binding = kBindingMeshes) readonly buffer BladeMeshes { MeshInfo bladeMeshes[]; };
+
 const float kBladeBase = 0.12, kBladeTip = 0.97;
 
+// The drawn blade's half-width at s (0 at the blade's base, 1 at its tip): linear between stations,
+// down to 0 at both ends; -1 outside the blade.
+float drawnHalfWidth(uint mesh, float s)
+{
+    if (!(s > 0.0 && s < 1.0))
+        return -1.0;
+    float x = s * float(kLeafBladeStations) - 0.5;
+    int i = int(floor(x));
+    float f = x - float(i);
+    float w0 = i < 0 ? 0.0 : bladeMeshes[mesh].leafBlade[i / 4][i % 4];
+    int j = i + 1;
+    float w1 = j >= int(kLeafBladeStations) ? 0.0 : bladeMeshes[mesh].leafBlade[j / 4][j % 4];
+    // The half stations at the ends run to 0 at s = 0 and s = 1.
+    if (i < 0)
+        return w1 * (2.0 * f - 1.0);
+    if (j >= int(kLeafBladeStations))
+        return w0 * (1.0 - 2.0 * f);
+    return mix(w0, w1, f);
+}
+
 // Signed distance across the card to the blade's (or the stalk's) edge, positive inside; s the
-// fraction along the blade, ax the distance from the midrib.
-float leafBladeDistance(vec2 uv, out float s, out float ax)
+// fraction along the blade, ax the distance from the midrib. `mesh` the leaf's tree mesh.
+float leafBladeDistance(vec2 uv, uint mesh, out float s, out float ax)
 {
     ax = abs(uv.x - 0.5);
     float t = 1.0 - uv.y;
     s = (t - kBladeBase) * (1.0 / (kBladeTip - kBladeBase));
-    // The texture's 0.4 sin(pi s^0.8)(1 - s/4) as a cubic (within 0.013), with its serration.
-    float halfWidth = s > 0.0 && s < 1.0 ? 2.18 * s * (1.0 - s) * (1.0 - 0.73 * s) : -1.0;
-    halfWidth *= 1.0 - 0.035 * abs(2.0 * fract(s * 18.0) - 1.0);
+    float halfWidth;
+    if (bladeMeshes[mesh].boundsMax.w > 0.5) {
+        halfWidth = drawnHalfWidth(mesh, s);
+    } else {
+        // The texture's 0.4 sin(pi s^0.8)(1 - s/4) as a cubic (within 0.013), with its serration.
+        halfWidth = s > 0.0 && s < 1.0 ? 2.18 * s * (1.0 - s) * (1.0 - 0.73 * s) : -1.0;
+        halfWidth *= 1.0 - 0.035 * abs(2.0 * fract(s * 18.0) - 1.0);
+    }
     float stalk = t < kBladeBase + 0.03 ? 0.012 + 0.006 * clamp(t / kBladeBase, 0.0, 1.0) - ax : -1.0;
     return max(halfWidth - ax, stalk);
 }

@@ -4,6 +4,13 @@
 layout(std430, set = 0, binding = kBindingInstances) readonly buffer Instances { TreeInstance instances[]; };
 layout(std430, set = 0, binding = kBindingLeaves) readonly buffer Leaves { uint leafWords[]; };
 
+// The mesh this leaf belongs to (its MeshInfo holds a drawn blade, leaf_blade.glsl), for the fragment
+// stage: the capture pass draws one mesh through a shared instance, so it names the mesh itself.
+uint leafMesh()
+{
+    return draw.pass == kPassCapture ? draw.captureMesh : uint(instances[gl_InstanceIndex].params.y);
+}
+
 // The blade's two colours, linear, which leaf.vert.glsl lights and the fragment stage mixes
 // (leaf_blade.glsl): the pale blade and its veins (makeLeafTexture's, decoded).
 const vec3 kBladeAlbedo = vec3(0.45, 0.59, 0.31);

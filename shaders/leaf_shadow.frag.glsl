@@ -5,10 +5,11 @@
 
 // Leaves in the shadow pass: depth only, cut out to the blade like the shaded leaves.
 layout(location = 0) in vec2 inUv;
+layout(location = 1) flat in uint inMesh;
 
 void main()
 {
     float s, ax;
-    if (leafBladeDistance(inUv, s, ax) < 0.0)
+    if (leafBladeDistance(inUv, inMesh, s, ax) < 0.0)
         discard;
 }

@@ -130,7 +130,10 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
                                            GoldenCase{"sketch_spread", "tests/scenes/sketch_spread.json", {2, 0.0005}},
                                            GoldenCase{"sketch_predicted", "tests/scenes/sketch_predicted.json", {2, 0.0005}},
                                            // Both methods: a growth volume's crown on the sketched limbs.
-                                           GoldenCase{"sketch_both", "tests/scenes/sketch_both.json", {2, 0.0005}}),
+                                           GoldenCase{"sketch_both", "tests/scenes/sketch_both.json", {2, 0.0005}},
+                                           // sketch_predicted with a drawn leaf shape (sketchLeafShape, the
+                                           // lobed leaf of scenes/scripts/sketch/leaf_shape.json).
+                                           GoldenCase{"sketch_leaf_shape", "tests/scenes/sketch_leaf_shape.json", {2, 0.0005}}),
                          [](const ::testing::TestParamInfo<GoldenCase>& p) { return std::string(p.param.name); });
 
 TEST(Render, TheSameSceneTwiceIsBitIdentical)

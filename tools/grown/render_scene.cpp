@@ -44,6 +44,8 @@ engine::TreeMeshDesc meshDesc(const growth::TreeResult& r)
     m.vertices = {reinterpret_cast<const engine::MeshVertex*>(r.bark.vertices.data()), r.bark.vertices.size()};
     m.indices = r.bark.indices;
     m.leaves = {reinterpret_cast<const engine::LeafCard*>(r.leaves.data()), r.leaves.size()};
+    if (r.leafBlade.size() == engine::kLeafBladeStations) // a sketched tree's drawn leaf shape
+        m.leafBlade = r.leafBlade;
     m.boundsMin = r.boundsMin;
     m.boundsMax = r.boundsMax;
     return m;
