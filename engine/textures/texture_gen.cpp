@@ -67,8 +67,28 @@ constexpr uint64_t kBarkSalt = 0xba4c7e47;
 
 } // namespace
 
-Image makeLeafTexture(int size)
+namespace {
+
+// The drawn blade's half-width at s in (0, 1): linear between stations (i + 0.5) / n, down to 0 at
+// both ends (shaders/leaf_blade.glsl's drawnHalfWidth).
+float drawnHalfWidth(std::span<const float> blade, float s)
 {
+    const int n = int(blade.size());
+    const float x = s * float(n) - 0.5f;
+    const int i = int(std::floor(x));
+    const float f = x - float(i);
+    if (i < 0)
+        return blade[0] * (2.0f * f - 1.0f);
+    if (i + 1 >= n)
+        return blade[size_t(n - 1)] * (1.0f - 2.0f * f);
+    return blade[size_t(i)] + (blade[size_t(i + 1)] - blade[size_t(i)]) * f;
+}
+
+} // namespace
+
+Image makeLeafTexture(int size, std::span<const float> blade)
+{
+    const bool drawn = blade.size() == kLeafBladeStations;
     assert(size >= 16 && size <= 4096);
     Image image{size, size, std::vector<uint8_t>(size_t(size) * size * 4)};
     const float pixel = 1.0f / float(size);
@@ -89,9 +109,13 @@ Image makeLeafTexture(int size)
             float bladeDistance = -1;
             float halfWidth = 0;
             if (s > 0 && s < 1) {
-                halfWidth = kHalfWidth * std::sin(kPi * std::pow(s, 0.8f)) * (1.0f - 0.25f * s);
-                float tooth = std::abs(2.0f * (s * 18.0f - std::floor(s * 18.0f)) - 1.0f); // serration
-                halfWidth *= 1.0f - 0.035f * tooth;
+                if (drawn) {
+                    halfWidth = std::clamp(drawnHalfWidth(blade, s), 0.0f, 0.37f);
+                } else {
+                    halfWidth = kHalfWidth * std::sin(kPi * std::pow(s, 0.8f)) * (1.0f - 0.25f * s);
+                    float tooth = std::abs(2.0f * (s * 18.0f - std::floor(s * 18.0f)) - 1.0f); // serration
+                    halfWidth *= 1.0f - 0.035f * tooth;
+                }
                 bladeDistance = halfWidth - ax;
             }
             float stalkDistance = -1;

@@ -6,7 +6,10 @@
 // Thread-safe; no GPU, no file access.
 #pragma once
 
+#include "../render_types.h"
+
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace engine {
@@ -26,8 +29,10 @@ struct Image {
 // is symmetric about the vertical centre line. Alpha is 255 inside the blade and stalk and 0 outside
 // (a one-pixel ramp at the edge), so an alpha cutoff of 0.5 cuts the shape out; transparent pixels
 // carry the edge colour so filtering shows no dark fringe. A lighter midrib and lateral veins, and
-// low-contrast blotches, on a pale neutral green.
-Image makeLeafTexture(int size = 256);
+// low-contrast blotches, on a pale neutral green. `blade`, when it holds kLeafBladeStations half-widths
+// (render_types.h: a sketched tree's drawn leaf shape), replaces the procedural outline (and its
+// serration) with that profile, as shaders/leaf_blade.glsl draws it; any other size is ignored.
+Image makeLeafTexture(int size = 256, std::span<const float> blade = {});
 
 // A bark texture, size x size pixels, size in [16, 4096] (asserted in debug builds), tileable in both u and v (the
 // pattern wraps seamlessly across opposite edges) with vertical furrows (along v, i.e. along the

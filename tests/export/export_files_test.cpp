@@ -193,6 +193,8 @@ TEST(ExportFiles, WriteEveryVariantForTheValidator)
     cases.push_back({smallForest(), "small_forest_terrain.gltf", sylva::GltfFormat::Text, true, true, true});
     // A sketched tree with predictions (left out of the file) and leaves.
     cases.push_back({sourceDir() / "tests/scenes/sketch_predicted.json", "sketch_predicted.glb", sylva::GltfFormat::Binary});
+    // The same with a drawn leaf shape: its own leaf texture.
+    cases.push_back({sourceDir() / "tests/scenes/sketch_leaf_shape.json", "sketch_leaf_shape.glb", sylva::GltfFormat::Binary});
 
     for (const Case& c : cases) {
         auto grown = growScene(c.scene);

@@ -314,7 +314,11 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
             checkPrimitive(model, p, positions, normals, indices, name + " leaves");
             tally.add(positions, indices);
             const tinygltf::Material& m = model.materials[size_t(p.material)];
-            EXPECT_EQ(m.name, "leaves");
+            // A drawn leaf shape (a sketched tree's) has its own material and texture.
+            if (tree.leafBlade.empty())
+                EXPECT_EQ(m.name, "leaves");
+            else
+                EXPECT_EQ(m.name.rfind("leaves (drawn ", 0), 0u) << m.name;
             EXPECT_EQ(m.alphaMode, "MASK");
             EXPECT_EQ(m.alphaCutoff, 0.5);
             EXPECT_TRUE(m.doubleSided);
@@ -469,11 +473,16 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
         EXPECT_GT(image.width, 0) << image.name << " did not decode";
     }
     bool anyBark = false, anyLeaves = false;
+    std::set<std::vector<float>> drawnBlades; // one leaf texture each
     for (const growth::TreeResult& tree : grown.results) {
         anyBark = anyBark || !tree.bark.indices.empty();
-        anyLeaves = anyLeaves || !tree.leaves.empty();
+        if (!tree.leaves.empty() && tree.leafBlade.empty())
+            anyLeaves = true;
+        else if (!tree.leaves.empty())
+            drawnBlades.insert(tree.leafBlade);
     }
-    EXPECT_EQ(model.images.size(), size_t(anyBark) + size_t(options.leaves && anyLeaves));
+    EXPECT_EQ(model.images.size(),
+              size_t(anyBark) + (options.leaves ? size_t(anyLeaves) + drawnBlades.size() : size_t(0)));
 }
 
 } // namespace export_test

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <vector>
 
 namespace {
 
@@ -64,6 +65,35 @@ TEST(LeafTexture, BladeIsCutOutWithTheStalkAtTheBottomCentre)
     EXPECT_GT(opaque, size_t(n) * n / 4);
     EXPECT_LT(opaque, size_t(n) * n * 3 / 4);
     EXPECT_EQ(asymmetric, 0u);
+}
+
+TEST(LeafTexture, ADrawnBladeGivesItsProfile)
+{
+    // A triangle: widest (0.3 of the card) at the middle station, 0 at the base and tip.
+    const int n = 256;
+    std::vector<float> blade(engine::kLeafBladeStations);
+    for (size_t i = 0; i < blade.size(); ++i) {
+        float s = (float(i) + 0.5f) / float(blade.size());
+        blade[i] = 0.3f * (1.0f - std::abs(2.0f * s - 1.0f));
+    }
+    engine::Image leaf = engine::makeLeafTexture(n, blade);
+    EXPECT_NE(leaf.rgba, engine::makeLeafTexture(n).rgba);
+    // Row of the blade's middle: s = 0.5 at card height 0.12 + 0.85 / 2.
+    const int middle = int((1.0f - (0.12f + 0.425f)) * float(n));
+    auto halfWidth = [&](int row) {
+        int opaque = 0;
+        for (int col = 0; col < n; ++col)
+            opaque += alphaAt(leaf, col, row) >= 128;
+        return 0.5 * opaque / n;
+    };
+    // (linear between stations: the peak at s = 0.5 falls between the two stations nearest it, 0.28125)
+    EXPECT_NEAR(halfWidth(middle), 0.28125, 0.01);
+    // A quarter of the way up the blade the triangle is half as wide.
+    const int quarter = int((1.0f - (0.12f + 0.85f * 0.25f)) * float(n));
+    EXPECT_NEAR(halfWidth(quarter), 0.15, 0.01);
+    // The stalk below the blade is unchanged; a profile of the wrong size is ignored.
+    EXPECT_EQ(alphaAt(leaf, n / 2, n - 1), 255);
+    EXPECT_EQ(engine::makeLeafTexture(64, std::vector<float>(3, 0.2f)).rgba, engine::makeLeafTexture(64).rgba);
 }
 
 TEST(LeafTexture, PaleNeutralGreenWithLighterVeins)

@@ -103,7 +103,7 @@ public:
             p.attributes["TEXCOORD_0"] = writer_.addVec2(uvs_, TINYGLTF_TARGET_ARRAY_BUFFER);
             p.attributes["COLOR_0"] = writer_.addColors(colors_);
             p.indices = writer_.addIndices(indices_);
-            p.material = leafMaterial();
+            p.material = leafMaterial(tree.leafBlade);
             out.leaves = writer_.addMesh(t.name + " leaves", std::move(p));
             stats.vertices += 4 * tree.leaves.size();
             stats.triangles += 2 * tree.leaves.size();
@@ -246,17 +246,31 @@ private:
         return index;
     }
 
-    int leafMaterial()
+    // The leaves' material: one for the procedural blade, and one per distinct drawn blade (a sketched
+    // tree's leaf shape, its texture made from that profile).
+    int leafMaterial(const std::vector<float>& blade)
     {
-        if (leafMaterial_ >= 0)
+        const bool drawn = blade.size() == engine::kLeafBladeStations;
+        if (!drawn && leafMaterial_ >= 0)
             return leafMaterial_;
-        int sampler = writer_.addSampler(TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE, TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE);
-        int texture = writer_.addPngTexture("leaf", engine::makeLeafTexture(options_.textureSize), sampler);
+        if (drawn) {
+            auto it = drawnLeafMaterials_.find(blade);
+            if (it != drawnLeafMaterials_.end())
+                return it->second;
+        }
+        if (leafSampler_ < 0)
+            leafSampler_ = writer_.addSampler(TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE, TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE);
+        int sampler = leafSampler_;
+        const std::string suffix = drawn ? " (drawn " + std::to_string(drawnLeafMaterials_.size() + 1) + ")" : "";
+        int texture = writer_.addPngTexture("leaf" + suffix,
+                                            engine::makeLeafTexture(options_.textureSize,
+                                                                    drawn ? std::span<const float>(blade) : std::span<const float>()),
+                                            sampler);
         if (texture < 0)
             textureFailed = true;
         // COLOR_0 carries each leaf's colour; glTF multiplies it with the base colour and texture.
         tinygltf::Material m;
-        m.name = "leaves";
+        m.name = "leaves" + suffix;
         m.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
         if (texture >= 0)
             m.pbrMetallicRoughness.baseColorTexture.index = texture;
@@ -265,8 +279,12 @@ private:
         m.alphaMode = "MASK";
         m.alphaCutoff = 0.5;
         m.doubleSided = true;
-        leafMaterial_ = addMaterial(std::move(m));
-        return leafMaterial_;
+        int index = addMaterial(std::move(m));
+        if (drawn)
+            drawnLeafMaterials_.emplace(blade, index);
+        else
+            leafMaterial_ = index;
+        return index;
     }
 
     const ExportOptions& options_;
@@ -274,6 +292,8 @@ private:
     ModelWriter writer_;
     std::map<std::string, int> barkMaterials_;
     int leafMaterial_ = -1;
+    int leafSampler_ = -1;
+    std::map<std::vector<float>, int> drawnLeafMaterials_;
     int barkTexture_ = -1;
     std::vector<glm::vec3> positions_, normals_;
     std::vector<glm::vec2> uvs_;
