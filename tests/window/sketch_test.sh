@@ -3,9 +3,9 @@
 # a person would use it: on a flat, empty canvas seen horizontally (sketch_canvas.json), press K, click
 # the terrain to plant a sketched tree, draw a trunk and a branch with two outline strokes each, turn
 # the view (right drag: the sketch spreads into 3D), cut the branch with a stroke across it, double-click
-# the trunk (predicted branches), lasso the predictions, save (Ctrl+S), quit. Check that the saved
-# document holds one sketched tree with the trunk, the branch (cut: shorter than drawn) and the picked
-# predictions; that replaying the command log on the scene gives the saved file byte for byte; that the
+# the trunk (predicted branches), lasso the predictions, Ctrl+drag a diamond (the leaf shape), save
+# (Ctrl+S), quit. Check that the saved document holds one sketched tree with the trunk, the branch (cut:
+# shorter than drawn), the picked predictions and a triangle-shaped leaf blade; that replaying the command log on the scene gives the saved file byte for byte; that the
 # outline strokes in the log are the mouse paths (within 2 px); and that there were no validation errors.
 set -uo pipefail
 . "$(dirname "$0")/harness.sh"
@@ -54,6 +54,9 @@ in_xvfb "$(declare -f drag)"'
   shot predicted
   drag 1 40 100 40 560 40 560 320 100 320 100 58                # a loop around the tree picks the predictions
   shot picked
+  xdotool keydown ctrl; sleep 0.2                               # Ctrl+drag: a leaf shape, from the stalk
+  drag 1 5 600 350 616 320 600 290 584 320 600 348
+  xdotool keyup ctrl; sleep 0.5
   xdotool key ctrl+s; sleep 0.5
   quit_view
 '
@@ -74,6 +77,12 @@ expect branch-cut jq -e '[.trees[0].branches[] | select(.kind == "sketched")][1]
 expect replay-equals-saved cmp "$tmp/saved.json" "$tmp/replayed.json"
 expect log-ops jq -e '[.commands[] | .op] | index("addTree") == 0 and (map(select(. == "sketchBranch")) | length) == 2
   and index("spread") and index("stroke") and index("predict") and index("pick")' "$tmp/log.json"
+expect leaf-shape-op jq -e '[.commands[] | select(.op == "sketchLeafShape")] | length == 1 and (.[0].points | length >= 3)
+  and (.[0] | has("camera") | not)' "$tmp/log.json"
+# The diamond (60 px long, 32 wide) gives a triangle: widest in the middle, 16/60 * 0.85 * 0.94 there.
+expect leaf-blade-a-triangle jq -e '.trees[0].sketch.leaves.blade as $b | ($b | length) == 16 and
+  $b[0] < $b[3] and $b[3] < $b[7] and $b[15] < $b[12] and $b[12] < $b[8] and
+  ($b[7] - 0.2125 | fabs) < 0.03' "$tmp/saved.json"
 expect lasso-pick jq -e '[.commands[] | select(.op == "pick")][0].lasso | length >= 3' "$tmp/log.json"
 # Every outline point in the log lies on the mouse path it was drawn along, and its ends at the path's.
 on_path() { # on_path JQ_POINTS "x0 y0 x1 y1": the worst distance of the points to the segment, <= 2 px

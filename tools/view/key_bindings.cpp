@@ -54,6 +54,8 @@ const std::array kBindings = {
                "a twig from one stroke, tapering from half its parent's radius", nullptr},
     KeyBinding{Trigger::Pointer, 0, kNoModifier, "Alt+drag (sketch)",
                "an envelope around the tree: the trunk's branches stretch to reach it", nullptr},
+    KeyBinding{Trigger::Pointer, 0, kNoModifier, "Ctrl+drag (sketch)",
+               "draw a leaf shape (a closed stroke, stalk at its start): every leaf of the tree takes it", nullptr},
     KeyBinding{Trigger::Press, GLFW_KEY_RIGHT_BRACKET, kNoModifier, "]", "widen the selected volume's top",
                [](App& a) { a.editVolume(GLFW_KEY_RIGHT_BRACKET); }},
     KeyBinding{Trigger::Press, GLFW_KEY_LEFT_BRACKET, kNoModifier, "[", "narrow the selected volume's top",

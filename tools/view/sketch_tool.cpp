@@ -334,6 +334,15 @@ void SketchTool::finishStroke(ToolContext& context, const scene::Tree& tree)
 {
     scene::SketchEdit edit = sketchEdit(tree.id, scene::SketchOp::Stroke);
     edit.camera = strokeWorld_;
+    if (strokeModifiers_ & kCtrl) {
+        // Ctrl: a closed stroke is the leaf shape every leaf of this tree takes (only its 2D shape counts).
+        edit.op = scene::SketchOp::LeafShape;
+        edit.camera.reset();
+        edit.points = stroke_;
+        waiting_.reset();
+        apply(context, edit);
+        return;
+    }
     if (strokeModifiers_ & (kShift | kAlt)) {
         // Shift: a twig from this one stroke; Alt: an envelope the limbs stretch to.
         edit.op = (strokeModifiers_ & kShift) ? scene::SketchOp::Twig : scene::SketchOp::Envelope;
