@@ -181,4 +181,26 @@ TEST(LeafShape, TheMesherCarriesTheProfileAndLeavesTheGeometryAsItWas)
     EXPECT_NE(growth::hashTree(drawn), growth::hashTree(plain)); // the shape is part of the tree
 }
 
+TEST(LeafShape, TheShippedScriptIsFig38WithALobedLeaf)
+{
+    // scenes/scripts/sketch/leaf_shape.json (tests/sketch/make_scripts.py): the Fig. 3.8 tree with the
+    // leaf shape drawn; the same geometry, only the blade differs. The render golden's scene
+    // (tests/scenes/sketch_leaf_shape.json) has the same stroke's blade.
+    scene::Scene plain = replayed("scenes/scripts/sketch/fig3_8.json");
+    scene::Scene drawn = replayed("scenes/scripts/sketch/leaf_shape.json");
+    const sketch::SketchTree &a = sketchOf(plain), &b = sketchOf(drawn);
+    ASSERT_TRUE(a.leaves && b.leaves);
+    EXPECT_TRUE(a.leaves->blade.empty());
+    ASSERT_EQ(b.leaves->blade.size(), size_t(sketch::kBladeStations));
+    sketch::SketchTree withoutBlade = b;
+    withoutBlade.leaves->blade.clear();
+    EXPECT_EQ(withoutBlade, a);
+    // Symmetric stroke, symmetric along the blade too (it is drawn symmetric about its middle).
+    for (int i = 0; i < sketch::kBladeStations; ++i)
+        EXPECT_NEAR(b.leaves->blade[size_t(i)], b.leaves->blade[size_t(sketch::kBladeStations - 1 - i)], 1e-9);
+    scene::LoadResult golden = scene::loadScene(source("tests/scenes/sketch_leaf_shape.json"));
+    ASSERT_TRUE(golden.scene);
+    EXPECT_EQ(sketchOf(*golden.scene).leaves->blade, b.leaves->blade);
+}
+
 } // namespace

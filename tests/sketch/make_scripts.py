@@ -49,6 +49,18 @@ def script(name, cmds):
         f.write("\n")
 
 
+def lobed_leaf(n=24):
+    """A closed leaf outline in pixels, stalk first (bottom, y = 600), tip at y = 300: up the right
+    side and down the left, half-width 60 sin(pi u)^0.7 with three shallow lobes."""
+    right, left = [], []
+    for i in range(1, n):
+        u = i / n
+        w = 60 * math.sin(math.pi * u) ** 0.7 * (0.7 + 0.3 * abs(math.cos(3 * math.pi * u)))
+        right.append([round(640 + w, 2), round(600 - 300 * u, 2)])
+        left.append([round(640 - w, 2), round(600 - 300 * u, 2)])
+    return [[640, 600]] + right + [[640, 300]] + left[::-1]
+
+
 def lasso(x0, y0, x1, y1):
     return [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]
 
@@ -78,10 +90,11 @@ def main():
     script("fig3_5.json", first_sketch() + [spread, predict, {"op": "pick", "tree": 1, "branches": [7]}])
     script("fig3_6.json", first_sketch() + [spread] + [predict] * 9)
     # Fig. 3.8: predict on a child, lasso its predictions, propagate its state to its siblings.
-    script("fig3_8.json", first_sketch() + [spread, {"op": "predict", "tree": 1, "branch": 1},
-                                            {"op": "pick", "tree": 1, "lasso": lasso(0, 0, 1280, 720), "camera": FRONT},
-                                            {"op": "propagate", "tree": 1, "branch": 1},
-                                            {"op": "sketchLeaves", "tree": 1, "color": [0.25, 0.5, 0.15]}])
+    fig3_8 = first_sketch() + [spread, {"op": "predict", "tree": 1, "branch": 1},
+                               {"op": "pick", "tree": 1, "lasso": lasso(0, 0, 1280, 720), "camera": FRONT},
+                               {"op": "propagate", "tree": 1, "branch": 1},
+                               {"op": "sketchLeaves", "tree": 1, "color": [0.25, 0.5, 0.15]}]
+    script("fig3_8.json", fig3_8)
     # What the thesis's users asked for (Ch. 5): a fine branch from one stroke, and an envelope drawn
     # around the tree that rescales its limbs to fit.
     twig = {"op": "sketchTwig", "tree": 1, "camera": FRONT, "points": line((700, 436), (760, 380), 8)}
@@ -93,6 +106,9 @@ def main():
     # crown grows from the trunk and the limbs whose tips are inside it.
     crown = {"name": "crown", "cb": [0, 2.6, 0], "ct": [0, 6.6, 0], "wb": 5.0, "wt": 1.2}
     script("both_methods.json", first_sketch() + [spread, {"op": "addVolume", "tree": 1, "volume": crown}])
+    # A leaf shape drawn once (the thesis's users' wish, Ch. 5): one closed stroke, started at the stalk,
+    # that every leaf of the Fig. 3.8 tree takes: a broad blade with three lobes a side.
+    script("leaf_shape.json", json.loads(json.dumps(fig3_8)) + [{"op": "sketchLeafShape", "tree": 1, "points": lobed_leaf()}])
     script("large_tree.json", large_tree())
 
 
