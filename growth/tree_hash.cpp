@@ -18,7 +18,8 @@ uint64_t hashBytes(const void* data, size_t size, uint64_t seed)
         size -= 8;
     }
     uint64_t tail = 0;
-    std::memcpy(&tail, p, size);
+    if (size != 0) // an empty span may have no data pointer at all
+        std::memcpy(&tail, p, size);
     return mix64(h ^ mix64(tail ^ (uint64_t(size) << 56)));
 }
 
