@@ -29,28 +29,58 @@ double crossing(glm::dvec2 p, glm::dvec2 q, glm::dvec2 a, glm::dvec2 b)
 void StrokeHitTest::begin(const SketchTree& tree, const SketchCamera& camera)
 {
     tree_ = &tree;
-    CameraModel cam(camera);
+    camera_.emplace(camera);
     const size_t n = tree.branches.size();
     branches_.resize(n);
     depth_.assign(n, 0);
     stroke_.clear();
     const std::vector<int> index = indexById(tree);
+    const double focal = camera_->focalPixels();
     for (size_t i = 0; i < n; ++i) {
         const Outline& o = tree.branches[i].shape->outline;
         Projected& p = branches_[i];
-        p.axis.resize(o.left.size());
-        for (size_t k = 0; k < o.left.size(); ++k)
-            p.axis[k] = cam.project(0.5 * (o.left[k] + o.right[k]));
-        p.lo = p.hi = p.axis.empty() ? glm::dvec2(0) : p.axis[0];
-        for (glm::dvec2 q : p.axis) {
-            p.lo = glm::min(p.lo, q);
-            p.hi = glm::max(p.hi, q);
-        }
         p.crossings = 0;
+        p.projected = false;
+        // The screen box of the sphere around the axis's box, when the sphere is in front of the eye.
+        glm::dvec3 lo3(1e300), hi3(-1e300);
+        for (size_t k = 0; k < o.left.size(); ++k) {
+            glm::dvec3 m = 0.5 * (o.left[k] + o.right[k]);
+            lo3 = glm::min(lo3, m);
+            hi3 = glm::max(hi3, m);
+        }
+        const glm::dvec3 centre = 0.5 * (lo3 + hi3);
+        const double radius = 0.5 * glm::length(hi3 - lo3);
+        const double depth = glm::dot(centre - camera_->eye(), camera_->forward());
+        if (depth - radius > 1e-3) {
+            // A point d from the centre moves on screen by at most r (f + |c - principal|) / (z - r)
+            // along each axis (the second term for a centre off the view axis); plus a pixel of margin.
+            glm::dvec2 c = camera_->project(centre);
+            glm::dvec2 off = glm::abs(c - camera_->principalPoint());
+            glm::dvec2 r = radius * (glm::dvec2(focal) + off) / (depth - radius) + glm::dvec2(1.0);
+            p.lo = c - r;
+            p.hi = c + r;
+        } else {
+            project(i);
+        }
         uint32_t parent = tree.branches[i].parent;
         int pi = parent < index.size() ? index[parent] : -1;
         depth_[i] = pi >= 0 ? depth_[size_t(pi)] + 1 : 0;
     }
+}
+
+void StrokeHitTest::project(size_t i)
+{
+    const Outline& o = tree_->branches[i].shape->outline;
+    Projected& p = branches_[i];
+    p.axis.resize(o.left.size());
+    for (size_t k = 0; k < o.left.size(); ++k)
+        p.axis[k] = camera_->project(0.5 * (o.left[k] + o.right[k]));
+    p.lo = p.hi = p.axis.empty() ? glm::dvec2(0) : p.axis[0];
+    for (glm::dvec2 q : p.axis) {
+        p.lo = glm::min(p.lo, q);
+        p.hi = glm::max(p.hi, q);
+    }
+    p.projected = true;
 }
 
 void StrokeHitTest::add(glm::dvec2 point)
@@ -62,9 +92,16 @@ void StrokeHitTest::add(glm::dvec2 point)
         return;
     glm::dvec2 p = stroke_[stroke_.size() - 2], q = point;
     glm::dvec2 lo = glm::min(p, q), hi = glm::max(p, q);
-    for (Projected& b : branches_) {
-        if (hi.x < b.lo.x || lo.x > b.hi.x || hi.y < b.lo.y || lo.y > b.hi.y)
+    auto misses = [&](const Projected& b) { return hi.x < b.lo.x || lo.x > b.hi.x || hi.y < b.lo.y || lo.y > b.hi.y; };
+    for (size_t i = 0; i < branches_.size(); ++i) {
+        Projected& b = branches_[i];
+        if (misses(b))
             continue;
+        if (!b.projected) {
+            project(i);
+            if (misses(b))
+                continue;
+        }
         for (size_t s = 0; s + 1 < b.axis.size(); ++s) {
             double u = crossing(p, q, b.axis[s], b.axis[s + 1]);
             if (u < 0)

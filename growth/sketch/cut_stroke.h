@@ -8,6 +8,7 @@
 
 #include <glm/vec2.hpp>
 
+#include <optional>
 #include <vector>
 
 namespace sketch {
@@ -21,8 +22,8 @@ struct StrokeTarget {
 };
 
 // The projected axes of every branch, tested against each new segment of a stroke: a stroke of S
-// segments over a tree of B branches costs S bounding-box tests per branch, and segment tests only
-// where the boxes meet.
+// segments over a tree of B branches costs S bounding-box tests per branch (boxes bounding each
+// branch's sphere on screen), and a branch's axis is projected and tested only where the boxes meet.
 class StrokeHitTest {
 public:
     void begin(const SketchTree& tree, const SketchCamera& camera);
@@ -32,13 +33,17 @@ public:
 
 private:
     struct Projected {
-        std::vector<glm::dvec2> axis;
-        glm::dvec2 lo, hi;
+        std::vector<glm::dvec2> axis; // projected when a stroke segment first nears the branch
+        glm::dvec2 lo, hi;            // on screen: the exact box once projected, else a bound
+        bool projected = false;
         int crossings = 0;
         size_t firstSegment = 0;
         double firstU = 0;
     };
+    void project(size_t branch);
+
     const SketchTree* tree_ = nullptr;
+    std::optional<CameraModel> camera_;
     std::vector<Projected> branches_;
     std::vector<int> depth_;
     std::vector<glm::dvec2> stroke_;

@@ -27,6 +27,10 @@ public:
     glm::dvec2 project(glm::dvec3 p, double* depth = nullptr) const;
 
     glm::dvec3 forward() const { return forward_; }
+    // Pixels per metre at one metre's depth (the same across and up).
+    double focalPixels() const { return 0.5 * height_ / tanHalf_; }
+    // The pixel the view axis goes through (the image's centre).
+    glm::dvec2 principalPoint() const { return {0.5 * width_, 0.5 * height_}; }
     glm::dvec3 eye() const { return eye_; }
 
     // Where the ray through `pixel` meets the plane through `point` facing the camera (the screen-parallel

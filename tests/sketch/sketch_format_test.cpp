@@ -228,3 +228,56 @@ TEST(SketchRobustness, MutatedSketchesLoadCleanlyAndEveryOperationCopesWithWhatL
 }
 
 } // namespace
+
+namespace {
+
+// The hit test's crossing counts, computed the plain way: every branch projected, every segment tested.
+std::vector<int> crossingsByBruteForce(const sketch::SketchTree& t, const sketch::SketchCamera& camera,
+                                       const std::vector<glm::dvec2>& stroke)
+{
+    auto cross2 = [](glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; };
+    sketch::CameraModel cam(camera);
+    std::vector<int> out;
+    for (const sketch::SketchBranch& b : t.branches) {
+        std::vector<glm::dvec2> axis = sketch::projected(cam, sketch::axisOf(b.shape->outline).points);
+        int n = 0;
+        for (size_t i = 0; i + 1 < stroke.size(); ++i)
+            for (size_t s = 0; s + 1 < axis.size(); ++s) {
+                glm::dvec2 r = stroke[i + 1] - stroke[i], e = axis[s + 1] - axis[s];
+                double d = cross2(r, e);
+                if (std::fabs(d) < 1e-12)
+                    continue;
+                double tt = cross2(axis[s] - stroke[i], e) / d, u = cross2(axis[s] - stroke[i], r) / d;
+                n += tt >= 0 && tt < 1 && u >= 0 && u < 1;
+            }
+        out.push_back(n);
+    }
+    return out;
+}
+
+TEST(SketchHitTest, TheCulledHitTestFindsWhatTestingEverySegmentFinds)
+{
+    scene::Scene doc = replayed("scenes/scripts/sketch/fig3_8.json");
+    const sketch::SketchTree& t = doc.trees[0].sketch.value();
+    growth::Pcg32 rng(5);
+    for (const sketch::SketchCamera& cam : {*t.view, sketch::SketchCamera{{9, 4, -6}, {0, 3, 0}, 60, 800, 600}}) {
+        for (int trial = 0; trial < 300; ++trial) {
+            std::vector<glm::dvec2> stroke;
+            for (int k = rng.uniformInt(2, 6); k > 0; --k)
+                stroke.push_back({rng.uniform(-100.0f, float(cam.width) + 100), rng.uniform(-100.0f, float(cam.height) + 100)});
+            sketch::StrokeHitTest hits;
+            hits.begin(t, cam);
+            for (glm::dvec2 p : stroke)
+                hits.add(p);
+            std::vector<int> expected = crossingsByBruteForce(t, cam, stroke);
+            sketch::StrokeTarget target = hits.target();
+            int most = *std::max_element(expected.begin(), expected.end());
+            EXPECT_EQ(target.crossings, most) << "trial " << trial;
+            if (most > 0) {
+                EXPECT_EQ(expected[size_t(target.branch)], most) << "trial " << trial;
+            }
+        }
+    }
+}
+
+} // namespace
