@@ -249,7 +249,7 @@ private:
             if (op == SketchOp::Pick)
                 ok = readPick(j, ptr, c) && ok;
             if (op == SketchOp::Leaves)
-                ok = readLeaves(j, ptr, c.leaves) && ok;
+                ok = detail::readLeafFields(r_, j, ptr, true, c.leaves) && ok;
             if (op == SketchOp::Spread)
                 ok = r_.field(j, ptr, "rule", false, [&](const Json& v, const std::string& p) {
                     sketch::SpreadRule rule{};
@@ -279,20 +279,6 @@ private:
         for (size_t i = 0; i < ids.size(); ++i)
             ok = r_.u32(ids[i], idx(p, i), c.branches[i]) && ok;
         return ok;
-    }
-
-    bool readLeaves(const Json& j, const std::string& ptr, sketch::SketchLeaves& l)
-    {
-        bool ok = r_.field(j, ptr, "color", true, [&](const Json& v, const std::string& p) {
-            Vec3 rgb{};
-            if (!r_.vec(v, p, detail::kUnit, rgb))
-                return false;
-            l.color = {rgb[0], rgb[1], rgb[2]};
-            return true;
-        });
-        ok = r_.optNumber(j, ptr, "size", {0, 5, true}, l.size) && ok;
-        return r_.field(j, ptr, "perBranch", false,
-                        [&](const Json& v, const std::string& p) { return r_.integer(v, p, 0, 256, l.perBranch); }) && ok;
     }
 
     bool sketchBranch(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Branch, {"op", "tree", "camera", "left", "right"}, o); }

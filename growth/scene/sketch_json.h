@@ -22,6 +22,10 @@ bool readSketch(Reader& r, const Json& j, const std::string& ptr, sketch::Sketch
 // {position, target, fovY, width, height}.
 bool readSketchCamera(Reader& r, const Json& j, const std::string& ptr, sketch::SketchCamera& out);
 
+// A leaves object's "color", "size" and "perBranch" (a sketch's leaves, the sketchLeaves command);
+// the keys not given keep `out`'s values.
+bool readLeafFields(Reader& r, const Json& j, const std::string& ptr, bool colorRequired, sketch::SketchLeaves& out);
+
 // "bounded" or "thesis".
 bool readSpreadRule(Reader& r, const Json& j, const std::string& ptr, sketch::SpreadRule& out);
 

@@ -8,6 +8,16 @@ namespace {
 
 constexpr Bounds kPixel = {-1e6, 1e6};
 
+bool boolean(Reader& r, const Json& v, const std::string& p, bool& out)
+{
+    if (!v.is_boolean()) {
+        r.wrongType(v, p, "true or false");
+        return false;
+    }
+    out = v.get<bool>();
+    return true;
+}
+
 bool readPoints(Reader& r, const Json& j, const std::string& ptr, std::vector<glm::dvec3>& out)
 {
     if (!j.is_array()) {
@@ -91,29 +101,14 @@ void readPrediction(Reader& r, const Json& j, const std::string& ptr, sketch::Pr
         out.shape = *shape;
         return true;
     });
-    r.field(j, ptr, "fresh", false, [&](const Json& v, const std::string& p) {
-        if (!v.is_boolean()) {
-            r.wrongType(v, p, "true or false");
-            return false;
-        }
-        out.fresh = v.get<bool>();
-        return true;
-    });
+    r.field(j, ptr, "fresh", false, [&](const Json& v, const std::string& p) { return boolean(r, v, p, out.fresh); });
 }
 
 void readLeaves(Reader& r, const Json& j, const std::string& ptr, sketch::SketchLeaves& out)
 {
     if (!r.object(j, ptr, {"color", "size", "perBranch", "blade"}))
         return;
-    r.field(j, ptr, "color", false, [&](const Json& v, const std::string& p) {
-        Vec3 c{};
-        if (!r.vec(v, p, kUnit, c))
-            return false;
-        out.color = {c[0], c[1], c[2]};
-        return true;
-    });
-    r.optNumber(j, ptr, "size", {0, 5, true}, out.size);
-    r.field(j, ptr, "perBranch", false, [&](const Json& v, const std::string& p) { return r.integer(v, p, 0, 256, out.perBranch); });
+    readLeafFields(r, j, ptr, false, out);
     r.field(j, ptr, "blade", false, [&](const Json& v, const std::string& p) {
         if (!v.is_array() || v.size() != size_t(sketch::kBladeStations)) {
             r.wrongType(v, p, "an array of 16 half-widths");
@@ -133,16 +128,6 @@ void readLeaves(Reader& r, const Json& j, const std::string& ptr, sketch::Sketch
             out.blade = std::move(blade);
         return ok;
     });
-}
-
-bool boolean(Reader& r, const Json& v, const std::string& p, bool& out)
-{
-    if (!v.is_boolean()) {
-        r.wrongType(v, p, "true or false");
-        return false;
-    }
-    out = v.get<bool>();
-    return true;
 }
 
 } // namespace
@@ -178,6 +163,20 @@ bool readSpreadRule(Reader& r, const Json& j, const std::string& ptr, sketch::Sp
     }
     out = s == "thesis" ? sketch::SpreadRule::Thesis : sketch::SpreadRule::Bounded;
     return true;
+}
+
+bool readLeafFields(Reader& r, const Json& j, const std::string& ptr, bool colorRequired, sketch::SketchLeaves& out)
+{
+    bool ok = r.field(j, ptr, "color", colorRequired, [&](const Json& v, const std::string& p) {
+        Vec3 c{};
+        if (!r.vec(v, p, kUnit, c))
+            return false;
+        out.color = {c[0], c[1], c[2]};
+        return true;
+    });
+    ok = r.optNumber(j, ptr, "size", {0, 5, true}, out.size) && ok;
+    return r.field(j, ptr, "perBranch", false,
+                   [&](const Json& v, const std::string& p) { return r.integer(v, p, 0, 256, out.perBranch); }) && ok;
 }
 
 bool readStroke(Reader& r, const Json& j, const std::string& ptr, size_t least, std::vector<glm::dvec2>& out)
