@@ -14,6 +14,7 @@ struct Node {
     glm::vec3 normal;   // parallel-transported unit vector perpendicular to the branch at this node
     float arc;          // distance along the branch from its first node, metres
     float radius;       // bark radius in metres (pipe model); 0 until computeRadii() ran
+    bool operator==(const Node&) const = default;
 };
 
 struct Branch {

@@ -1,5 +1,7 @@
 #include "tree_spec.h"
 
+#include "sketch/sketch_tree.h"
+
 #include <glm/geometric.hpp>
 
 #include <cmath>
@@ -60,6 +62,18 @@ const char* validateSpec(const TreeSpec& spec)
             return "a volume carries more than one stacked volume";
     }
     return nullptr;
+}
+
+} // namespace growth
+
+namespace growth {
+
+bool sameSpec(const TreeSpec& a, const TreeSpec& b)
+{
+    if (a.volumes != b.volumes || a.seed != b.seed || a.lightDirection != b.lightDirection ||
+        a.branchBudget != b.branchBudget || a.seeds != b.seeds || bool(a.sketch) != bool(b.sketch))
+        return false;
+    return !a.sketch || a.sketch == b.sketch || *a.sketch == *b.sketch;
 }
 
 } // namespace growth

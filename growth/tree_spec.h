@@ -23,6 +23,7 @@ struct SeedBranch {
     int parent = -1;         // an earlier seed branch, or -1
     int volume = -1;         // the volume that owns it, or -1: it grows nothing
     uint8_t level = 0;       // depth in the sketch: trunk 0, its children 1, ...
+    bool operator==(const SeedBranch&) const = default;
 };
 
 struct TreeSpec {
@@ -43,5 +44,10 @@ struct TreeSpec {
 
 // Returns nullptr when the spec is growable, else a static description of the first problem.
 const char* validateSpec(const TreeSpec& spec);
+
+// True when the two specs grow the same tree: equal volumes, seed, light, budget, seed branches and
+// sketch (compared by value, not by pointer). What live regrowth compares to find the trees an edit
+// of a species, a brush stroke or the terrain changed.
+bool sameSpec(const TreeSpec& a, const TreeSpec& b);
 
 } // namespace growth

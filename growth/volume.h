@@ -15,6 +15,7 @@ namespace growth {
 struct IntRange {
     int min = 0;
     int max = 0;
+    bool operator==(const IntRange&) const = default;
 };
 
 enum class VolumeKind : uint8_t {
@@ -28,6 +29,7 @@ struct LeafParams {
     float size = 0.12f;                        // leaf length in metres, (0, 5]
     glm::vec3 color = {0.23f, 0.45f, 0.12f};   // linear RGB in [0, 1]
     float colorJitter = 0.15f;                 // relative brightness jitter per leaf, [0, 1]
+    bool operator==(const LeafParams&) const = default;
 };
 
 // Every growth parameter a volume carries, with its default (docs/growth_model.md; scenes/README.md lists them).
@@ -52,6 +54,7 @@ struct VolumeParams {
     float forceA0 = 1.0f;             // a0 > 0
     float forceA1 = 1.0f;             // a1 >= 0
     LeafParams leaves;
+    bool operator==(const VolumeParams&) const = default;
 };
 
 // A frustum with its derived quantities. Widths are diameters.
@@ -80,6 +83,7 @@ struct Volume {
     glm::vec3 attach = {0, 0, 0}; // independent volumes: where the user attached it (tree-local)
 
     VolumeParams params;
+    bool operator==(const Volume&) const = default;
 };
 
 // A frustum from its centres and diameters; derives axis, height and the slope force of a volume

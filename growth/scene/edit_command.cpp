@@ -101,7 +101,10 @@ public:
 
     ApplyResult run(const Command& command)
     {
-        result_.touched = {commandTree(command)};
+        if (std::optional<uint32_t> tree = commandTree(command))
+            result_.touched = {*tree};
+        else
+            result_.wholeScene = true;
         result_.ok = std::visit(Overloaded{
                                     [&](const SetVolume& c) { return setVolume(c); },
                                     [&](const MoveVolume& c) { return moveVolume(c); },
@@ -164,21 +167,21 @@ private:
             return fail("", reason);
         }
         if (e.treeIndex >= 0) {
-            result_.revert.steps.push_back({Revert::Step::Kind::RestoreTree, slot, std::move(scene_.trees[slot]), {}});
+            result_.revert.steps.push_back({Revert::Step::Kind::RestoreTree, slot, std::move(scene_.trees[slot]), {}, {}});
             scene_.trees[slot] = std::move(*check.tree);
             return true;
         }
         if (e.scatter >= 0)
             exclude(size_t(e.scatter), e.tree.id);
         scene_.trees.push_back(std::move(*check.tree));
-        result_.revert.steps.push_back({Revert::Step::Kind::RemoveTree, slot, {}, {}});
+        result_.revert.steps.push_back({Revert::Step::Kind::RemoveTree, slot, {}, {}, {}});
         return true;
     }
 
     void exclude(size_t scatter, uint32_t id)
     {
         std::vector<uint32_t>& ex = scene_.scatter[scatter].exclude;
-        result_.revert.steps.push_back({Revert::Step::Kind::RestoreExclude, scatter, {}, ex});
+        result_.revert.steps.push_back({Revert::Step::Kind::RestoreExclude, scatter, {}, ex, {}});
         ex.insert(std::lower_bound(ex.begin(), ex.end(), id), id);
     }
 
@@ -285,7 +288,7 @@ private:
         for (size_t i = 0; i < scene_.trees.size(); ++i) {
             if (scene_.trees[i].id != c.tree)
                 continue;
-            result_.revert.steps.push_back({Revert::Step::Kind::InsertTree, i, std::move(scene_.trees[i]), {}});
+            result_.revert.steps.push_back({Revert::Step::Kind::InsertTree, i, std::move(scene_.trees[i]), {}, {}});
             scene_.trees.erase(scene_.trees.begin() + std::ptrdiff_t(i));
             return true;
         }
@@ -341,11 +344,11 @@ static_assert(std::size(kSketchOpNames) == size_t(SketchOp::LeafShape) + 1, "one
 
 const char* sketchOpName(SketchOp op) { return kSketchOpNames[int(op)]; }
 
-uint32_t commandTree(const Command& command)
+std::optional<uint32_t> commandTree(const Command& command)
 {
     return std::visit(Overloaded{
-                          [](const AddTree& c) { return c.tree.id; },
-                          [](const auto& c) { return c.tree; },
+                          [](const AddTree& c) -> std::optional<uint32_t> { return c.tree.id; },
+                          [](const auto& c) -> std::optional<uint32_t> { return c.tree; },
                       },
                       command);
 }
@@ -371,6 +374,9 @@ void revert(Scene& scene, const Revert& r)
             break;
         case Revert::Step::Kind::RestoreExclude:
             scene.scatter[s.index].exclude = s.exclude;
+            break;
+        case Revert::Step::Kind::Restore:
+            s.restore(scene);
             break;
         }
     }

@@ -17,6 +17,7 @@
 #include <glm/vec2.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <variant>
@@ -123,16 +124,20 @@ using Command = std::variant<SetVolume, MoveVolume, SetVolumeParams, AddVolume, 
 // The command's name in scripts ("setVolume", ...).
 const char* commandName(const Command& command);
 
-// The id of the tree a command edits (every command edits exactly one).
-uint32_t commandTree(const Command& command);
+// The id of the tree a command edits; nullopt for a command on the whole scene (a species, the
+// terrain, a brush stroke), which may change any number of trees (ApplyResult::wholeScene).
+std::optional<uint32_t> commandTree(const Command& command);
 
 // What applyCommand() changed, as the steps that put it back (applied in reverse order by revert()).
 struct Revert {
     struct Step {
-        enum class Kind : uint8_t { RestoreTree, RemoveTree, InsertTree, RestoreExclude } kind;
+        enum class Kind : uint8_t { RestoreTree, RemoveTree, InsertTree, RestoreExclude, Restore } kind;
         size_t index = 0;               // into scene.trees, or scene.scatter for RestoreExclude
         Tree tree;                      // RestoreTree, InsertTree: the tree as it was
         std::vector<uint32_t> exclude;  // RestoreExclude: the list as it was
+        // Restore: puts back what a scene-wide command changed (it captures the old value: the species
+        // list, the terrain, the brush strokes).
+        std::function<void(Scene&)> restore;
     };
     std::vector<Step> steps;
 };
@@ -140,6 +145,9 @@ struct Revert {
 struct ApplyResult {
     bool ok = false;
     std::vector<uint32_t> touched; // ids of the trees to regrow (or to drop: a deleted tree)
+    // A scene-wide command: any tree may have moved, changed, appeared or gone. The caller compares the
+    // expansions before and after (changedTrees() in expand.h); `touched` is then empty.
+    bool wholeScene = false;
     Revert revert;                 // puts the Document back as it was before
     LoadError error;               // when !ok: file and pointer as given by the caller, and the reason
 };

@@ -6,7 +6,7 @@ ApplyResult EditHistory::apply(Scene& scene, const Command& command, const Apply
 {
     ApplyResult r = applyCommand(scene, command, options);
     if (r.ok) {
-        done_.push_back({command, r.revert, r.touched});
+        done_.push_back({command, r.revert, r.touched, r.wholeScene});
         undone_.clear();
     }
     return r;
@@ -17,7 +17,7 @@ HistoryStep EditHistory::undo(Scene& scene, const ApplyOptions& options)
     if (done_.empty())
         return {false, {}, {options.file, options.pointer, "nothing to undo"}};
     revert(scene, done_.back().revert);
-    return move(done_, undone_, done_.back().touched);
+    return move(done_, undone_, done_.back().touched, done_.back().wholeScene);
 }
 
 HistoryStep EditHistory::redo(Scene& scene, const ApplyOptions& options)
@@ -29,14 +29,15 @@ HistoryStep EditHistory::redo(Scene& scene, const ApplyOptions& options)
     if (!r.ok)
         return {false, {}, r.error};
     undone_.back().revert = std::move(r.revert);
-    return move(undone_, done_, r.touched);
+    return move(undone_, done_, r.touched, r.wholeScene);
 }
 
-HistoryStep EditHistory::move(std::vector<Entry>& from, std::vector<Entry>& to, std::vector<uint32_t> touched)
+HistoryStep EditHistory::move(std::vector<Entry>& from, std::vector<Entry>& to, std::vector<uint32_t> touched,
+                              bool wholeScene)
 {
     to.push_back(std::move(from.back()));
     from.pop_back();
-    return {true, std::move(touched), {}};
+    return {true, std::move(touched), {}, wholeScene};
 }
 
 void EditHistory::clear()

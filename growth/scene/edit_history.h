@@ -14,6 +14,7 @@ struct HistoryStep {
     bool ok = false;
     std::vector<uint32_t> touched; // trees to regrow (or drop)
     LoadError error;               // when !ok
+    bool wholeScene = false;       // a scene-wide command (ApplyResult::wholeScene): compare expansions
 };
 
 class EditHistory {
@@ -36,9 +37,11 @@ private:
         Command command;
         Revert revert;
         std::vector<uint32_t> touched;
+        bool wholeScene = false;
     };
     // Moves the last entry of `from` to the end of `to`: a successful step touching `touched`.
-    static HistoryStep move(std::vector<Entry>& from, std::vector<Entry>& to, std::vector<uint32_t> touched);
+    static HistoryStep move(std::vector<Entry>& from, std::vector<Entry>& to, std::vector<uint32_t> touched,
+                            bool wholeScene);
 
     std::vector<Entry> done_;
     std::vector<Entry> undone_; // the most recently undone last

@@ -376,6 +376,28 @@ ExpandResult expandTree(const Scene& scene, uint32_t id, const std::string& file
     return result;
 }
 
+std::vector<uint32_t> changedTrees(const std::vector<ExpandedTree>& before, const std::vector<ExpandedTree>& after)
+{
+    auto same = [](const ExpandedTree& a, const ExpandedTree& b) {
+        return a.position == b.position && a.rotation == b.rotation && a.scale == b.scale && a.species == b.species &&
+               a.variant == b.variant && a.templateKey == b.templateKey && growth::sameSpec(a.spec, b.spec);
+    };
+    std::vector<uint32_t> ids;
+    size_t i = 0, j = 0;
+    while (i < before.size() || j < after.size()) {
+        if (j == after.size() || (i < before.size() && before[i].id < after[j].id)) {
+            ids.push_back(before[i++].id);
+        } else if (i == before.size() || after[j].id < before[i].id) {
+            ids.push_back(after[j++].id);
+        } else {
+            if (!same(before[i], after[j]))
+                ids.push_back(after[j].id);
+            ++i, ++j;
+        }
+    }
+    return ids;
+}
+
 bool hasTree(const Scene& scene, uint32_t id)
 {
     for (const Tree& t : scene.trees)

@@ -43,6 +43,11 @@ ExpandResult expandScene(const Scene& scene, const std::string& fileName = {});
 // place its trees, as expandScene() reports it). A scattered tree costs one placement of its scatter.
 ExpandResult expandTree(const Scene& scene, uint32_t id, const std::string& fileName = {});
 
+// Ids of the trees that stand or grow differently in `after` than in `before` (both sorted by id, as
+// expandScene() gives them): added, removed, moved, turned, rescaled, of another species, template or
+// spec (growth::sameSpec). Sorted. What a scene-wide command (ApplyResult::wholeScene) changed.
+std::vector<uint32_t> changedTrees(const std::vector<ExpandedTree>& before, const std::vector<ExpandedTree>& after);
+
 // True when the Document has a tree `id`: an explicit one, or a scattered one not excluded.
 bool hasTree(const Scene& scene, uint32_t id);
 

@@ -33,24 +33,6 @@ scene::Scene forest()
     return r.scene ? *r.scene : scene::Scene{};
 }
 
-bool sameVolume(const growth::Volume& a, const growth::Volume& b)
-{
-    return a.cb == b.cb && a.ct == b.ct && a.wb == b.wb && a.wt == b.wt && a.axis == b.axis && a.kind == b.kind &&
-           a.parent == b.parent && a.params.gravitropism == b.params.gravitropism &&
-           a.params.phototropism == b.params.phototropism && a.offsetForce == b.offsetForce;
-}
-
-bool sameSpec(const growth::TreeSpec& a, const growth::TreeSpec& b)
-{
-    if (a.seed != b.seed || a.volumes.size() != b.volumes.size() || a.lightDirection != b.lightDirection ||
-        a.branchBudget != b.branchBudget)
-        return false;
-    for (size_t i = 0; i < a.volumes.size(); ++i)
-        if (!sameVolume(a.volumes[i], b.volumes[i]))
-            return false;
-    return true;
-}
-
 const char* kScatterScene = R"({"format": "sylva-scene", "version": 1, "seed": 11,
   "terrain": {"size": [120, 80], "height": 5, "featureSize": 30},
   "species": [{"name": "a", "volumes": [{"height": [4, 6], "bottomWidth": [3, 4], "topWidth": [1, 2], "tilt": [0, 10]}]},
@@ -79,7 +61,7 @@ TEST(Expand, IsDeterministic)
         EXPECT_EQ(x.scale, y.scale);
         EXPECT_EQ(x.variant, y.variant);
         EXPECT_EQ(x.templateKey, y.templateKey);
-        EXPECT_TRUE(sameSpec(x.spec, y.spec)) << "tree " << x.id;
+        EXPECT_TRUE(growth::sameSpec(x.spec, y.spec)) << "tree " << x.id;
     }
 }
 
@@ -145,7 +127,7 @@ TEST(Expand, VariantsShareTemplates)
             auto [it, first] = firstOfVariant.emplace(t.variant, &t);
             if (!first) {
                 EXPECT_EQ(t.templateKey, it->second->templateKey);
-                EXPECT_TRUE(sameSpec(t.spec, it->second->spec)) << t.id;
+                EXPECT_TRUE(growth::sameSpec(t.spec, it->second->spec)) << t.id;
             }
         } else {
             EXPECT_EQ(t.variant, -1);

@@ -125,18 +125,28 @@ std::optional<std::vector<uint32_t>> applyStep(scene::Scene& doc, scene::EditHis
     bool ok = false;
     scene::LoadError error;
     std::vector<uint32_t> ids;
+    bool wholeScene = false;
+    // A scene-wide step (a species, the terrain, a brush stroke) touched the trees whose expansion changed.
+    const scene::Scene before = step.kind == scene::ScriptStep::Kind::Apply && !scene::commandTree(step.command)
+                                    ? doc
+                                    : scene::Scene{};
     if (step.kind == scene::ScriptStep::Kind::Apply) {
         scene::ApplyResult a = history.apply(doc, step.command, where);
-        ok = a.ok, error = a.error, ids = a.touched;
+        ok = a.ok, error = a.error, ids = a.touched, wholeScene = a.wholeScene;
     } else {
+        const scene::Scene old = doc;
         scene::HistoryStep h =
             step.kind == scene::ScriptStep::Kind::Undo ? history.undo(doc, where) : history.redo(doc, where);
-        ok = h.ok, error = h.error, ids = h.touched;
+        ok = h.ok, error = h.error, ids = h.touched, wholeScene = h.wholeScene;
+        if (ok && wholeScene)
+            return scene::changedTrees(scene::expandScene(old).trees, scene::expandScene(doc).trees);
     }
     if (!ok) {
         std::fprintf(stderr, "%s\n", scene::formatError(error).c_str());
         return std::nullopt;
     }
+    if (wholeScene)
+        return scene::changedTrees(scene::expandScene(before).trees, scene::expandScene(doc).trees);
     return ids;
 }
 
