@@ -382,7 +382,8 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
     indexUsed_ = indices.size(); // the quads included
     leafUsed_ = leafCount;
     shadowsStale_ = false;
-    meshInfos_ = makeArena(device_, infos.size() * sizeof(shader::MeshInfo), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    // Room for meshes added live (addTreeMesh): twice as many again, and some.
+    meshInfos_ = makeArena(device_, (2 * infos.size() + 256) * sizeof(shader::MeshInfo), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     uploadBuffer(device_, barkVertices_, 0, vertices.data(), vertices.size());
     uploadBuffer(device_, barkIndices_, 0, indices.data(), indices.size() * sizeof(uint32_t));
     uploadBuffer(device_, leafCards_, 0, leaves.data(), leaves.size() * sizeof(LeafCard));
@@ -438,6 +439,41 @@ bool Renderer::updateTreeMesh(uint32_t mesh, const TreeMeshDesc& d, const Simpli
 {
     if (mesh >= meshes_.size())
         throw std::invalid_argument("updateTreeMesh: no mesh " + std::to_string(mesh));
+    return stageMesh(mesh, d, simplified);
+}
+
+std::optional<uint32_t> Renderer::addTreeMesh(const TreeMeshDesc& d, const SimplifiedBark& simplified)
+{
+    if (meshes_.size() >= meshInfos_.size / sizeof(shader::MeshInfo))
+        return std::nullopt;
+    meshes_.push_back({});
+    meshes_.back().impostorCell = -1; // level 1 when far, until the next setTreeMeshes captures it
+    if (!stageMesh(uint32_t(meshes_.size() - 1), d, simplified)) {
+        meshes_.pop_back();
+        return std::nullopt;
+    }
+    return uint32_t(meshes_.size() - 1);
+}
+
+void Renderer::updateInstances(std::span<const TreeInstanceDesc> instances)
+{
+    // The per-slot instance buffers are written when each frame is recorded, so only the CPU lists change.
+    instanceDescs_.assign(instances.begin(), instances.end());
+    for (const TreeInstanceDesc& d : instanceDescs_)
+        if (d.mesh >= meshes_.size())
+            throw std::invalid_argument("tree instance names mesh " + std::to_string(d.mesh) + " of " +
+                                        std::to_string(meshes_.size()));
+    instanceOrder_.resize(instanceDescs_.size());
+    for (uint32_t i = 0; i < instanceOrder_.size(); ++i)
+        instanceOrder_[i] = i;
+    std::stable_sort(instanceOrder_.begin(), instanceOrder_.end(),
+                     [&](uint32_t a, uint32_t b) { return instanceDescs_[a].mesh < instanceDescs_[b].mesh; });
+    updateInstanceBounds();
+    shadowsStale_ = true; // the shadow map waits for edits to settle, as after updateTreeMesh
+}
+
+bool Renderer::stageMesh(uint32_t mesh, const TreeMeshDesc& d, const SimplifiedBark& simplified)
+{
     const size_t indexCount = d.indices.size() + simplified.near.size() + simplified.reduced.size();
     if ((vertexUsed_ + d.vertices.size()) * sizeof(MeshVertex) > barkVertices_.size ||
         (indexUsed_ + indexCount) * sizeof(uint32_t) > barkIndices_.size ||

@@ -32,6 +32,7 @@
 #include <glm/mat4x4.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -89,6 +90,13 @@ public:
     // refreshed by refreshShadowsAndImpostors(). Returns false when the arenas are full: the caller
     // then rebuilds with setTreeMeshes().
     bool updateTreeMesh(uint32_t mesh, const TreeMeshDesc& desc, const SimplifiedBark& simplified);
+    // Appends a mesh between frames without waiting, as updateTreeMesh() replaces one (a tree added
+    // live): its index (the next one), or nullopt when the arenas are full. It has no impostor (far
+    // away it draws at level 1) until the next setTreeMeshes().
+    std::optional<uint32_t> addTreeMesh(const TreeMeshDesc& desc, const SimplifiedBark& simplified);
+    // Replaces the instances between frames without waiting (trees added, hidden or moved live); the
+    // meshes stay. Shadows are refreshed by refreshShadowsAndImpostors().
+    void updateInstances(std::span<const TreeInstanceDesc> instances);
     // Re-renders the shadow map and the impostors after updateTreeMesh() calls (waits for the GPU: call
     // it once edits settle). Returns whether anything was stale.
     bool refreshShadowsAndImpostors();
@@ -131,6 +139,8 @@ private:
         float leafBlade[kLeafBladeStations];
     };
     static shader::MeshInfo meshInfo(const MeshRange& r);
+    // Places mesh `mesh`'s geometry in free arena space and stages its upload; false when full.
+    bool stageMesh(uint32_t mesh, const TreeMeshDesc& desc, const SimplifiedBark& simplified);
     VkDrawIndexedIndirectCommand leafCommand(const MeshRange& r, uint32_t leaves, uint32_t instances,
                                              uint32_t firstInstance) const;
     // A mesh's ranges for its vertices, bark levels and leaves starting at these arena elements; the

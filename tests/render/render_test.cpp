@@ -266,7 +266,7 @@ TEST(Render, ARegrowingTreeKeepsItsOldMeshUntilOneSwap)
     const engine::Camera& camera = view.camera;
     const std::vector<uint8_t> original = target.pixels();
 
-    LiveForest live(grown, renderer);
+    LiveForest live(grown, &renderer);
     live.setJobDelayForTesting(0.4);
     std::optional<scene::Tree> tree = documentTree(live.document(), 0);
     ASSERT_TRUE(tree);
@@ -300,7 +300,7 @@ TEST(Render, PredictedBranchesGrowInOverAFractionOfASecond)
     // are swapped in a tenth of a second apart, then the tree itself; the frame loop never waits.
     Fig3View view("tests/scenes/sketch_spread.json");
     ASSERT_TRUE(view.ready);
-    LiveForest live(view.grown, *view.renderer);
+    LiveForest live(view.grown, view.renderer.get());
     scene::SketchEdit predict;
     predict.tree = 1;
     predict.op = scene::SketchOp::Predict;

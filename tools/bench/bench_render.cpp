@@ -93,7 +93,7 @@ size_t nearestTree(const GrownScene& grown, glm::vec3 to)
 void timeEdits(RenderSession& s, int frames, RenderTimes& t)
 {
     const uint32_t id = s.grown.trees[nearestTree(s.grown, s.camera.position)].id;
-    LiveForest live(s.grown, *s.renderer);
+    LiveForest live(s.grown, s.renderer.get());
     auto start = BenchClock::now();
     for (int f = 0; f < frames; ++f) {
         // As in the window: swap in what finished, draw, then take the frame's edit.

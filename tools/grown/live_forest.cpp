@@ -2,41 +2,72 @@
 
 #include "grown/render_scene.h"
 
-#include "engine/lod.h"
 #include "growth/scene/expand.h"
 #include "growth/scene/scene_save.h"
 #include "growth/tree_builder.h"
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
-#include <chrono>
+#include <thread>
 
 namespace sylva {
+namespace {
 
-LiveForest::LiveForest(GrownScene& grown, engine::Renderer& renderer)
-    : grown_(grown), renderer_(renderer), versions_(grown.trees.size(), 0), shown_(grown.trees.size(), 0),
-      snapshot_(grown.scene)
+// A version is the document generation it was expanded from, shifted, with the animation frame in the
+// low bits (kFinalFrame for the tree itself): frames of one generation do not supersede each other.
+constexpr int kFrameBits = 2;
+constexpr uint64_t kFinalFrame = 3;
+uint64_t generationOf(uint64_t version) { return version >> kFrameBits; }
+
+int arenaThreads(const LiveForestOptions& options)
 {
-    worker_ = std::thread([this] { work(); });
+    if (options.threads > 0)
+        return options.threads;
+    return std::max(1, int(std::thread::hardware_concurrency()) - 1);
+}
+
+} // namespace
+
+LiveForest::LiveForest(GrownScene& grown, engine::Renderer* renderer, const LiveForestOptions& options)
+    : grown_(grown), renderer_(renderer), expanded_(grown.trees),
+      // No slot reserved for the frame thread: the workers run the jobs while it draws.
+      arena_(arenaThreads(options), 0)
+{
+    for (size_t i = 0; i < grown_.trees.size(); ++i)
+        index_[grown_.trees[i].id] = i;
 }
 
 LiveForest::~LiveForest()
 {
     {
         std::lock_guard lock(mutex_);
-        stop_ = true;
         queue_.clear();
+        rescanDocument_.reset();
     }
-    wake_.notify_all();
-    worker_.join();
+    wait();
 }
 
 std::optional<size_t> LiveForest::indexOf(uint32_t id) const
 {
-    for (size_t i = 0; i < grown_.trees.size(); ++i)
-        if (grown_.trees[i].id == id)
-            return i;
-    return std::nullopt;
+    auto it = index_.find(id);
+    return it == index_.end() ? std::nullopt : std::optional<size_t>(it->second);
 }
+
+void LiveForest::setViewpoint(glm::dvec3 position)
+{
+    std::lock_guard lock(mutex_);
+    viewpoint_ = position;
+}
+
+void LiveForest::setHighlight(std::optional<size_t> tree)
+{
+    highlight_ = tree;
+    hidden_ = true;
+    upload(lastSwap_, false);
+}
+
+double LiveForest::distanceTo(const glm::dvec3& p) const { return glm::length(p - viewpoint_); }
 
 std::string LiveForest::apply(const scene::Command& command, bool replaceLast)
 {
@@ -48,7 +79,7 @@ std::string LiveForest::apply(const scene::Command& command, bool replaceLast)
             return undone.error.reason;
         notify(scene::ScriptStep::Kind::Undo);
         lastReplaceable_ = false;
-        schedule(undone.touched);
+        changed(undone.touched, undone.wholeScene);
     }
     // Predictions and propagations grow in over a fraction of a second (docs/sketch-model.md).
     const auto* sketchEdit = std::get_if<scene::SketchEdit>(&command);
@@ -62,7 +93,7 @@ std::string LiveForest::apply(const scene::Command& command, bool replaceLast)
     if (growFrom && indexOf(sketchEdit->tree))
         scheduleGrowIn(sketchEdit->tree, *growFrom);
     else
-        schedule(r.touched);
+        changed(r.touched, r.wholeScene);
     return {};
 }
 
@@ -79,7 +110,7 @@ std::string LiveForest::step(bool back)
     if (!s.ok)
         return s.error.reason;
     notify(back ? scene::ScriptStep::Kind::Undo : scene::ScriptStep::Kind::Redo);
-    schedule(s.touched);
+    changed(s.touched, s.wholeScene);
     return {};
 }
 
@@ -94,31 +125,72 @@ void LiveForest::notify(scene::ScriptStep::Kind kind, const scene::Command* comm
     listener_(step);
 }
 
-void LiveForest::schedule(const std::vector<uint32_t>& ids)
+void LiveForest::changed(const std::vector<uint32_t>& touched, bool wholeScene)
 {
     std::lock_guard lock(mutex_);
-    snapshot_ = grown_.scene;
+    ++generation_;
+    auto document = std::make_shared<const scene::Scene>(grown_.scene);
+    // A re-expansion not started yet takes the newest document, whatever changed since it was asked for.
+    if (rescanDocument_ || wholeScene) {
+        rescanDocument_ = document;
+        rescanGeneration_ = generation_;
+        if (!rescanning_) {
+            rescanning_ = true;
+            spawn([this] { rescan(); });
+        }
+    }
+    if (!wholeScene)
+        schedule(touched, document);
+}
+
+void LiveForest::schedule(const std::vector<uint32_t>& ids, const std::shared_ptr<const scene::Scene>& document)
+{
     for (uint32_t id : ids) {
-        std::optional<size_t> i = indexOf(id);
-        const bool exists = scene::hasTree(grown_.scene, id);
-        if (i && !exists) {
+        if (!scene::hasTree(*document, id)) {
             // Deleted (or an added tree undone): hidden at once; its slot stays, so indices into
             // grown.trees held elsewhere (the selection) stay valid.
-            grown_.trees[*i].scale = 0;
-            ++versions_[*i];
-            hidden_ = true;
+            hide(id, generation_ << kFrameBits | kFinalFrame);
             continue;
         }
-        if (!exists)
-            continue;
-        // A tree added live is grown like an edited one and joins the forest when it is done.
-        uint64_t version = i ? ++versions_[*i] : ++newVersions_[id];
-        // A newer version supersedes any queued job for the same tree (and animation frames not shown yet).
-        std::erase_if(queue_, [&](const Job& j) { return j.id == id; });
-        std::erase_if(done_, [&](const Done& d) { return d.id == id && d.showAt > Clock::now(); });
-        queue_.push_back({id, version});
+        Job job;
+        job.id = id;
+        job.version = generation_ << kFrameBits | kFinalFrame;
+        job.document = document;
+        if (std::optional<size_t> i = indexOf(id))
+            job.distance = distanceTo(grown_.trees[*i].position);
+        enqueue(std::move(job));
     }
-    wake_.notify_one();
+}
+
+void LiveForest::hide(uint32_t id, uint64_t version)
+{
+    uint64_t& requested = requested_[id];
+    if (requested > version)
+        return;
+    requested = version;
+    std::erase_if(queue_, [&](const Job& j) { return j.id == id; });
+    removed_.push_back({id, version});
+}
+
+void LiveForest::enqueue(Job job)
+{
+    uint64_t& requested = requested_[job.id];
+    if (generationOf(requested) > generationOf(job.version))
+        return; // a newer document already asked for this tree
+    requested = std::max(requested, job.version);
+    // A newer generation supersedes queued jobs and animation frames not shown yet.
+    const uint64_t generation = generationOf(job.version);
+    std::erase_if(queue_, [&](const Job& j) { return j.id == job.id && generationOf(j.version) < generation; });
+    std::erase_if(done_, [&](const Done& d) {
+        return d.id == job.id && generationOf(d.version) < generation && d.showAt > Clock::now();
+    });
+    queue_.push_back(std::move(job));
+    spawn([this] { runJob(); });
+}
+
+void LiveForest::spawn(std::function<void()> task)
+{
+    arena_.execute([&] { group_.run(std::move(task)); });
 }
 
 std::optional<uint32_t> LiveForest::sketchNextId(uint32_t id) const
@@ -131,64 +203,125 @@ std::optional<uint32_t> LiveForest::sketchNextId(uint32_t id) const
 
 void LiveForest::scheduleGrowIn(uint32_t id, uint32_t growFrom)
 {
-    // Three frames a tenth of a second apart, then the tree itself; the worker makes them at once
-    // and update() swaps each in at its time.
+    // Three frames a tenth of a second apart, then the tree itself; the workers make them at once and
+    // update() swaps each in at its time.
     constexpr float kFractions[] = {0.25f, 0.5f, 0.75f, 1.0f};
     constexpr auto kStep = std::chrono::milliseconds(100);
     std::lock_guard lock(mutex_);
-    snapshot_ = grown_.scene;
-    const size_t i = *indexOf(id);
-    std::erase_if(queue_, [&](const Job& j) { return j.id == id; });
-    std::erase_if(done_, [&](const Done& d) { return d.id == id; });
+    ++generation_;
+    auto document = std::make_shared<const scene::Scene>(grown_.scene);
     const Clock::time_point start = Clock::now();
-    for (int k = 0; k < 4; ++k)
-        queue_.push_back({id, ++versions_[i], kFractions[k] < 1 ? growFrom : UINT32_MAX, kFractions[k], start + k * kStep});
-    wake_.notify_one();
+    for (uint64_t k = 0; k < 4; ++k) {
+        Job job;
+        job.id = id;
+        job.version = generation_ << kFrameBits | k;
+        job.document = document;
+        job.growFrom = kFractions[k] < 1 ? growFrom : UINT32_MAX;
+        job.growFraction = kFractions[k];
+        job.showAt = start + int(k) * kStep;
+        job.distance = -1 + 0.1 * double(k); // frames in order, before other trees
+        enqueue(std::move(job));
+    }
 }
 
 size_t LiveForest::pending() const
 {
     std::lock_guard lock(mutex_);
-    return queue_.size() + running_;
+    return queue_.size() + running_ + (rescanning_ ? 1 : 0);
 }
 
-void LiveForest::work()
+void LiveForest::wait()
 {
-    growth::TreeBuilder builder; // buffers reused across regrowths
+    arena_.execute([&] { group_.wait(); });
+}
+
+void LiveForest::rescan()
+{
     for (;;) {
-        Job job;
-        scene::Scene document;
+        std::shared_ptr<const scene::Scene> document;
+        uint64_t generation = 0;
         {
-            std::unique_lock lock(mutex_);
-            wake_.wait(lock, [&] { return stop_ || !queue_.empty(); });
-            if (stop_)
+            std::lock_guard lock(mutex_);
+            document = std::move(rescanDocument_);
+            generation = rescanGeneration_;
+            if (!document) {
+                rescanning_ = false;
                 return;
-            job = queue_.front();
-            queue_.pop_front();
-            document = snapshot_;
-            running_++;
+            }
         }
-        if (double delay = jobDelay_.load(); delay > 0)
-            std::this_thread::sleep_for(std::chrono::duration<double>(delay));
-        auto t0 = std::chrono::steady_clock::now();
-        scene::ExpandResult expanded = scene::expandTree(document, job.id, grown_.path);
-        Done done{job.id, job.version, {}, {}, {}, 0, job.showAt};
-        bool ok = expanded.errors.empty() && expanded.trees.size() == 1;
-        if (ok) {
-            done.tree = std::move(expanded.trees[0]);
-            growth::BuildOptions options;
-            options.sketchGrowFrom = job.growFrom;
-            options.sketchGrowFraction = job.growFraction;
-            builder.build(done.tree.spec, done.result, options);
-            engine::TreeMeshDesc mesh = meshDesc(done.result);
-            done.bark = engine::quickSimplifiedBark(mesh.vertices, mesh.indices);
-        }
-        done.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        // Commands leave only documents that expand (they check the trees they change).
+        scene::ExpandResult expanded = scene::expandScene(*document, grown_.path);
+        if (!expanded.errors.empty())
+            continue;
+        std::vector<uint32_t> ids = scene::changedTrees(expanded_, expanded.trees);
+        auto byId = [](const scene::ExpandedTree& t, uint32_t id) { return t.id < id; };
+        const uint64_t version = generation << kFrameBits | kFinalFrame;
         std::lock_guard lock(mutex_);
-        running_--;
-        if (ok)
-            done_.push_back(std::move(done));
+        for (uint32_t id : ids) {
+            auto it = std::lower_bound(expanded.trees.begin(), expanded.trees.end(), id, byId);
+            if (it == expanded.trees.end() || it->id != id) {
+                hide(id, version);
+                continue;
+            }
+            Job job;
+            job.id = id;
+            job.version = version;
+            job.tree = *it;
+            job.distance = distanceTo(it->position);
+            enqueue(std::move(job));
+        }
+        expanded_ = std::move(expanded.trees);
     }
+}
+
+void LiveForest::runJob()
+{
+    Job job;
+    {
+        std::lock_guard lock(mutex_);
+        if (queue_.empty())
+            return; // superseded before it ran
+        auto nearest = std::min_element(queue_.begin(), queue_.end(),
+                                        [](const Job& a, const Job& b) { return a.distance < b.distance; });
+        job = std::move(*nearest);
+        queue_.erase(nearest);
+        running_++;
+    }
+    grow(job);
+}
+
+void LiveForest::grow(Job& job)
+{
+    if (double delay = jobDelay_.load(); delay > 0)
+        std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+    const Clock::time_point t0 = Clock::now();
+    Done done{job.id, job.version, {}, {}, {}, 0, job.showAt};
+    bool ok = true;
+    if (job.tree) {
+        done.tree = std::move(*job.tree);
+    } else {
+        scene::ExpandResult expanded = scene::expandTree(*job.document, job.id, grown_.path);
+        ok = expanded.errors.empty() && expanded.trees.size() == 1;
+        if (ok)
+            done.tree = std::move(expanded.trees[0]);
+    }
+    if (ok) {
+        growth::BuildOptions options;
+        options.sketchGrowFrom = job.growFrom;
+        options.sketchGrowFraction = job.growFraction;
+        builders_.local().build(done.tree.spec, done.result, options);
+        engine::TreeMeshDesc mesh = meshDesc(done.result);
+        done.bark = engine::quickSimplifiedBark(mesh.vertices, mesh.indices);
+    }
+    const Clock::time_point t1 = Clock::now();
+    done.seconds = std::chrono::duration<double>(t1 - t0).count();
+    std::lock_guard lock(mutex_);
+    running_--;
+    if (!ok)
+        return;
+    if (ready_)
+        ready_(done.id, t1);
+    done_.push_back(std::move(done));
 }
 
 int LiveForest::update(double now, double settleSeconds)
@@ -196,6 +329,7 @@ int LiveForest::update(double now, double settleSeconds)
     if (frozen_)
         return 0;
     std::vector<Done> finished;
+    std::vector<Removed> removed;
     {
         // Animation frames wait for their time.
         std::lock_guard lock(mutex_);
@@ -203,67 +337,103 @@ int LiveForest::update(double now, double settleSeconds)
         auto due = std::stable_partition(done_.begin(), done_.end(), [&](const Done& d) { return d.showAt <= t; });
         finished.assign(std::make_move_iterator(done_.begin()), std::make_move_iterator(due));
         done_.erase(done_.begin(), due);
+        removed.swap(removed_);
+    }
+    for (const Removed& r : removed) {
+        uint64_t& shown = shown_[r.id];
+        if (shown > r.version)
+            continue;
+        shown = r.version; // an older result finishing later must not bring it back
+        if (std::optional<size_t> i = indexOf(r.id)) {
+            grown_.trees[*i].scale = 0;
+            hidden_ = true;
+        }
     }
     // Newest first per tree, so one frame swaps each tree at most once.
     std::stable_sort(finished.begin(), finished.end(), [](const Done& a, const Done& b) { return a.version > b.version; });
-    int swapped = 0;
     bool rebuild = false;
+    int swapped = 0;
     for (Done& d : finished) {
+        uint64_t& shown = shown_[d.id];
+        if (d.version <= shown)
+            continue; // older than what is on screen (or than its deletion)
+        shown = d.version;
         std::optional<size_t> i = indexOf(d.id);
         if (!i) {
             rebuild = join(d) || rebuild;
             continue;
         }
-        if (d.version <= shown_[*i] || !scene::hasTree(grown_.scene, d.id))
-            continue; // older than what is on screen, or deleted since (a hidden tree stays hidden)
-        shown_[*i] = d.version;
-        size_t result = grown_.resultOfTree[*i];
-        bool shared = false;
-        for (size_t j = 0; j < grown_.trees.size(); ++j)
-            shared = shared || (j != *i && grown_.resultOfTree[j] == result);
-        if (shared) {
-            // The tree drew a shared template (a species variant) and is now unique: it needs its own
-            // mesh, which only a rebuild of the arenas gives.
-            grown_.resultOfTree[*i] = grown_.results.size();
-            grown_.results.push_back(std::move(d.result));
-            grown_.seconds.push_back(d.seconds);
-            grown_.trees[*i] = std::move(d.tree);
-            rebuild = true;
-            continue;
-        }
-        grown_.results[result] = std::move(d.result);
-        grown_.seconds[result] = d.seconds;
-        grown_.trees[*i] = std::move(d.tree);
-        if (!renderer_.updateTreeMesh(uint32_t(result), meshDesc(grown_.results[result]), d.bark))
-            rebuild = true;
+        swapIn(d, *i, rebuild);
         ++swapped;
         ++swaps_;
         lastSwap_ = now;
     }
-    if (rebuild || hidden_) {
-        hidden_ = false;
-        uploadScene(grown_, renderer_);
-        lastSwap_ = now;
-    }
-    if (renderer_.shadowsStale() && pending() == 0 && now - lastSwap_ >= settleSeconds)
-        renderer_.refreshShadowsAndImpostors();
+    upload(now, rebuild);
+    if (renderer_ && renderer_->shadowsStale() && pending() == 0 && now - lastSwap_ >= settleSeconds)
+        renderer_->refreshShadowsAndImpostors();
     return swapped;
+}
+
+void LiveForest::swapIn(Done& d, size_t i, bool& rebuild)
+{
+    size_t result = grown_.resultOfTree[i];
+    bool shared = false;
+    for (size_t j = 0; j < grown_.trees.size() && !shared; ++j)
+        shared = j != i && grown_.resultOfTree[j] == result;
+    const bool moved = grown_.trees[i].position != d.tree.position || grown_.trees[i].rotation != d.tree.rotation ||
+                       grown_.trees[i].scale != d.tree.scale;
+    grown_.trees[i] = std::move(d.tree);
+    hidden_ = hidden_ || moved;
+    if (shared) {
+        // The tree drew a shared template (a species variant) and is now unique: a mesh of its own.
+        grown_.resultOfTree[i] = grown_.results.size();
+        grown_.results.push_back(std::move(d.result));
+        grown_.seconds.push_back(d.seconds);
+        addMesh(grown_.results.back(), d.bark, rebuild);
+        return;
+    }
+    grown_.results[result] = std::move(d.result);
+    grown_.seconds[result] = d.seconds;
+    if (renderer_ && !renderer_->updateTreeMesh(uint32_t(result), meshDesc(grown_.results[result]), d.bark))
+        rebuild = true;
+}
+
+void LiveForest::addMesh(const growth::TreeResult& result, const engine::SimplifiedBark& bark, bool& rebuild)
+{
+    hidden_ = true; // a new instance, or one that draws another mesh
+    if (renderer_ && !rebuild) {
+        std::optional<uint32_t> mesh = renderer_->addTreeMesh(meshDesc(result), bark);
+        rebuild = !mesh || *mesh != grown_.results.size() - 1;
+    }
 }
 
 bool LiveForest::join(Done& d)
 {
-    auto it = newVersions_.find(d.id);
-    if (it == newVersions_.end() || it->second != d.version || !scene::hasTree(grown_.scene, d.id))
-        return false; // superseded, or no longer in the document
-    newVersions_.erase(it);
+    index_[d.id] = grown_.trees.size();
     grown_.trees.push_back(std::move(d.tree));
     grown_.resultOfTree.push_back(grown_.results.size());
     grown_.results.push_back(std::move(d.result));
     grown_.seconds.push_back(d.seconds);
-    versions_.push_back(d.version);
-    shown_.push_back(d.version);
     ++swaps_;
-    return true;
+    bool rebuild = false;
+    addMesh(grown_.results.back(), d.bark, rebuild);
+    return rebuild;
+}
+
+void LiveForest::upload(double now, bool rebuild)
+{
+    if (!rebuild && !hidden_)
+        return;
+    hidden_ = false;
+    lastSwap_ = now;
+    if (!renderer_)
+        return;
+    if (rebuild)
+        uploadScene(grown_, *renderer_); // the arenas were full: every mesh again, then the instances
+    std::vector<engine::TreeInstanceDesc> instances = sceneInstances(grown_);
+    if (highlight_ && *highlight_ < instances.size())
+        instances[*highlight_].highlighted = true;
+    renderer_->updateInstances(instances);
 }
 
 std::string LiveForest::save(const std::string& path)

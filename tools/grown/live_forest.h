@@ -1,41 +1,58 @@
 // The living forest (docs/forest.md, "Live regrowth in the window"): the window's document, its edit
-// history, and the background regrowth of edited trees. A tree added live is grown the same way and
-// joins the end of grown.trees when done; a deleted one is hidden (scale 0) and keeps its slot. Edits go through scene commands; each touched tree gets a new
-// version and a regrowth job on a worker thread; a queued job is superseded by a newer one for the
-// same tree; a finished result is swapped in when it is newer than what is shown (ours: dropping
-// everything older than the current version would show nothing while edits arrive every
-// frame) and dropped otherwise; the frame loop swaps between frames and never waits for a job.
+// history, and the background regrowth of what an edit changed, as oneTBB tasks.
+//
+// A tree-level edit regrows the trees it touched. A scene-wide edit (a species, a brush stroke, the
+// terrain) first re-expands the document on a worker and compares it with the last expansion
+// (scene::changedTrees): the trees that changed are regrown, the ones that appeared are grown and join
+// the end of grown.trees, the ones that went are hidden (scale 0) and keep their slot. Jobs run
+// nearest to the viewpoint first and stream into the renderer as they finish: update() swaps between
+// frames and never waits for a job. Every tree has a version; a new request supersedes its queued
+// job, and a finished result is swapped in only when it is newer than what is shown (dropping all but
+// the current version would show nothing while a slider drag sends edits every frame). So once
+// regrowth settles, every tree shows the newest document.
 #pragma once
 
 #include "grown/grown_scene.h"
 
+#include "engine/lod.h"
 #include "engine/renderer.h"
 #include "growth/scene/command_json.h"
 #include "growth/scene/edit_command.h"
 #include "growth/scene/edit_history.h"
 
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
+
+#include <glm/vec3.hpp>
+
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <functional>
 #include <cstdint>
-#include <deque>
-#include <map>
+#include <functional>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
+#include <unordered_map>
 #include <vector>
 
 namespace sylva {
 
+struct LiveForestOptions {
+    // Worker threads for regrowth; 0: oneTBB's workers (all cores but the frame thread's). The window
+    // keeps a core for rendering; a headless benchmark joins in with wait().
+    int threads = 0;
+};
+
 class LiveForest {
 public:
-    // Takes the grown scene; `renderer` already shows it (uploadScene).
-    LiveForest(GrownScene& grown, engine::Renderer& renderer);
-    ~LiveForest(); // stops the worker, dropping unfinished jobs
+    // Takes the grown scene; `renderer` already shows it (uploadScene). Without a renderer (a benchmark,
+    // a test), update() swaps grown results only.
+    LiveForest(GrownScene& grown, engine::Renderer* renderer, const LiveForestOptions& options = {});
+    ~LiveForest(); // drops queued jobs and waits for running ones
 
-    // Applies a command through the history; on success schedules regrowth of the touched trees.
+    // Applies a command through the history; on success schedules regrowth of what it changed.
     // `replaceLast` replaces the previous command when it came from the same continuous gesture (a
     // slider drag), so one drag is one undo step. Returns the error text, empty on success.
     std::string apply(const scene::Command& command, bool replaceLast = false);
@@ -50,6 +67,11 @@ public:
     bool canUndo() const { return history_.undoCount() > 0; }
     bool canRedo() const { return history_.redoCount() > 0; }
 
+    // Regrowth runs nearest to this point first (world metres; the camera).
+    void setViewpoint(glm::dvec3 position);
+    // The tree drawn highlighted (an index into grown.trees), kept through every instance upload.
+    void setHighlight(std::optional<size_t> tree);
+
     // Call once per frame before recording: swaps finished regrowth into the renderer, and refreshes
     // shadows and impostors once edits have settled for `settleSeconds`. Returns the trees swapped in.
     int update(double now, double settleSeconds = 0.5);
@@ -57,8 +79,10 @@ public:
     // Saves the document atomically to `path` (the file it was loaded from by default).
     std::string save(const std::string& path);
 
-    // Trees with a regrowth job queued or running.
+    // Jobs queued or running (a re-expansion counts as one).
     size_t pending() const;
+    // Blocks until no job is queued or running, the calling thread helping (benchmarks, tests).
+    void wait();
     uint64_t swaps() const { return swaps_; }
     // While frozen (an export reads the grown scene on another thread) edits are refused and finished
     // regrowth waits; unfreezing swaps it in.
@@ -70,14 +94,21 @@ public:
     // The index in grown.trees of tree `id`, if any.
     std::optional<size_t> indexOf(uint32_t id) const;
 
-private:
     using Clock = std::chrono::steady_clock;
+    // Called from a worker, one call at a time, as each tree's result is ready for upload (benchmarks).
+    using ReadyListener = std::function<void(uint32_t id, Clock::time_point when)>;
+    void setReadyListener(ReadyListener listener) { ready_ = std::move(listener); }
+
+private:
     struct Job {
-        uint32_t id;
-        uint64_t version;
+        uint32_t id = 0;
+        uint64_t version = 0;
+        std::shared_ptr<const scene::Scene> document;  // expandTree() from it, unless `tree` is set
+        std::optional<scene::ExpandedTree> tree;        // a re-expansion already expanded it
         uint32_t growFrom = UINT32_MAX; // an animation frame: sketch branches from this id part grown
         float growFraction = 1;
         Clock::time_point showAt{};     // not swapped in before this
+        double distance = 0;            // from the viewpoint when queued: nearest runs first
     };
     struct Done {
         uint32_t id;
@@ -89,35 +120,62 @@ private:
         Clock::time_point showAt{};
     };
 
+    struct Removed {
+        uint32_t id;
+        uint64_t version;
+    };
+
     std::string step(bool back); // undo (back) or redo
-    bool join(Done& done);        // a tree added live joins grown.trees (at the end); false if superseded
-    void schedule(const std::vector<uint32_t>& ids);
+    // After a successful change: re-expand (scene-wide) or regrow `touched`.
+    void changed(const std::vector<uint32_t>& touched, bool wholeScene);
+    // Queues tree-level regrowth of `ids` from `document` (under mutex_).
+    void schedule(const std::vector<uint32_t>& ids, const std::shared_ptr<const scene::Scene>& document);
     // Regrows tree `id` as schedule() does, after animation frames in which its branches from id
     // `growFrom` on grow in (a prediction or propagation of a sketched tree).
     void scheduleGrowIn(uint32_t id, uint32_t growFrom);
-    // The next id of tree `id`'s sketch, if it is a sketched tree of the document.
     std::optional<uint32_t> sketchNextId(uint32_t id) const;
-    void work();
+    // Queues `job`, superseding older generations' jobs for its tree, and spawns a task (under mutex_).
+    void enqueue(Job job);
+    void hide(uint32_t id, uint64_t version); // under mutex_
+    void spawn(std::function<void()> task);
+    void runJob(); // a task: the nearest queued job
+    void rescan(); // a task: re-expands the newest document and queues what changed
+    void grow(Job& job);
+    double distanceTo(const glm::dvec3& p) const;
+    // Frame thread: a finished tree replaces tree i's result; a tree added live joins grown.trees.
+    void swapIn(Done& d, size_t i, bool& rebuild);
+    bool join(Done& d); // true when the renderer must rebuild its meshes
+    void addMesh(const growth::TreeResult& result, const engine::SimplifiedBark& bark, bool& rebuild);
+    void upload(double now, bool rebuild);
 
     GrownScene& grown_;
-    engine::Renderer& renderer_;
+    engine::Renderer* renderer_;
     scene::EditHistory history_;
     bool lastReplaceable_ = false;
     StepListener listener_;
+    ReadyListener ready_;
     void notify(scene::ScriptStep::Kind kind, const scene::Command* command = nullptr);
 
     mutable std::mutex mutex_;
-    std::condition_variable wake_;
-    std::deque<Job> queue_;
+    std::vector<Job> queue_;
     std::vector<Done> done_;
-    std::vector<uint64_t> versions_; // per grown.trees index: the newest version requested
-    std::vector<uint64_t> shown_;    // per grown.trees index: the version on screen
-    std::map<uint32_t, uint64_t> newVersions_; // trees added live, not grown yet: the newest version
-    bool hidden_ = false;            // a tree was hidden (deleted): upload again
-    scene::Scene snapshot_;          // the document the worker expands from (copied under the mutex)
+    std::vector<Removed> removed_;                   // deleted or gone in a re-expansion: hide in update()
+    uint64_t generation_ = 0;                        // of the document: bumped by every change
+    std::unordered_map<uint32_t, uint64_t> requested_; // per tree id: the newest version requested
+    std::unordered_map<uint32_t, uint64_t> shown_;     // per tree id: the version on screen
+    std::unordered_map<uint32_t, size_t> index_;       // per tree id: its slot in grown.trees
+    std::shared_ptr<const scene::Scene> rescanDocument_; // newest document waiting for a re-expansion
+    uint64_t rescanGeneration_ = 0;
+    bool rescanning_ = false;
+    std::vector<scene::ExpandedTree> expanded_;      // the last re-expansion (rescan() only)
+    glm::dvec3 viewpoint_{0};
     size_t running_ = 0;
-    bool stop_ = false;
-    std::thread worker_;
+    bool hidden_ = false;                            // a tree was hidden: upload instances again
+    std::optional<size_t> highlight_;
+
+    tbb::task_arena arena_;
+    tbb::task_group group_;
+    tbb::enumerable_thread_specific<growth::TreeBuilder> builders_;
 
     std::atomic<double> jobDelay_{0};
     bool frozen_ = false;

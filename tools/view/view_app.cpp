@@ -17,21 +17,8 @@
 
 namespace sylva {
 
-namespace {
-
-// Uploads the instances again with `selected` highlighted.
-void uploadInstances(const GrownScene& grown, engine::Renderer& renderer, std::optional<uint32_t> selected)
-{
-    std::vector<engine::TreeInstanceDesc> instances = sceneInstances(grown);
-    if (selected)
-        instances[*selected].highlighted = true;
-    renderer.setInstances(instances);
-}
-
-} // namespace
-
 ViewApp::ViewApp(engine::Window& window, engine::Renderer& renderer, GrownScene& grown, const ViewOptions& options)
-    : window_(window), renderer_(renderer), grown_(grown), options_(options), live_(grown, renderer),
+    : window_(window), renderer_(renderer), grown_(grown), options_(options), live_(grown, &renderer),
       camera_(sceneCamera(grown, options.camera).value_or(engine::Camera{})), lighting_(sceneLighting(grown)),
       showUi_(options.showUi), reference_(renderer)
 {
@@ -172,7 +159,7 @@ void ViewApp::handlePointer()
     ToolContext context = toolContext();
     active.pointer(e, context);
     if (selected_ != before)
-        uploadInstances(grown_, renderer_, selected_);
+        live_.setHighlight(selected_);
 }
 
 void ViewApp::finishJobs()
@@ -182,8 +169,8 @@ void ViewApp::finishJobs()
         std::fprintf(stderr, "%s\n", message->c_str());
     }
     // Regrown trees replace their old meshes between frames; the renderer never waits for them.
-    if (live_.update(glfwGetTime()) > 0 && selected_)
-        uploadInstances(grown_, renderer_, selected_);
+    live_.setViewpoint(camera_.camera().position);
+    live_.update(glfwGetTime());
 }
 
 void ViewApp::drawOverlays(uint32_t slot)
@@ -219,7 +206,7 @@ void ViewApp::drawUi()
         ToolContext context = toolContext();
         sketchTool_.drawPanel(context);
         if (selected_ != before)
-            uploadInstances(grown_, renderer_, selected_);
+            live_.setHighlight(selected_);
     } else if (selected_) {
         drawEditPanel(live_, grown_, *selected_, options_.savePath, editUi_);
     }
