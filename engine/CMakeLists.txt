@@ -12,6 +12,7 @@ add_library(sylva_engine STATIC
   vk/rendering.cpp
   renderer.cpp
   renderer_frame.cpp
+  renderer_arenas.cpp
   renderer_impostors.cpp
   renderer_pipelines.cpp
   lod.cpp

@@ -211,6 +211,8 @@ Renderer::~Renderer()
     }
     for (PendingUpload& p : pendingUploads_)
         destroyBuffer(device_, p.staging);
+    for (RetiredArena& r : retiredArenas_)
+        destroyBuffer(device_, r.buffer);
     for (GpuImage* i : {&barkTexture_, &shadowMap_, &impostorAtlas_, &backdrop_})
         destroyImage(device_, *i);
     for (VkSampler s : {textureSampler_, shadowSampler_, atlasSampler_})
@@ -263,6 +265,7 @@ Renderer::MeshRange Renderer::placeMesh(const TreeMeshDesc& d, const SimplifiedB
 {
     MeshRange r;
     r.vertexOffset = int32_t(firstVertex);
+    r.vertexCount = uint32_t(d.vertices.size());
     std::span<const uint32_t> levels[3] = {d.indices, simplified.near, simplified.reduced};
     for (int level = 0; level < 3; ++level) {
         r.firstIndex[level] = uint32_t(indexBase + indices.size());
@@ -372,6 +375,10 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
     for (PendingUpload& p : pendingUploads_)
         destroyBuffer(device_, p.staging);
     pendingUploads_.clear();
+    for (RetiredArena& r : retiredArenas_) // the GPU is idle
+        destroyBuffer(device_, r.buffer);
+    retiredArenas_.clear();
+    setsStale_.clear(); // setInstances below rewrites every main set
     // Headroom for regrown trees (updateTreeMesh appends; replaced ranges are reclaimed at the next
     // rebuild): half as much again, and at least dozens of big trees' worth.
     auto headroom = [](size_t bytes) { return bytes + bytes / 2 + (32u << 20); };
@@ -475,10 +482,15 @@ void Renderer::updateInstances(std::span<const TreeInstanceDesc> instances)
 bool Renderer::stageMesh(uint32_t mesh, const TreeMeshDesc& d, const SimplifiedBark& simplified)
 {
     const size_t indexCount = d.indices.size() + simplified.near.size() + simplified.reduced.size();
-    if ((vertexUsed_ + d.vertices.size()) * sizeof(MeshVertex) > barkVertices_.size ||
-        (indexUsed_ + indexCount) * sizeof(uint32_t) > barkIndices_.size ||
-        (leafUsed_ + d.leaves.size()) * sizeof(LeafCard) > leafCards_.size || d.leaves.size() > quadCapacity_)
-        return false;
+    if (d.leaves.size() > quadCapacity_)
+        return false; // the shared quad indices are too few: a rebuild sizes them
+    auto fits = [&] {
+        return (vertexUsed_ + d.vertices.size()) * sizeof(MeshVertex) <= barkVertices_.size &&
+               (indexUsed_ + indexCount) * sizeof(uint32_t) <= barkIndices_.size &&
+               (leafUsed_ + d.leaves.size()) * sizeof(LeafCard) <= leafCards_.size;
+    };
+    if (!fits())
+        growArenas(d.vertices.size(), indexCount, d.leaves.size());
 
     auto stage = [&](VkBuffer destination, VkDeviceSize offset, const void* data, size_t bytes) {
         if (bytes == 0)
@@ -501,6 +513,14 @@ bool Renderer::stageMesh(uint32_t mesh, const TreeMeshDesc& d, const SimplifiedB
     spreadLeaves(d.leaves, leaves.data());
     stage(leafCards_.buffer, leafUsed_ * sizeof(LeafCard), leaves.data(), leaves.size() * sizeof(LeafCard));
     shader::MeshInfo info = meshInfo(r);
+    // A mesh updated twice before a frame records: only the newest info is copied (two copies into one
+    // range would race). The other ranges are fresh arena space, never written twice.
+    std::erase_if(pendingUploads_, [&](PendingUpload& p) {
+        const bool old = p.destination == meshInfos_.buffer && p.offset == mesh * sizeof(shader::MeshInfo);
+        if (old)
+            destroyBuffer(device_, p.staging);
+        return old;
+    });
     stage(meshInfos_.buffer, mesh * sizeof(shader::MeshInfo), &info, sizeof(info));
     vertexUsed_ += d.vertices.size();
     indexUsed_ += indexCount;

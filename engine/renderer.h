@@ -129,6 +129,7 @@ public:
 private:
     struct MeshRange {
         int32_t vertexOffset;
+        uint32_t vertexCount;
         // Bark triangles: the full mesh, then simplifiedBark's near and reduced ones (lod.h).
         uint32_t firstIndex[3], indexCount[3];
         uint32_t firstLeaf, leafCount[2];      // a level draws a prefix of the mesh's (spread) leaves
@@ -155,11 +156,23 @@ private:
         uint32_t shadowBarkCount = 0, shadowLeafCount = 0;
         bool shadowSetWritten = false;
     };
+    // A copy recorded before the next frame's draws: staging bytes into an arena at `offset`, or (no
+    // staging buffer) an old arena's live ranges into its larger replacement.
     struct PendingUpload {
         Buffer staging;
         VkBuffer destination;
-        VkDeviceSize offset;
+        VkDeviceSize offset = 0;
+        VkBuffer source = VK_NULL_HANDLE;
+        std::vector<VkBufferCopy> regions;
     };
+    struct RetiredArena {
+        Buffer buffer;
+        uint32_t framesLeft; // freed at the record() that brings this to 0
+    };
+    // Replaces the full arenas by larger ones holding the live ranges compacted plus room for `need`
+    // more elements (vertices, indices, leaves), without waiting for the GPU (renderer_arenas.cpp).
+    void growArenas(size_t needVertices, size_t needIndices, size_t needLeaves);
+    void retireArenas(); // one frame recorded: frees the old arenas no frame can read any more
 
     // The graphics pipelines, one per kind of draw and target (main, impostor capture, shadow map).
     enum PipelineId : uint32_t {
@@ -210,6 +223,8 @@ private:
     // indices 4k, 4k+1, 4k+2, 4k, 4k+2, 4k+3 at quadFirstIndex_ of the bark index arena.
     uint32_t quadFirstIndex_ = 0, quadCapacity_ = 0;
     std::vector<PendingUpload> pendingUploads_;
+    std::vector<RetiredArena> retiredArenas_;
+    std::vector<bool> setsStale_; // per slot: its main set still names replaced arenas
     bool shadowsStale_ = false;
     std::vector<MeshRange> meshes_;
     std::vector<TreeInstanceDesc> instanceDescs_;

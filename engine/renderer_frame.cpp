@@ -16,6 +16,11 @@ void Renderer::recordUploads(VkCommandBuffer cmd, uint32_t slot)
     SlotBuffers& sb = slots_[slot];
     for (Buffer& b : sb.retired) // this slot's previous frame has finished (record()'s contract)
         destroyBuffer(device_, b);
+    retireArenas();
+    if (slot < setsStale_.size() && setsStale_[slot]) {
+        writeDescriptors(slot, sb.uniforms, sb.instances); // the arenas were replaced (growArenas)
+        setsStale_[slot] = false;
+    }
     sb.retired = recordPendingUploads(cmd);
 }
 
@@ -25,6 +30,20 @@ std::vector<Buffer> Renderer::recordPendingUploads(VkCommandBuffer cmd)
     if (pendingUploads_.empty())
         return staging;
     for (PendingUpload& p : pendingUploads_) {
+        if (p.source) {
+            // An arena's live ranges into its replacement, after the uploads into it recorded above.
+            VkMemoryBarrier2 written{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+            written.srcStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
+            written.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+            written.dstStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
+            written.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+            VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+            dep.memoryBarrierCount = 1;
+            dep.pMemoryBarriers = &written;
+            vkCmdPipelineBarrier2(cmd, &dep);
+            vkCmdCopyBuffer(cmd, p.source, p.destination, uint32_t(p.regions.size()), p.regions.data());
+            continue;
+        }
         VkBufferCopy region{0, p.offset, p.staging.size};
         vkCmdCopyBuffer(cmd, p.staging.buffer, p.destination, 1, &region);
         staging.push_back(p.staging);

@@ -40,8 +40,9 @@ inline const VkShaderStageFlags kAllGraphics = VK_SHADER_STAGE_VERTEX_BIT | VK_S
 // A device-local arena of at least 16 bytes (Vulkan has no empty buffers), filled by uploads.
 inline Buffer makeArena(const Device& device, VkDeviceSize bytes, VkBufferUsageFlags usage)
 {
-    return createBuffer(device, std::max<VkDeviceSize>(bytes, 16), usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                        MemoryUse::Device);
+    // TRANSFER_SRC too: a full arena is copied into a larger one (Renderer::growArenas).
+    return createBuffer(device, std::max<VkDeviceSize>(bytes, 16),
+                        usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Device);
 }
 
 // Grows a host-visible buffer to hold `bytes`; returns true when it was replaced.

@@ -365,6 +365,44 @@ TEST(Render, AnUpdatedMeshDrawsLikeTheSameMeshUploadedWhole)
     EXPECT_EQ(swapped.target->pixels(), whole.target->pixels());
 }
 
+TEST(Render, FullArenasGrowBetweenFramesAndDrawLikeAWholeUpload)
+{
+    // Regrowing a tree over and over fills the arenas' headroom; they then grow (compacted, copied on
+    // the GPU, the old ones freed frames later) instead of asking for a rebuild, and the result draws
+    // exactly as the same mesh uploaded whole. Validation must stay quiet throughout.
+    Fig3View swapped;
+    ASSERT_TRUE(swapped.ready);
+    growth::TreeBuilder builder;
+    growth::TreeResult regrown;
+    growth::TreeSpec spec = swapped.grown.trees[0].spec;
+    const uint64_t seed = spec.seed;
+    size_t bytes = 0;
+    int updates = 0;
+    for (; updates < 400 && bytes < (48u << 20); ++updates) {
+        spec.seed = seed + 1 + uint64_t(updates % 2);
+        builder.build(spec, regrown);
+        engine::TreeMeshDesc desc = meshDesc(regrown);
+        ASSERT_TRUE(swapped.renderer->updateTreeMesh(0, desc, engine::quickSimplifiedBark(desc.vertices, desc.indices)))
+            << "update " << updates;
+        bytes += desc.vertices.size_bytes();
+        if (updates % 3 == 0)
+            swapped.target->renderFrame(*swapped.renderer, swapped.camera, false);
+    }
+    ASSERT_GE(bytes, size_t(48u << 20)) << "the updates must overflow the 32 MiB of headroom";
+    // The last one again with the near level a whole upload computes.
+    engine::TreeMeshDesc last = meshDesc(regrown);
+    ASSERT_TRUE(swapped.renderer->updateTreeMesh(0, last, engine::simplifiedBark(last.vertices, last.indices)));
+    EXPECT_TRUE(swapped.renderer->refreshShadowsAndImpostors());
+    swapped.target->renderFrame(*swapped.renderer, swapped.camera, true);
+
+    Fig3View whole;
+    ASSERT_TRUE(whole.ready);
+    whole.grown.results[0] = regrown;
+    uploadScene(whole.grown, *whole.renderer);
+    whole.target->renderFrame(*whole.renderer, whole.camera, true);
+    EXPECT_EQ(swapped.target->pixels(), whole.target->pixels()) << updates << " updates";
+}
+
 } // namespace
 
 int main(int argc, char** argv)
