@@ -15,6 +15,8 @@ add_library(sylva_scene STATIC
   scene_save.cpp
   atomic_file.cpp
   terrain.cpp
+  terrain_field.cpp
+  terrain_json.cpp
   scatter.cpp
   expand.cpp
   edit_command.cpp

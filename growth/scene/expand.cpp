@@ -3,6 +3,7 @@
 #include "growth_param_table.h"
 #include "scatter.h"
 #include "terrain.h"
+#include "terrain_field.h"
 
 #include "growth/rng.h"
 #include "growth/sketch/sketch_hosts.h"
@@ -141,7 +142,7 @@ int scatterOf(const Scene& scene, uint32_t id)
 class Expander {
 public:
     Expander(const Scene& scene, const std::string& fileName, std::vector<LoadError>& errors)
-        : scene_(scene), file_(fileName), errors_(errors), groundSeed_(terrainSeed(scene)), light_(v3(scene.light.direction))
+        : scene_(scene), file_(fileName), errors_(errors), ground_(terrainField(scene)), light_(v3(scene.light.direction))
     {
     }
 
@@ -198,7 +199,7 @@ public:
 private:
     void place(ExpandedTree& t, const Vec2& xz)
     {
-        t.position = {xz[0], double(terrainHeight(scene_.terrain, groundSeed_, float(xz[0]), float(xz[1]))), xz[1]};
+        t.position = {xz[0], double(ground_->height(float(xz[0]), float(xz[1]))), xz[1]};
         t.spec.lightDirection = light_;
         t.spec.branchBudget = scene_.branchBudget;
     }
@@ -228,7 +229,7 @@ private:
     const Scene& scene_;
     const std::string& file_;
     std::vector<LoadError>& errors_;
-    uint64_t groundSeed_;
+    std::shared_ptr<const TerrainField> ground_; // built once for all the trees
     glm::vec3 light_;
 };
 

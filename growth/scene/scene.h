@@ -178,11 +178,25 @@ struct Scatter {
     bool operator==(const Scatter&) const = default;
 };
 
+// A brush stroke on the ground (terrain_field.h applies it): along `path`, within `radius` of it.
+enum class TerrainEditKind : uint8_t { Raise, Lower, Smooth, Flatten };
+
+struct TerrainEdit {
+    TerrainEditKind kind = TerrainEditKind::Raise;
+    std::vector<Vec2> path;  // world [x, z] metres, 1 to 1000 points, each within +-1000000
+    double radius = 5;       // metres, (0, 1000]
+    double strength = 1;     // Raise, Lower: metres, (0, 1000]; Smooth, Flatten: the blend, (0, 1]
+    double falloff = 0.5;    // [0, 1]: the outer fraction of the radius over which the effect fades
+    bool operator==(const TerrainEdit&) const = default;
+};
+
 struct Terrain {
     Vec2 size = {100, 100};       // metres along x and z, each (0, 100000], centred on the origin
     double height = 0;            // noise amplitude in metres, [0, 1000]; 0 is flat
     double featureSize = 40;      // metres between noise lattice points, (0, 100000]
     std::optional<uint64_t> seed; // default derived from the scene seed (terrainSeed())
+    double resolution = 1;        // metres between the edit grid's nodes, [0.1, 1000] (terrain_field.h)
+    std::vector<TerrainEdit> edits; // at most 1000, applied in order; none: the noise alone
     bool operator==(const Terrain&) const = default;
 };
 

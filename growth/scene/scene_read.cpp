@@ -1,4 +1,5 @@
 #include "load_parts.h"
+#include "terrain_json.h"
 #include "tree_reader.h"
 
 #include <algorithm>
@@ -28,7 +29,8 @@ public:
         r_.field(root, "", "branchBudget", false,
                  [&](const Json& v, const std::string& p) { return r_.integer(v, p, 1, kMaxBudget, scene_.branchBudget); });
         r_.field(root, "", "light", false, [&](const Json& v, const std::string& p) { return readLight(v, p); });
-        r_.field(root, "", "terrain", false, [&](const Json& v, const std::string& p) { return readTerrain(v, p); });
+        r_.field(root, "", "terrain", false,
+                 [&](const Json& v, const std::string& p) { return detail::readTerrain(r_, v, p, scene_.terrain); });
         readArray(root, "cameras", [&](const Json& v, const std::string& p) { readCamera(v, p); });
         readArray(root, "species", [&](const Json& v, const std::string& p) { readSpecies(v, p); });
         readArray(root, "trees", [&](const Json& v, const std::string& p) { readTree(v, p); });
@@ -68,18 +70,6 @@ private:
             scene_.light.direction = d;
             return true;
         });
-        return true;
-    }
-
-    bool readTerrain(const Json& j, const std::string& ptr)
-    {
-        if (!r_.object(j, ptr, {"size", "height", "featureSize", "seed"}))
-            return false;
-        Terrain& t = scene_.terrain;
-        r_.field(j, ptr, "size", false, [&](const Json& v, const std::string& p) { return r_.vec(v, p, {0, 100000, true}, t.size); });
-        r_.optNumber(j, ptr, "height", {0, 1000}, t.height);
-        r_.optNumber(j, ptr, "featureSize", {0, 100000, true}, t.featureSize);
-        r_.optU64(j, ptr, "seed", t.seed);
         return true;
     }
 

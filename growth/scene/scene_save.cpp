@@ -4,6 +4,7 @@
 #include "json_write.h"
 #include "scene_json.h"
 #include "sketch_json.h"
+#include "terrain_json.h"
 
 #include <nlohmann/json.hpp>
 
@@ -115,15 +116,8 @@ Json toJson(const Scene& s)
         o["branchBudget"] = s.branchBudget;
     if (s.light != Light{})
         o["light"] = Json{{"direction", vecJson(s.light.direction)}};
-    if (s.terrain != Terrain{}) {
-        Json t = Json::object();
-        t["size"] = vecJson(s.terrain.size);
-        t["height"] = s.terrain.height;
-        t["featureSize"] = s.terrain.featureSize;
-        if (s.terrain.seed)
-            t["seed"] = *s.terrain.seed;
-        o["terrain"] = std::move(t);
-    }
+    if (s.terrain != Terrain{})
+        o["terrain"] = detail::terrainJson(s.terrain);
     if (!s.cameras.empty()) {
         Json cs = Json::array();
         for (const Camera& c : s.cameras)

@@ -1,5 +1,7 @@
 #include "terrain.h"
 
+#include "terrain_field.h"
+
 #include "growth/rng.h"
 
 #include <cmath>
@@ -42,7 +44,7 @@ uint64_t terrainSeed(const Scene& scene)
     return scene.terrain.seed ? *scene.terrain.seed : growth::hash64(scene.seed, 0x7e77a1eull);
 }
 
-float terrainHeight(const Terrain& terrain, uint64_t seed, float x, float z)
+float noiseHeight(const Terrain& terrain, uint64_t seed, float x, float z)
 {
     if (terrain.height == 0.0)
         return 0.0f;
@@ -59,6 +61,13 @@ float terrainHeight(const Terrain& terrain, uint64_t seed, float x, float z)
         pz *= 2.0;
     }
     return float(terrain.height * sum / norm);
+}
+
+float terrainHeight(const Terrain& terrain, uint64_t seed, float x, float z)
+{
+    if (terrain.edits.empty())
+        return noiseHeight(terrain, seed, x, z);
+    return terrainField(terrain, seed)->height(x, z);
 }
 
 float terrainHeight(const Scene& scene, float x, float z)

@@ -1,6 +1,6 @@
 #include "grown/terrain_mesh.h"
 
-#include "growth/scene/terrain.h"
+#include "growth/scene/terrain_field.h"
 
 #include <glm/geometric.hpp>
 
@@ -21,9 +21,9 @@ TerrainMesh makeTerrainMesh(const scene::Scene& scene, const TerrainMeshOptions&
     TerrainMesh mesh;
     mesh.cellsX = cellsFor(sizeX);
     mesh.cellsZ = cellsFor(sizeZ);
-    const uint64_t seed = scene::terrainSeed(scene);
+    const std::shared_ptr<const scene::TerrainField> field = scene::terrainField(scene);
     const float stepX = float(sizeX / mesh.cellsX), stepZ = float(sizeZ / mesh.cellsZ);
-    auto height = [&](float x, float z) { return scene::terrainHeight(scene.terrain, seed, x, z); };
+    auto height = [&](float x, float z) { return field->height(x, z); };
 
     const size_t columns = size_t(mesh.cellsX) + 1, rows = size_t(mesh.cellsZ) + 1;
     mesh.positions.reserve(columns * rows);

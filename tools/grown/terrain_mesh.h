@@ -23,9 +23,10 @@ struct TerrainMeshOptions {
     int maxCells = 512;    // cells per side at most, [1, 4096]: a huge terrain gets coarser cells
 };
 
-// Samples scene::terrainHeight over the terrain rectangle (centred on the origin, edges included):
-// cells per side = clamp(ceil(size / cellSize), 1, maxCells), evenly spaced. Every triangle has a
-// positive area in its x-z projection, so none is degenerate. Pure; thread-safe.
+// Samples the terrain's height field (scene::terrainField: its noise and edits) over the terrain
+// rectangle (centred on the origin, edges included): cells per side = clamp(ceil(size / cellSize), 1,
+// maxCells), evenly spaced. Every triangle has a positive area in its x-z projection, so none is
+// degenerate. Pure; thread-safe.
 TerrainMesh makeTerrainMesh(const scene::Scene& scene, const TerrainMeshOptions& options = {});
 
 } // namespace sylva
