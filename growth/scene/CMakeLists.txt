@@ -20,6 +20,7 @@ add_library(sylva_scene STATIC
   scatter.cpp
   expand.cpp
   edit_command.cpp
+  terrain_commands.cpp
   edit_history.cpp
   command_json.cpp
 )

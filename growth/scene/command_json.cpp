@@ -5,6 +5,7 @@
 #include "overloaded.h"
 #include "scene_json.h"
 #include "sketch_json.h"
+#include "terrain_json.h"
 #include "tree_reader.h"
 
 #include <set>
@@ -292,6 +293,40 @@ private:
     bool sketchLeaves(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::Leaves, {"op", "tree", "color", "size", "perBranch"}, o); }
     bool sketchLeafShape(const Json& j, const std::string& p, Command& o) { return sketchCommand(j, p, SketchOp::LeafShape, {"op", "tree", "points"}, o); }
 
+    // The terrain commands: no tree; the keys of the terrain object (scenes/README.md, "Terrain").
+    bool setTerrain(const Json& j, const std::string& ptr, Command& out)
+    {
+        r_.object(j, ptr, {"op", "size", "height", "featureSize", "resolution", "seed"});
+        SetTerrain c;
+        bool ok = r_.field(j, ptr, "size", false, [&](const Json& v, const std::string& p) {
+            Vec2 size{};
+            if (!r_.vec(v, p, detail::kTerrainSize, size))
+                return false;
+            c.size = size;
+            return true;
+        });
+        ok = r_.optNumber(j, ptr, "height", detail::kTerrainHeight, c.height) && ok;
+        ok = r_.optNumber(j, ptr, "featureSize", detail::kFeatureSize, c.featureSize) && ok;
+        ok = r_.optNumber(j, ptr, "resolution", detail::kResolution, c.resolution) && ok;
+        ok = r_.optU64(j, ptr, "seed", c.seed) && ok;
+        if (ok && !c.size && !c.height && !c.featureSize && !c.resolution && !c.seed) {
+            r_.error(ptr, "names no terrain field to set (size, height, featureSize, resolution or seed)");
+            ok = false;
+        }
+        out = c;
+        return ok;
+    }
+
+    bool terrainStroke(const Json& j, const std::string& ptr, Command& out)
+    {
+        r_.object(j, ptr, {"op", "edit"});
+        TerrainStroke c;
+        bool ok = r_.field(j, ptr, "edit", true,
+                           [&](const Json& v, const std::string& p) { return detail::readTerrainEdit(r_, v, p, c.edit); });
+        out = c;
+        return ok;
+    }
+
     struct CommandReader {
         const char* op;
         bool (ScriptReader::*read)(const Json&, const std::string&, Command&);
@@ -317,6 +352,7 @@ std::span<const ScriptReader::CommandReader> ScriptReader::commandReaders()
         {"pick", &ScriptReader::pick},                 {"propagate", &ScriptReader::propagate},
         {"sketchLeaves", &ScriptReader::sketchLeaves}, {"sketchTwig", &ScriptReader::sketchTwig},
         {"envelope", &ScriptReader::envelope},         {"sketchLeafShape", &ScriptReader::sketchLeafShape},
+        {"setTerrain", &ScriptReader::setTerrain},     {"terrainStroke", &ScriptReader::terrainStroke},
     };
     return readers;
 }
@@ -369,6 +405,20 @@ void sketchInto(Out& o, const SketchEdit& c)
     }
 }
 
+void setTerrainInto(Out& o, const SetTerrain& c)
+{
+    if (c.size)
+        o["size"] = detail::vecJson(*c.size);
+    if (c.height)
+        o["height"] = *c.height;
+    if (c.featureSize)
+        o["featureSize"] = *c.featureSize;
+    if (c.resolution)
+        o["resolution"] = *c.resolution;
+    if (c.seed)
+        o["seed"] = *c.seed;
+}
+
 Out commandJson(const Command& command)
 {
     Out o = Out::object();
@@ -405,6 +455,8 @@ Out commandJson(const Command& command)
                    [&](const AddTree& c) { o["tree"] = Out(detail::treeJson(c.tree)); },
                    [&](const DeleteTree& c) { o["tree"] = c.tree; },
                    [&](const SketchEdit& c) { sketchInto(o, c); },
+                   [&](const SetTerrain& c) { setTerrainInto(o, c); },
+                   [&](const TerrainStroke& c) { o["edit"] = detail::terrainEditJson(c.edit); },
                },
                command);
     return o;

@@ -4,6 +4,7 @@
 #include "overloaded.h"
 #include "scene_load.h"
 #include "terrain.h"
+#include "terrain_commands.h"
 
 #include "growth/sketch/sketch_camera.h"
 #include "growth/sketch/leaf_shape.h"
@@ -115,6 +116,8 @@ public:
                                     [&](const AddTree& c) { return addTree(c); },
                                     [&](const DeleteTree& c) { return deleteTree(c); },
                                     [&](const SketchEdit& c) { return sketchEdit(c); },
+                                    [&](const SetTerrain& c) { return done(detail::setTerrain(scene_, c, result_.revert)); },
+                                    [&](const TerrainStroke& c) { return done(detail::terrainStroke(scene_, c, result_.revert)); },
                                 },
                                 command);
         if (!result_.ok)
@@ -134,6 +137,12 @@ private:
     {
         result_.error = {options_.file, options_.pointer + field, std::move(reason)};
         return false;
+    }
+
+    // A command applied in its own file (terrain_commands.h): true, or its failure reported.
+    bool done(const std::optional<detail::CommandFailure>& failure)
+    {
+        return failure ? fail(failure->field, failure->reason) : true;
     }
 
     std::optional<Editing> begin(uint32_t id)
@@ -336,6 +345,8 @@ const char* commandName(const Command& command)
                           [](const AddTree&) { return "addTree"; },
                           [](const DeleteTree&) { return "deleteTree"; },
                           [](const SketchEdit& c) { return sketchOpName(c.op); },
+                          [](const SetTerrain&) { return "setTerrain"; },
+                          [](const TerrainStroke&) { return "terrainStroke"; },
                       },
                       command);
 }
@@ -348,6 +359,8 @@ std::optional<uint32_t> commandTree(const Command& command)
 {
     return std::visit(Overloaded{
                           [](const AddTree& c) -> std::optional<uint32_t> { return c.tree.id; },
+                          [](const SetTerrain&) -> std::optional<uint32_t> { return std::nullopt; },
+                          [](const TerrainStroke&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const auto& c) -> std::optional<uint32_t> { return c.tree; },
                       },
                       command);

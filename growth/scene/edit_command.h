@@ -109,6 +109,22 @@ struct SketchEdit {
     bool operator==(const SketchEdit&) const = default;
 };
 
+// Scene-wide terrain commands (terrain_commands.cpp). Trees keep their (x, z) and stand on the new ground.
+// Sets the terrain fields given; the others and the edits stay. A resize that would leave a tree or a
+// scatter area off the terrain is refused, naming it.
+struct SetTerrain {
+    std::optional<Vec2> size;
+    std::optional<double> height, featureSize, resolution;
+    std::optional<uint64_t> seed;
+    bool operator==(const SetTerrain&) const = default;
+};
+
+// Appends one brush stroke to the terrain's edits.
+struct TerrainStroke {
+    TerrainEdit edit;
+    bool operator==(const TerrainStroke&) const = default;
+};
+
 // A camera given in world metres as tree `tree` sees it (tree-local: the inverse of the placement the
 // renderer applies: base on the terrain, rotation about +Y, uniform scale). What SketchEdit does with
 // its camera; the window uses it to preview what a stroke will do.
@@ -119,7 +135,7 @@ sketch::SketchCamera treeLocalSketchCamera(const Scene& scene, const Tree& tree,
 const char* sketchOpName(SketchOp op);
 
 using Command = std::variant<SetVolume, MoveVolume, SetVolumeParams, AddVolume, DeleteVolume, SetTreeSeed, AddTree,
-                             DeleteTree, SketchEdit>;
+                             DeleteTree, SketchEdit, SetTerrain, TerrainStroke>;
 
 // The command's name in scripts ("setVolume", ...).
 const char* commandName(const Command& command);
