@@ -124,6 +124,9 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
                                            GoldenCase{"fig4_independent", "scenes/paper/fig4_independent.json", {2, 0.0005}},
                                            GoldenCase{"fig7_tropisms", "scenes/paper/fig7_tropisms.json", {2, 0.0005}},
                                            GoldenCase{"render_forest", "tests/scenes/render_forest.json", {2, 0.001}},
+                                           // render_forest's trees on ground edited by brush strokes (a ridge,
+                                           // a hollow, a terrace, a smoothed patch): they stand on it.
+                                           GoldenCase{"terrain_edited", "tests/scenes/terrain_edited.json", {2, 0.001}},
                                            // A sketched tree (scenes/scripts/sketch/fig3_1.json) before and after
                                            // its spread, and with predictions (light blue) and leaves.
                                            GoldenCase{"sketch_flat", "tests/scenes/sketch_flat.json", {2, 0.0005}},
