@@ -39,14 +39,14 @@ double segmentDistance2(double px, double pz, const Vec2& a, const Vec2& b)
 
 } // namespace
 
-// Node indices [i0, i1] x [j0, j1], inclusive; empty when i1 < i0 or j1 < j0.
-struct TerrainField::Box {
-    int64_t i0 = 0, i1 = -1, j0 = 0, j1 = -1;
-    bool empty() const { return i1 < i0 || j1 < j0; }
-    int64_t width() const { return i1 - i0 + 1; }
-    int64_t depth() const { return j1 - j0 + 1; }
-    size_t size() const { return empty() ? 0 : size_t(width() * depth()); }
-};
+TerrainField::Box TerrainField::Box::unite(const Box& o) const
+{
+    if (empty())
+        return o;
+    if (o.empty())
+        return *this;
+    return {std::min(i0, o.i0), std::max(i1, o.i1), std::min(j0, o.j0), std::max(j1, o.j1)};
+}
 
 TerrainField::TerrainField(const Terrain& terrain, uint64_t seed) : terrain_(terrain), seed_(seed)
 {
@@ -55,14 +55,16 @@ TerrainField::TerrainField(const Terrain& terrain, uint64_t seed) : terrain_(ter
         return;
     const double halfX = 0.5 * terrain.size[0], halfZ = 0.5 * terrain.size[1];
     cell_ = std::max(terrain.resolution, std::max(terrain.size[0], terrain.size[1]) / kMaxCellsPerSide);
-    i0_ = int64_t(std::floor(-halfX / cell_));
-    j0_ = int64_t(std::floor(-halfZ / cell_));
-    nx_ = int(int64_t(std::ceil(halfX / cell_)) - i0_ + 1);
-    nz_ = int(int64_t(std::ceil(halfZ / cell_)) - j0_ + 1);
-    keep_.assign(size_t(nx_) * size_t(nz_), 1.0f);
-    change_.assign(size_t(nx_) * size_t(nz_), 0.0f);
+    grid_ = {int64_t(std::floor(-halfX / cell_)), int64_t(std::ceil(halfX / cell_)),
+             int64_t(std::floor(-halfZ / cell_)), int64_t(std::ceil(halfZ / cell_))};
+    // Only the nodes some stroke reaches are stored: on a large terrain a few strokes cost their area.
     for (const TerrainEdit& e : terrain.edits)
-        apply(e);
+        stored_ = stored_.unite(footprint(e));
+    keep_.assign(stored_.size(), 1.0f);
+    change_.assign(stored_.size(), 0.0f);
+    if (!stored_.empty())
+        for (const TerrainEdit& e : terrain.edits)
+            apply(e);
 }
 
 double TerrainField::noiseAt(int64_t i, int64_t j) const
@@ -70,17 +72,20 @@ double TerrainField::noiseAt(int64_t i, int64_t j) const
     return double(noiseHeight(terrain_, seed_, float(double(i) * cell_), float(double(j) * cell_)));
 }
 
-size_t TerrainField::node(int64_t i, int64_t j) const
+TerrainField::Node TerrainField::at(int64_t i, int64_t j) const
 {
-    i = std::clamp<int64_t>(i - i0_, 0, nx_ - 1);
-    j = std::clamp<int64_t>(j - j0_, 0, nz_ - 1);
-    return size_t(j) * size_t(nx_) + size_t(i);
+    i = std::clamp(i, grid_.i0, grid_.i1);
+    j = std::clamp(j, grid_.j0, grid_.j1);
+    if (!stored_.contains(i, j))
+        return {1.0, 0.0}; // no stroke reached it
+    const size_t n = stored_.slot(i, j);
+    return {double(keep_[n]), double(change_[n])};
 }
 
 double TerrainField::groundAt(int64_t i, int64_t j) const
 {
-    const size_t n = node(i, j);
-    return double(keep_[n]) * noiseAt(i, j) + double(change_[n]);
+    Node n = at(i, j);
+    return n.keep * noiseAt(i, j) + n.change;
 }
 
 float TerrainField::height(float x, float z) const
@@ -90,19 +95,19 @@ float TerrainField::height(float x, float z) const
         return noise;
     // Bilinear weights, clamped to the grid first so a point far away reads the edge without
     // overflowing an index.
-    double u = std::clamp(double(x) / cell_ - double(i0_), 0.0, double(nx_ - 1));
-    double v = std::clamp(double(z) / cell_ - double(j0_), 0.0, double(nz_ - 1));
+    double u = std::clamp(double(x) / cell_ - double(grid_.i0), 0.0, double(grid_.width() - 1));
+    double v = std::clamp(double(z) / cell_ - double(grid_.j0), 0.0, double(grid_.depth() - 1));
     double fu = std::floor(u), fv = std::floor(v);
-    int64_t i = int64_t(fu) + i0_, j = int64_t(fv) + j0_;
+    int64_t i = int64_t(fu) + grid_.i0, j = int64_t(fv) + grid_.j0;
     double tu = u - fu, tv = v - fv;
-    auto bilinear = [&](const std::vector<float>& g) {
-        double g00 = g[node(i, j)], g10 = g[node(i + 1, j)], g01 = g[node(i, j + 1)], g11 = g[node(i + 1, j + 1)];
-        double a = g00 + (g10 - g00) * tu;
-        double b = g01 + (g11 - g01) * tu;
+    Node n00 = at(i, j), n10 = at(i + 1, j), n01 = at(i, j + 1), n11 = at(i + 1, j + 1);
+    auto bilinear = [&](double Node::*g) {
+        double a = n00.*g + (n10.*g - n00.*g) * tu;
+        double b = n01.*g + (n11.*g - n01.*g) * tu;
         return a + (b - a) * tv;
     };
     // Where no edit reached, keep is exactly 1 and change exactly 0: the noise comes back unchanged.
-    return float(bilinear(keep_) * double(noise) + bilinear(change_));
+    return float(bilinear(&Node::keep) * double(noise) + bilinear(&Node::change));
 }
 
 // The weight of every node of `box` (row-major), from the squared distance to the nearest segment.
@@ -165,7 +170,7 @@ std::vector<double> TerrainField::means(const Box& box, int half) const
     return out;
 }
 
-void TerrainField::apply(const TerrainEdit& edit)
+TerrainField::Box TerrainField::footprint(const TerrainEdit& edit) const
 {
     double minX = edit.path[0][0], maxX = minX, minZ = edit.path[0][1], maxZ = minZ;
     for (const Vec2& p : edit.path) {
@@ -174,14 +179,21 @@ void TerrainField::apply(const TerrainEdit& edit)
     }
     // Clamped to just beyond the grid before conversion, so a stroke far off the terrain gives an
     // empty box instead of an overflow.
-    auto index = [](double v, int64_t first, int n) { return int64_t(std::clamp(v, double(first - 1), double(first + n))); };
+    auto index = [](double v, int64_t lo, int64_t hi) { return int64_t(std::clamp(v, double(lo - 1), double(hi + 1))); };
     const double r = edit.radius;
-    Box box{std::max(i0_, index(std::ceil((minX - r) / cell_), i0_, nx_)),
-            std::min(i0_ + nx_ - 1, index(std::floor((maxX + r) / cell_), i0_, nx_)),
-            std::max(j0_, index(std::ceil((minZ - r) / cell_), j0_, nz_)),
-            std::min(j0_ + nz_ - 1, index(std::floor((maxZ + r) / cell_), j0_, nz_))};
+    const Box& g = grid_;
+    return {std::max(g.i0, index(std::ceil((minX - r) / cell_), g.i0, g.i1)),
+            std::min(g.i1, index(std::floor((maxX + r) / cell_), g.i0, g.i1)),
+            std::max(g.j0, index(std::ceil((minZ - r) / cell_), g.j0, g.j1)),
+            std::min(g.j1, index(std::floor((maxZ + r) / cell_), g.j0, g.j1))};
+}
+
+void TerrainField::apply(const TerrainEdit& edit)
+{
+    const Box box = footprint(edit);
     if (box.empty())
         return;
+    const double r = edit.radius;
     const std::vector<double> w = weights(edit, box);
     // What smooth and flatten move toward, from the ground before this edit.
     std::vector<double> mean;
@@ -195,7 +207,7 @@ void TerrainField::apply(const TerrainEdit& edit)
             const size_t k = size_t((j - box.j0) * box.width() + (i - box.i0));
             if (w[k] == 0.0)
                 continue;
-            const size_t n = node(i, j);
+            const size_t n = stored_.slot(i, j);
             // Raise and lower add to the change; smooth and flatten blend the node's ground toward a
             // target by a = strength * w, so the noise's share shrinks by (1 - a) with the change.
             if (edit.kind == TerrainEditKind::Raise || edit.kind == TerrainEditKind::Lower) {

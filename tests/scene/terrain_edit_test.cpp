@@ -177,8 +177,15 @@ TEST(TerrainEdit, TheGridStaysWithinItsBoundOnAHugeTerrain)
     t.edits = {edit(scene::TerrainEditKind::Raise, {{0, 0}, {1000, 0}}, 500, 50)};
     scene::TerrainField f(t, kSeed);
     EXPECT_DOUBLE_EQ(f.cellSize(), 100000.0 / 2040);
-    EXPECT_LE(f.nodesX(), 2043);
-    EXPECT_LE(f.nodesZ(), 2043);
+    // Only the nodes the stroke reaches are stored: (1000 + 2 * 500) m / 49 m.
+    EXPECT_EQ(f.nodesX(), 41);
+    EXPECT_EQ(f.nodesZ(), 21);
+    // A stroke over everything stores the whole grid, still within the bound.
+    t.edits.push_back(edit(scene::TerrainEditKind::Lower, {{-50000, -20000}, {50000, 20000}}, 1000, 1, 0));
+    t.edits.back().path = {{-50000, -20000}, {50000, -20000}, {50000, 20000}, {-50000, 20000}, {-50000, 0}, {50000, 0}};
+    scene::TerrainField all(t, kSeed);
+    EXPECT_EQ(all.nodesX(), 2041);
+    EXPECT_EQ(all.nodesZ(), 817);
     EXPECT_NEAR(f.height(500, 0) - scene::noiseHeight(t, kSeed, 500, 0), 50.0f, 1e-2f);
     // A small terrain keeps the resolution asked for.
     scene::Terrain small = hills();
