@@ -16,6 +16,8 @@ add_library(sylva_scene STATIC
   atomic_file.cpp
   terrain.cpp
   scatter.cpp
+  understory.cpp
+  understory_json.cpp
   expand.cpp
   edit_command.cpp
   edit_history.cpp

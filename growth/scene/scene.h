@@ -8,6 +8,7 @@
 #pragma once
 
 #include "growth/sketch/sketch_tree.h"
+#include "understory_layer.h"
 
 #include <array>
 #include <cstdint>
@@ -208,6 +209,7 @@ struct Scene {
     std::vector<Species> species;
     std::vector<Tree> trees;
     std::vector<Scatter> scatter;
+    std::vector<UnderstoryLayer> understory; // ground cover (understory_layer.h); empty: none
     bool operator==(const Scene&) const = default;
 };
 

@@ -1,5 +1,6 @@
 #include "load_parts.h"
 #include "tree_reader.h"
+#include "understory_json.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,7 +24,7 @@ public:
         if (!readHeader(r_, root, "sylva-scene", kSceneFormatVersion, &version_))
             return;
         r_.object(root, "", {"format", "version", "seed", "branchBudget", "light", "terrain", "cameras", "species",
-                             "trees", "scatter"});
+                             "trees", "scatter", "understory"});
         r_.field(root, "", "seed", false, [&](const Json& v, const std::string& p) { return r_.u64(v, p, scene_.seed); });
         r_.field(root, "", "branchBudget", false,
                  [&](const Json& v, const std::string& p) { return r_.integer(v, p, 1, kMaxBudget, scene_.branchBudget); });
@@ -33,6 +34,9 @@ public:
         readArray(root, "species", [&](const Json& v, const std::string& p) { readSpecies(v, p); });
         readArray(root, "trees", [&](const Json& v, const std::string& p) { readTree(v, p); });
         readArray(root, "scatter", [&](const Json& v, const std::string& p) { readScatter(v, p); });
+        r_.field(root, "", "understory", false, [&](const Json& v, const std::string& p) {
+            return readUnderstory(r_, v, p, scene_.terrain, scene_.understory);
+        });
         checkIds();
     }
 

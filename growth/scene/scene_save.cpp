@@ -4,6 +4,7 @@
 #include "json_write.h"
 #include "scene_json.h"
 #include "sketch_json.h"
+#include "understory_json.h"
 
 #include <nlohmann/json.hpp>
 
@@ -167,6 +168,8 @@ Json toJson(const Scene& s)
         }
         o["scatter"] = std::move(ss);
     }
+    if (!s.understory.empty())
+        o["understory"] = detail::understoryJson(s.understory);
     return o;
 }
 
