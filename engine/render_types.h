@@ -53,6 +53,14 @@ struct TreeInstanceDesc {
     bool highlighted = false;             // drawn with the selection tint
 };
 
+// A ground-cover shape (a grass tuft, a shrub): a mesh like a tree's, drawn by ground-cover instances
+// (TreeInstanceDesc, their `mesh` an index into the ground-cover meshes). Never a tree: not in the
+// trees' mesh or instance indices, not highlighted.
+struct GroundCoverMeshDesc {
+    TreeMeshDesc mesh;
+    bool castsShadows = false; // into the sun's shadow map (a shrub); grass only receives them
+};
+
 struct TerrainDesc {
     std::span<const MeshVertex> vertices;
     std::span<const uint32_t> indices;

@@ -146,14 +146,19 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
     }
     captureUniforms_ = createBuffer(device_, sizeof(shader::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                     MemoryUse::Upload);
-    captureInstance_ = createBuffer(device_, sizeof(shader::TreeInstance), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+    // Two capture instances: a tree's level 1 (a quarter of the leaves, twice as large), and ground
+    // cover's every leaf at its size (a tuft has few leaves; thinning them would change its shape).
+    captureInstance_ = createBuffer(device_, 2 * sizeof(shader::TreeInstance), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                     MemoryUse::Upload);
-    shader::TreeInstance identity{};
-    identity.positionScale = glm::vec4(0, 0, 0, 1);
-    identity.rotation = glm::vec4(0, 0, 0, 1);
-    identity.barkColor = glm::vec4(0.35f, 0.28f, 0.22f, 0);
-    identity.params = glm::vec4(kLod1LeafScale, 0, 0, 0);
-    std::memcpy(captureInstance_.mapped, &identity, sizeof(identity));
+    shader::TreeInstance identity[2] = {};
+    for (shader::TreeInstance& c : identity) {
+        c.positionScale = glm::vec4(0, 0, 0, 1);
+        c.rotation = glm::vec4(0, 0, 0, 1);
+        c.barkColor = glm::vec4(0.35f, 0.28f, 0.22f, 0);
+        c.params = glm::vec4(1.0f, 0, 0, 0);
+    }
+    identity[0].params.x = kLod1LeafScale;
+    std::memcpy(captureInstance_.mapped, identity, sizeof(identity));
 
     createPipelines();
     const uint8_t clear[4] = {0, 0, 0, 0};
@@ -292,9 +297,41 @@ shader::MeshInfo Renderer::meshInfo(const MeshRange& r)
     return info;
 }
 
-void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
+void Renderer::setGroundCover(std::span<const GroundCoverMeshDesc> meshes, std::span<const TreeInstanceDesc> instances)
 {
     VK_CHECK(vkDeviceWaitIdle(device_.device));
+    for (const TreeInstanceDesc& d : instances)
+        if (d.mesh >= meshes.size())
+            throw std::invalid_argument("ground-cover instance names mesh " + std::to_string(d.mesh) + " of " +
+                                        std::to_string(meshes.size()));
+    coverMeshes_.clear();
+    for (const GroundCoverMeshDesc& g : meshes) {
+        const TreeMeshDesc& m = g.mesh;
+        coverMeshes_.push_back({{m.vertices.begin(), m.vertices.end()}, {m.indices.begin(), m.indices.end()},
+                                {m.leaves.begin(), m.leaves.end()}, {m.leafBlade.begin(), m.leafBlade.end()},
+                                m.boundsMin, m.boundsMax, g.castsShadows});
+    }
+    coverInstances_.assign(instances.begin(), instances.end());
+    // A fixed hashed rank per instance (its index's), so thinning keeps the same tufts frame to frame.
+    coverRank_.resize(coverInstances_.size());
+    for (size_t i = 0; i < coverRank_.size(); ++i) {
+        uint64_t h = (uint64_t(i) + 0x9e3779b97f4a7c15ull) * 0xbf58476d1ce4e5b9ull;
+        h = (h ^ (h >> 31)) * 0x94d049bb133111ebull;
+        coverRank_[i] = float(double((h ^ (h >> 29)) >> 40) / double(1ull << 24));
+    }
+    coverPlaced_ = false;
+    std::vector<TreeInstanceDesc> trees(instanceDescs_.begin(), instanceDescs_.begin() + treeInstanceCount_);
+    setInstances(trees);
+}
+
+void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
+{
+    VK_CHECK(vkDeviceWaitIdle(device_.device));
+    // The ground cover's meshes after the trees'.
+    std::vector<TreeMeshDesc> meshes(treeMeshes.begin(), treeMeshes.end());
+    for (const OwnedMesh& c : coverMeshes_)
+        meshes.push_back({c.vertices, c.indices, c.leaves, c.leafBlade, c.boundsMin, c.boundsMax});
+    treeMeshCount_ = uint32_t(treeMeshes.size());
 
     // The simplified bark levels of every mesh, in parallel: simplification is the expensive step here.
     std::vector<SimplifiedBark> simplified(meshes.size());
@@ -324,6 +361,10 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
     for (size_t m = 0; m < meshes.size(); ++m) {
         const TreeMeshDesc& d = meshes[m];
         meshes_.push_back(placeMesh(d, simplified[m], v, 0, l, indices));
+        if (m >= treeMeshCount_) {
+            meshes_.back().groundCover = true;
+            meshes_.back().castsShadows = coverMeshes_[m - treeMeshCount_].castsShadows;
+        }
         if (!d.vertices.empty())
             std::memcpy(vertices.data() + v * sizeof(MeshVertex), d.vertices.data(), d.vertices.size_bytes());
         spreadLeaves(d.leaves, leaves.data() + l);
@@ -394,6 +435,8 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> meshes)
         sb.shadowSetWritten = false;
     shadowDirty_ = true;
     instanceDescs_.clear();
+    treeInstanceCount_ = 0;
+    coverPlaced_ = true;
     setInstances({});
     captureImpostors();
 }
@@ -403,9 +446,16 @@ void Renderer::setInstances(std::span<const TreeInstanceDesc> instances)
     VK_CHECK(vkDeviceWaitIdle(device_.device));
     instanceDescs_.assign(instances.begin(), instances.end());
     for (const TreeInstanceDesc& d : instanceDescs_)
-        if (d.mesh >= meshes_.size())
+        if (d.mesh >= treeMeshCount_)
             throw std::invalid_argument("tree instance names mesh " + std::to_string(d.mesh) + " of " +
-                                        std::to_string(meshes_.size()));
+                                        std::to_string(treeMeshCount_));
+    treeInstanceCount_ = uint32_t(instanceDescs_.size());
+    if (coverPlaced_)
+        for (TreeInstanceDesc d : coverInstances_) {
+            d.mesh += treeMeshCount_;
+            d.highlighted = false;
+            instanceDescs_.push_back(d);
+        }
 
     // Instances grouped by mesh (stable, so the order within a mesh is the caller's).
     instanceOrder_.resize(instanceDescs_.size());
@@ -436,8 +486,8 @@ void Renderer::updateInstanceBounds()
 
 bool Renderer::updateTreeMesh(uint32_t mesh, const TreeMeshDesc& d, const SimplifiedBark& simplified)
 {
-    if (mesh >= meshes_.size())
-        throw std::invalid_argument("updateTreeMesh: no mesh " + std::to_string(mesh));
+    if (mesh >= treeMeshCount_)
+        throw std::invalid_argument("updateTreeMesh: no tree mesh " + std::to_string(mesh));
     const size_t indexCount = d.indices.size() + simplified.near.size() + simplified.reduced.size();
     if ((vertexUsed_ + d.vertices.size()) * sizeof(MeshVertex) > barkVertices_.size ||
         (indexUsed_ + indexCount) * sizeof(uint32_t) > barkIndices_.size ||

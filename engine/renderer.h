@@ -49,10 +49,14 @@ struct RendererOptions {
     // Impostor atlas cell, pixels: about 1:1 for a tree lod1Pixels tall. Halved (down to a quarter)
     // while a scene's meshes do not fit an 8192-pixel square.
     uint32_t impostorWidth = 192, impostorHeight = 256;
+    // Ground cover shorter than this on screen is thinned: a fraction (pixels / this)^2 of it is drawn,
+    // grown by up to kCoverMaxGrowth to keep its cover (docs/renderer.md, "Ground cover").
+    float coverFullPixels = 10.0f;
 };
 
 struct LodStats {
-    uint32_t instances[3] = {}; // drawn at level 0, level 1, as impostors
+    uint32_t instances[3] = {}; // trees drawn at level 0, level 1, as impostors
+    uint32_t groundCover = 0;   // ground-cover instances drawn (after thinning), at any level
     uint32_t culled = 0;
     uint64_t triangles[3] = {};
     uint64_t leaves[2] = {};    // leaf cards drawn at level 0 and level 1 (after thinning)
@@ -93,6 +97,12 @@ public:
     // it once edits settle). Returns whether anything was stale.
     bool refreshShadowsAndImpostors();
     bool shadowsStale() const { return shadowsStale_; }
+    // Ground cover (grass, shrubs): meshes and instances of its own, drawn with the trees' pipelines
+    // and levels of detail but never one of the trees: tree mesh and instance indices do not move, and
+    // setInstances() keeps it. The meshes are copied and placed in the arenas by the next
+    // setTreeMeshes() (call this first; until then only the trees are drawn); the instances name them
+    // by their index in `meshes`.
+    void setGroundCover(std::span<const GroundCoverMeshDesc> meshes, std::span<const TreeInstanceDesc> instances);
     void setTerrain(const TerrainDesc& terrain);
     void setLighting(const Lighting& lighting);
     // Overlay lines for frame slot `slot` (pairs of vertices; drawn on top of the scene, depth-tested).
@@ -128,6 +138,7 @@ private:
         glm::vec3 boundsMin, boundsMax;
         int32_t impostorCell;                  // -1: no impostor (level 1 instead)
         bool hasLeafBlade;                     // the leaves have a drawn blade (TreeMeshDesc::leafBlade)
+        bool groundCover = false, castsShadows = true;
         float leafBlade[kLeafBladeStations];
     };
     static shader::MeshInfo meshInfo(const MeshRange& r);
@@ -206,6 +217,22 @@ private:
     std::vector<uint32_t> instanceOrder_;   // instance indices sorted by mesh
     std::vector<glm::vec4> instanceSpheres_; // world bounding spheres (xyz centre, w radius)
     std::vector<float> instanceHeights_;    // world height of each instance's tree
+
+    // Ground cover: owned copies of its meshes, placed after the trees' in meshes_ by setTreeMeshes,
+    // and its instances, after the trees' in instanceDescs_ (their mesh indices offset) once placed.
+    struct OwnedMesh {
+        std::vector<MeshVertex> vertices;
+        std::vector<uint32_t> indices;
+        std::vector<LeafCard> leaves;
+        std::vector<float> leafBlade;
+        glm::vec3 boundsMin, boundsMax;
+        bool castsShadows;
+    };
+    std::vector<OwnedMesh> coverMeshes_;
+    std::vector<TreeInstanceDesc> coverInstances_;
+    std::vector<float> coverRank_;          // per ground-cover instance: thinned away below this fraction
+    uint32_t treeMeshCount_ = 0, treeInstanceCount_ = 0;
+    bool coverPlaced_ = false;              // coverMeshes_ are in the arenas (meshes_ from treeMeshCount_)
 
     // The shadow pass draws the trees of its region at level 1 (per-slot buffers); captures use these.
     Buffer captureUniforms_, captureInstance_;

@@ -65,6 +65,8 @@ void Renderer::buildShadowDraws(uint32_t slot)
         uint32_t first = uint32_t(gpu.size());
         for (; o < instanceOrder_.size() && instanceDescs_[instanceOrder_[o]].mesh == mesh; ++o) {
             uint32_t i = instanceOrder_[o];
+            if (!meshes_[mesh].castsShadows)
+                continue;
             const glm::vec4& sphere = instanceSpheres_[i];
             if (glm::length(glm::vec3(sphere) - shadowCentre_) > shadowRadius_ + sphere.w)
                 continue;
@@ -112,15 +114,17 @@ void Renderer::cullAndSelect(const Camera& camera, float aspect, uint32_t viewpo
     lodStats_ = LodStats{};
     std::vector<uint32_t> levelOf(instanceOrder_.size());
     std::vector<float> distanceOf(instanceOrder_.size(), 0.0f), pixelsOf(instanceOrder_.size(), 0.0f);
+    std::vector<float> growthOf(instanceOrder_.size(), 1.0f);
     for (size_t o = 0; o < instanceOrder_.size(); ++o) {
         uint32_t i = instanceOrder_[o];
         const glm::vec4& s = instanceSpheres_[i];
+        const bool cover = i >= treeInstanceCount_;
         bool visible = true;
         for (const glm::vec4& p : planes)
             visible = visible && glm::dot(glm::vec3(p), glm::vec3(s)) + p.w > -s.w;
         if (!visible) {
             levelOf[o] = 3;
-            lodStats_.culled++;
+            lodStats_.culled += !cover;
             continue;
         }
         float distance = std::max(glm::length(glm::vec3(s) - camera.position) - s.w, 0.1f);
@@ -128,6 +132,18 @@ void Renderer::cullAndSelect(const Camera& camera, float aspect, uint32_t viewpo
         float pixels = instanceHeights_[i] * k / distance;
         pixelsOf[o] = pixels;
         uint32_t level = pixels >= options_.lod0Pixels ? 0 : pixels >= options_.lod1Pixels ? 1 : 2;
+        if (cover) {
+            // Ground cover thinned with distance to about a constant number of tufts on screen (a
+            // fraction (pixels / coverFullPixels)^2, by each tuft's fixed rank), the kept ones grown to
+            // keep the cover, up to kCoverMaxGrowth; level 0 near, else an impostor.
+            float f = std::min((pixels / options_.coverFullPixels) * (pixels / options_.coverFullPixels), 1.0f);
+            if (coverRank_[i - treeInstanceCount_] >= f) {
+                levelOf[o] = 3;
+                continue;
+            }
+            growthOf[o] = std::min(1.0f / std::sqrt(f), kCoverMaxGrowth);
+            level = pixels >= options_.lod1Pixels ? 0 : 2;
+        }
         if (forcedLod_ >= 0)
             level = uint32_t(forcedLod_);
         if (level == 2 && meshes_[instanceDescs_[i].mesh].impostorCell < 0)
@@ -155,14 +171,15 @@ void Renderer::cullAndSelect(const Camera& camera, float aspect, uint32_t viewpo
                 treePixels = std::max(treePixels, pixelsOf[o]);
                 const TreeInstanceDesc& d = instanceDescs_[instanceOrder_[o]];
                 leafPixels = std::max(leafPixels, r.leafSize * d.scale * k / distanceOf[o]);
-                frameInstances_.push_back({glm::vec4(d.position, d.scale), d.rotation,
+                // params.z = 1: ground cover, whose impostors take the shadow map (impostor.vert.glsl).
+                frameInstances_.push_back({glm::vec4(d.position, d.scale * growthOf[o]), d.rotation,
                                            glm::vec4(d.barkColor, d.highlighted ? 1.0f : 0.0f),
-                                           glm::vec4(1.0f, float(mesh), 0, 0)});
+                                           glm::vec4(1.0f, float(mesh), r.groundCover ? 1.0f : 0.0f, 0)});
             }
             uint32_t count = uint32_t(frameInstances_.size()) - first;
             if (count == 0)
                 continue;
-            lodStats_.instances[level] += count;
+            (r.groundCover ? lodStats_.groundCover : lodStats_.instances[level]) += count;
             // Leaves thinned with distance (and grown to keep the crown's cover), so that no card is
             // drawn much smaller than kMinLeafPixels: level 0 draws all to a quarter of them, level 1
             // a quarter to a sixteenth. The group's largest leaves on screen decide for all of it.

@@ -64,13 +64,17 @@ void Renderer::captureImpostors()
             glm::mat4 proj = glm::ortho(-halfWidth, halfWidth, r.boundsMax.y, r.boundsMin.y, 0.0f, 2.0f * depthRange);
             shader::DrawConstants c{shader::kPassCapture, uint32_t(&r - meshes_.data()), 0, 0, proj * view};
             vkCmdPushConstants(cmd, pipelineLayout_, kAllGraphics, 0, sizeof(c), &c);
+            // Ground cover is captured whole (capture instance 1): a tuft's few stems and leaves are its shape.
+            const uint32_t bark = r.groundCover ? kFullBark : kReducedBark;
+            const uint32_t leaves = r.groundCover ? r.leafCount[0] : r.leafCount[1];
+            const uint32_t instance = r.groundCover ? 1 : 0;
             bindPipeline(cmd, kBarkCapturePipeline);
-            if (r.indexCount[kReducedBark] > 0)
-                vkCmdDrawIndexed(cmd, r.indexCount[kReducedBark], 1, r.firstIndex[kReducedBark], r.vertexOffset, 0);
+            if (r.indexCount[bark] > 0)
+                vkCmdDrawIndexed(cmd, r.indexCount[bark], 1, r.firstIndex[bark], r.vertexOffset, instance);
             bindPipeline(cmd, kLeafCapturePipeline);
-            if (r.leafCount[1] > 0) {
-                VkDrawIndexedIndirectCommand quads = leafCommand(r, r.leafCount[1], 1, 0);
-                vkCmdDrawIndexed(cmd, quads.indexCount, 1, quads.firstIndex, quads.vertexOffset, 0);
+            if (leaves > 0) {
+                VkDrawIndexedIndirectCommand quads = leafCommand(r, leaves, 1, instance);
+                vkCmdDrawIndexed(cmd, quads.indexCount, 1, quads.firstIndex, quads.vertexOffset, instance);
             }
         }
         vkCmdEndRendering(cmd);

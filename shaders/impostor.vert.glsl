@@ -13,6 +13,9 @@ layout(location = 0) out vec2 outUv;
 // for a mix and exact at both ends: rgb the encoded fog colour squared times the amount, a 1 - amount.
 layout(location = 1) out vec4 outFog;
 layout(location = 2) out float outLod;     // the atlas mip whose cell is about as tall as the card
+// Ground cover's share of the captured light in the sun's shadow there (encoded: a factor on the
+// encoded colour); exactly 1 for trees, whose far shadows are in their own capture.
+layout(location = 3) flat out float outShade;
 
 const vec2 kCorners[6] = vec2[](vec2(0, 0), vec2(1, 0), vec2(1, 1), vec2(0, 0), vec2(1, 1), vec2(0, 1));
 
@@ -39,6 +42,13 @@ void main()
     vec4 top = frame.viewProj * vec4(centre + vec3(0, (hi.y - lo.y) * scale, 0), 1.0);
     float pixels = abs(top.y / top.w - base.y / base.w) * 0.5 * frame.atlasParams.w;
     outLod = max(log2(frame.atlasParams.z / max(pixels, 1.0)), 0.0);
+    outShade = 1.0;
+    if (inst.params.z > 0.5) {
+        // One tap at the tuft's middle: a tuft is a shadow-map texel or two. In shadow only the sky's
+        // light is left, about a third of the capture's sun and sky.
+        float visibility = sunVisibility(lightSpace(centre + vec3(0, 0.5 * (hi.y - lo.y) * scale, 0), vec3(0, 1, 0)));
+        outShade = sqrt(mix(0.3, 1.0, visibility));
+    }
     vec4 fog = fogAt(world);
     vec3 encoded = toDisplay(fog.rgb);
     outFog = vec4(encoded * encoded * fog.a, 1.0 - fog.a);

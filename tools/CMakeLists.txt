@@ -15,6 +15,8 @@ add_library(sylva_app STATIC
   cli/cmd_replay.cpp
   grown/grown_scene.cpp
   grown/render_scene.cpp
+  grown/ground_cover.cpp
+  grown/tuft_mesh.cpp
   grown/terrain_mesh.cpp
   grown/volume_edits.cpp
   grown/live_forest.cpp

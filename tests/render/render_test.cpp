@@ -133,7 +133,10 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
                                            GoldenCase{"sketch_both", "tests/scenes/sketch_both.json", {2, 0.0005}},
                                            // sketch_predicted with a drawn leaf shape (sketchLeafShape, the
                                            // lobed leaf of scenes/scripts/sketch/leaf_shape.json).
-                                           GoldenCase{"sketch_leaf_shape", "tests/scenes/sketch_leaf_shape.json", {2, 0.0005}}),
+                                           GoldenCase{"sketch_leaf_shape", "tests/scenes/sketch_leaf_shape.json", {2, 0.0005}},
+                                           // Ground cover: patchy grass with a path mown through it, painted
+                                           // shrubs, under and between a few trees.
+                                           GoldenCase{"render_understory", "tests/scenes/render_understory.json", {2, 0.001}}),
                          [](const ::testing::TestParamInfo<GoldenCase>& p) { return std::string(p.param.name); });
 
 TEST(Render, TheSameSceneTwiceIsBitIdentical)
@@ -373,4 +376,51 @@ int main(int argc, char** argv)
     gVulkan = new VulkanEnvironment;
     ::testing::AddGlobalTestEnvironment(gVulkan);
     return RUN_ALL_TESTS();
+}
+
+namespace {
+
+uint32_t treesDrawn(const engine::LodStats& s) { return s.instances[0] + s.instances[1] + s.instances[2]; }
+
+} // namespace
+
+TEST(Render, GroundCoverIsDrawnButNeverOneOfTheTrees)
+{
+    Fig3View view("tests/scenes/render_understory.json");
+    ASSERT_TRUE(view.ready);
+    const engine::LodStats with = view.renderer->lodStats();
+    std::vector<uint8_t> withPixels = view.target->pixels();
+    EXPECT_GT(with.groundCover, 100u);
+    EXPECT_EQ(treesDrawn(with) + with.culled, view.grown.trees.size());
+
+    // Setting the trees' instances again (the window does, for a selection) keeps the ground cover.
+    std::vector<engine::TreeInstanceDesc> instances = sceneInstances(view.grown);
+    instances[0].highlighted = true;
+    view.renderer->setInstances(instances);
+    view.target->renderFrame(*view.renderer, view.camera, true);
+    EXPECT_EQ(view.renderer->lodStats().groundCover, with.groundCover);
+
+    // Without the understory the same trees are drawn at the same levels, and no ground cover.
+    view.grown.scene.understory.clear();
+    uploadScene(view.grown, *view.renderer);
+    view.target->renderFrame(*view.renderer, view.camera, true);
+    const engine::LodStats without = view.renderer->lodStats();
+    EXPECT_EQ(without.groundCover, 0u);
+    for (int level = 0; level < 3; ++level)
+        EXPECT_EQ(without.instances[level], with.instances[level]) << "level " << level;
+    EXPECT_EQ(without.culled, with.culled);
+    EXPECT_NE(view.target->pixels(), withPixels);
+}
+
+TEST(Render, GroundCoverIsTheSameForOneAndTwoThreads)
+{
+    // Every parallel step (growth, placement, the renderer's simplification) on one thread, then two.
+    auto render = [](int threads) {
+        tbb::global_control c(tbb::global_control::max_allowed_parallelism, size_t(threads));
+        return renderScene("tests/scenes/render_understory.json", threads);
+    };
+    RgbaImage one = render(1);
+    RgbaImage two = render(2);
+    ASSERT_FALSE(one.pixels.empty());
+    EXPECT_TRUE(one.pixels == two.pixels);
 }

@@ -138,7 +138,8 @@ void printJson(const RenderSetup& setup, const RenderSession& s, int frames, con
     out["lod"] = {{"instances", {lod.instances[0], lod.instances[1], lod.instances[2]}},
                   {"triangles", {lod.triangles[0], lod.triangles[1], lod.triangles[2]}},
                   {"leaves", {lod.leaves[0], lod.leaves[1]}},
-                  {"culled", lod.culled}};
+                  {"culled", lod.culled},
+                  {"groundCover", lod.groundCover}};
     out["first_frame_ms"] = t.firstMs;
     out["first_frame_renders_shadows"] = t.firstRendersShadows;
     out["trees"] = s.grown.trees.size();
@@ -158,6 +159,8 @@ void printText(const RenderSetup& setup, const RenderSession& s, int frames, con
                 lod.instances[0], (unsigned long long)lod.triangles[0], (unsigned long long)lod.leaves[0],
                 lod.instances[1], (unsigned long long)lod.triangles[1], (unsigned long long)lod.leaves[1],
                 lod.instances[2], (unsigned long long)lod.triangles[2], lod.culled);
+    if (lod.groundCover > 0)
+        std::printf("  ground cover: %u tufts drawn\n", lod.groundCover);
     std::printf("  first frame (with the shadow map) %.2f ms\n", t.firstMs);
     if (!t.fly.empty())
         std::printf("  along a 60 m fly-through path: %.2f ms per frame (p95 %.2f ms, %.1f fps)\n",

@@ -1,5 +1,6 @@
 #include "grown/render_scene.h"
 
+#include "grown/ground_cover.h"
 #include "grown/terrain_mesh.h"
 
 #include "growth/scene/scene.h"
@@ -51,8 +52,18 @@ engine::TreeMeshDesc meshDesc(const growth::TreeResult& r)
     return m;
 }
 
+void uploadGroundCover(const GrownScene& grown, engine::Renderer& renderer)
+{
+    GroundCover cover = makeGroundCover(grown);
+    std::vector<engine::GroundCoverMeshDesc> meshes;
+    for (const TuftMesh& m : cover.meshes)
+        meshes.push_back({m.desc(), !m.vertices.empty()}); // shrubs (stems) cast shadows; grass does not
+    renderer.setGroundCover(meshes, cover.instances);
+}
+
 void uploadScene(const GrownScene& grown, engine::Renderer& renderer)
 {
+    uploadGroundCover(grown, renderer); // placed in the arenas by setTreeMeshes, after the trees
     std::vector<engine::TreeMeshDesc> meshes(grown.results.size());
     for (size_t i = 0; i < grown.results.size(); ++i)
         meshes[i] = meshDesc(grown.results[i]);

@@ -15,8 +15,13 @@ namespace sylva {
 // A grown tree as the renderer's mesh: spans over `tree`'s own arrays (the layouts are identical).
 engine::TreeMeshDesc meshDesc(const growth::TreeResult& tree);
 
-// Uploads every distinct grown tree as a mesh, every tree as an instance, the terrain and the light.
+// Uploads every distinct grown tree as a mesh, every tree as an instance, the scene's understory as
+// ground cover (after the trees, never one of them), the terrain and the light.
 void uploadScene(const GrownScene& grown, engine::Renderer& renderer);
+
+// The understory placed under the grown trees' crowns, as the renderer's ground cover; drawn from the
+// next setTreeMeshes() (uploadScene calls both).
+void uploadGroundCover(const GrownScene& grown, engine::Renderer& renderer);
 
 // One instance per tree (in grown.trees order), drawing its grown result.
 std::vector<engine::TreeInstanceDesc> sceneInstances(const GrownScene& grown);
