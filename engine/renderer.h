@@ -50,10 +50,14 @@ struct RendererOptions {
     // Impostor atlas cell, pixels: about 1:1 for a tree lod1Pixels tall. Halved (down to a quarter)
     // while a scene's meshes do not fit an 8192-pixel square.
     uint32_t impostorWidth = 192, impostorHeight = 256;
+    // Ground cover shorter than this on screen is thinned: a fraction (pixels / this)^2 of it is drawn,
+    // grown by up to kCoverMaxGrowth to keep its cover (docs/renderer.md, "Ground cover").
+    float coverFullPixels = 10.0f;
 };
 
 struct LodStats {
-    uint32_t instances[3] = {}; // drawn at level 0, level 1, as impostors
+    uint32_t instances[3] = {}; // trees drawn at level 0, level 1, as impostors
+    uint32_t groundCover = 0;   // ground-cover instances drawn (after thinning), at any level
     uint32_t culled = 0;
     uint64_t triangles[3] = {};
     uint64_t leaves[2] = {};    // leaf cards drawn at level 0 and level 1 (after thinning)
@@ -101,6 +105,12 @@ public:
     // it once edits settle). Returns whether anything was stale.
     bool refreshShadowsAndImpostors();
     bool shadowsStale() const { return shadowsStale_; }
+    // Ground cover (grass, shrubs): meshes and instances of its own, drawn with the trees' pipelines
+    // and levels of detail but never one of the trees: tree mesh and instance indices do not move, and
+    // setInstances() keeps it. The meshes are copied and placed in the arenas by the next
+    // setTreeMeshes() (call this first; until then only the trees are drawn); the instances name them
+    // by their index in `meshes`.
+    void setGroundCover(std::span<const GroundCoverMeshDesc> meshes, std::span<const TreeInstanceDesc> instances);
     void setTerrain(const TerrainDesc& terrain);
     void setLighting(const Lighting& lighting);
     // Overlay lines for frame slot `slot` (pairs of vertices; drawn on top of the scene, depth-tested).
@@ -137,11 +147,15 @@ private:
         glm::vec3 boundsMin, boundsMax;
         int32_t impostorCell;                  // -1: no impostor (level 1 instead)
         bool hasLeafBlade;                     // the leaves have a drawn blade (TreeMeshDesc::leafBlade)
+        bool groundCover = false, castsShadows = true;
         float leafBlade[kLeafBladeStations];
     };
     static shader::MeshInfo meshInfo(const MeshRange& r);
     // Places mesh `mesh`'s geometry in free arena space and stages its upload; false when full.
     bool stageMesh(uint32_t mesh, const TreeMeshDesc& desc, const SimplifiedBark& simplified);
+    void stageMeshInfo(uint32_t mesh); // stages meshes_[mesh]'s info into its slot
+    // The tree instances, then the ground cover's (meshes after the trees'), grouped by mesh; no GPU work.
+    void assignInstances(std::span<const TreeInstanceDesc> instances);
     VkDrawIndexedIndirectCommand leafCommand(const MeshRange& r, uint32_t leaves, uint32_t instances,
                                              uint32_t firstInstance) const;
     // A mesh's ranges for its vertices, bark levels and leaves starting at these arena elements; the
@@ -231,6 +245,22 @@ private:
     std::vector<uint32_t> instanceOrder_;   // instance indices sorted by mesh
     std::vector<glm::vec4> instanceSpheres_; // world bounding spheres (xyz centre, w radius)
     std::vector<float> instanceHeights_;    // world height of each instance's tree
+
+    // Ground cover: owned copies of its meshes, placed after the trees' in meshes_ by setTreeMeshes,
+    // and its instances, after the trees' in instanceDescs_ (their mesh indices offset) once placed.
+    struct OwnedMesh {
+        std::vector<MeshVertex> vertices;
+        std::vector<uint32_t> indices;
+        std::vector<LeafCard> leaves;
+        std::vector<float> leafBlade;
+        glm::vec3 boundsMin, boundsMax;
+        bool castsShadows;
+    };
+    std::vector<OwnedMesh> coverMeshes_;
+    std::vector<TreeInstanceDesc> coverInstances_;
+    std::vector<float> coverRank_;          // per ground-cover instance: thinned away below this fraction
+    uint32_t treeMeshCount_ = 0, treeInstanceCount_ = 0;
+    bool coverPlaced_ = false;              // coverMeshes_ are in the arenas (meshes_ from treeMeshCount_)
 
     // The shadow pass draws the trees of its region at level 1 (per-slot buffers); captures use these.
     Buffer captureUniforms_, captureInstance_;

@@ -18,6 +18,8 @@ add_library(sylva_scene STATIC
   terrain_field.cpp
   terrain_json.cpp
   scatter.cpp
+  understory.cpp
+  understory_json.cpp
   expand.cpp
   edit_command.cpp
   terrain_commands.cpp

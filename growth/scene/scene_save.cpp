@@ -5,6 +5,7 @@
 #include "scene_json.h"
 #include "sketch_json.h"
 #include "terrain_json.h"
+#include "understory_json.h"
 
 #include <nlohmann/json.hpp>
 
@@ -161,6 +162,8 @@ Json toJson(const Scene& s)
         }
         o["scatter"] = std::move(ss);
     }
+    if (!s.understory.empty())
+        o["understory"] = detail::understoryJson(s.understory);
     return o;
 }
 
