@@ -18,6 +18,7 @@ add_library(sylva_scene STATIC
   scatter.cpp
   expand.cpp
   edit_command.cpp
+  species_commands.cpp
   edit_history.cpp
   command_json.cpp
 )

@@ -2,11 +2,15 @@
 
 #include "growth_param_json.h"
 #include "json_reader.h"
+#include "load_parts.h"
 #include "overloaded.h"
 #include "scene_json.h"
+#include "scene_load.h"
 #include "sketch_json.h"
+#include "species_commands.h"
 #include "tree_reader.h"
 
+#include <filesystem>
 #include <set>
 #include <span>
 
@@ -215,6 +219,109 @@ private:
         return command<DeleteTree>(j, ptr, {"op", "tree"}, out, [](DeleteTree&) { return true; });
     }
 
+    // The species commands (species_commands.h). Names they add join those later trees may refer to.
+    bool speciesName(const Json& j, const std::string& ptr, const char* k, std::string& out)
+    {
+        return r_.field(j, ptr, k, true, [&](const Json& v, const std::string& p) {
+            if (!r_.string(v, p, out))
+                return false;
+            if (!detail::validSpeciesName(out)) {
+                r_.error(p, "species names are 1-64 characters of A-Z a-z 0-9 _ -, got \"" + out + "\"");
+                return false;
+            }
+            return true;
+        });
+    }
+
+    bool speciesBody(const Json& j, const std::string& ptr, Species& s)
+    {
+        return r_.field(j, ptr, "species", true, [&](const Json& v, const std::string& p) {
+            return detail::readSpeciesBody(r_, v, p, context_.branchBudget, s);
+        });
+    }
+
+    bool addSpecies(const Json& j, const std::string& ptr, Command& out)
+    {
+        r_.object(j, ptr, {"op", "species", "preset"});
+        AddSpecies c;
+        bool ok = false;
+        if (j.contains("species") == j.contains("preset"))
+            r_.error(ptr, "give either \"species\" (a species object) or \"preset\" (a species preset file)");
+        else if (j.contains("species"))
+            ok = speciesBody(j, ptr, c.species);
+        else
+            ok = readPreset(j["preset"], key(ptr, "preset"), c.species);
+        species_.insert(c.species.name);
+        out = c;
+        return ok;
+    }
+
+    // A preset path, read relative to the script's folder (as a scene's are to the scene's) and kept as
+    // written: what the scene saves.
+    bool readPreset(const Json& v, const std::string& p, Species& s)
+    {
+        std::string preset;
+        if (!r_.string(v, p, preset))
+            return false;
+        if (preset.empty()) {
+            r_.error(p, "must not be empty");
+            return false;
+        }
+        const std::filesystem::path path = (std::filesystem::path(r_.file()).parent_path() / preset).lexically_normal();
+        std::string error;
+        std::optional<std::string> text = detail::readFile(path.string(), error);
+        if (!text) {
+            r_.error(p, "preset " + path.string() + ": " + error);
+            return false;
+        }
+        SpeciesLoadResult loaded = parseSpeciesFile(*text, path.string());
+        errors_.insert(errors_.end(), loaded.errors.begin(), loaded.errors.end());
+        if (!loaded.species)
+            return false;
+        s = std::move(*loaded.species);
+        s.preset = preset;
+        return true;
+    }
+
+    bool setSpecies(const Json& j, const std::string& ptr, Command& out)
+    {
+        r_.object(j, ptr, {"op", "species"});
+        SetSpecies c;
+        bool ok = speciesBody(j, ptr, c.species);
+        out = c;
+        return ok;
+    }
+
+    bool renameSpecies(const Json& j, const std::string& ptr, Command& out)
+    {
+        r_.object(j, ptr, {"op", "name", "to"});
+        RenameSpecies c;
+        bool ok = speciesName(j, ptr, "name", c.name);
+        ok = speciesName(j, ptr, "to", c.to) && ok;
+        species_.insert(c.to);
+        out = c;
+        return ok;
+    }
+
+    bool deleteSpecies(const Json& j, const std::string& ptr, Command& out)
+    {
+        r_.object(j, ptr, {"op", "name"});
+        DeleteSpecies c;
+        bool ok = speciesName(j, ptr, "name", c.name);
+        out = c;
+        return ok;
+    }
+
+    bool deriveSpecies(const Json& j, const std::string& ptr, Command& out)
+    {
+        return command<DeriveSpecies>(j, ptr, {"op", "tree", "name", "spread"}, out, [&](DeriveSpecies& c) {
+            bool ok = speciesName(j, ptr, "name", c.name);
+            ok = r_.optNumber(j, ptr, "spread", {0, kMaxDeriveSpread}, c.spread) && ok;
+            species_.insert(c.name);
+            return ok;
+        });
+    }
+
     // The sketch commands: one reader, the op deciding which keys it takes.
     bool sketchCommand(const Json& j, const std::string& ptr, SketchOp op, std::initializer_list<std::string_view> keys,
                        Command& out)
@@ -317,6 +424,9 @@ std::span<const ScriptReader::CommandReader> ScriptReader::commandReaders()
         {"pick", &ScriptReader::pick},                 {"propagate", &ScriptReader::propagate},
         {"sketchLeaves", &ScriptReader::sketchLeaves}, {"sketchTwig", &ScriptReader::sketchTwig},
         {"envelope", &ScriptReader::envelope},         {"sketchLeafShape", &ScriptReader::sketchLeafShape},
+        {"addSpecies", &ScriptReader::addSpecies},     {"setSpecies", &ScriptReader::setSpecies},
+        {"renameSpecies", &ScriptReader::renameSpecies}, {"deleteSpecies", &ScriptReader::deleteSpecies},
+        {"deriveSpecies", &ScriptReader::deriveSpecies},
     };
     return readers;
 }
@@ -405,6 +515,23 @@ Out commandJson(const Command& command)
                    [&](const AddTree& c) { o["tree"] = Out(detail::treeJson(c.tree)); },
                    [&](const DeleteTree& c) { o["tree"] = c.tree; },
                    [&](const SketchEdit& c) { sketchInto(o, c); },
+                   [&](const AddSpecies& c) {
+                       if (c.species.preset)
+                           o["preset"] = *c.species.preset;
+                       else
+                           o["species"] = Out(detail::speciesJson(c.species));
+                   },
+                   [&](const SetSpecies& c) { o["species"] = Out(detail::speciesJson(c.species)); },
+                   [&](const RenameSpecies& c) {
+                       o["name"] = c.name;
+                       o["to"] = c.to;
+                   },
+                   [&](const DeleteSpecies& c) { o["name"] = c.name; },
+                   [&](const DeriveSpecies& c) {
+                       o["tree"] = c.tree;
+                       o["name"] = c.name;
+                       o["spread"] = c.spread;
+                   },
                },
                command);
     return o;

@@ -3,6 +3,7 @@
 #include "expand.h"
 #include "overloaded.h"
 #include "scene_load.h"
+#include "species_commands.h"
 #include "terrain.h"
 
 #include "growth/sketch/sketch_camera.h"
@@ -115,6 +116,11 @@ public:
                                     [&](const AddTree& c) { return addTree(c); },
                                     [&](const DeleteTree& c) { return deleteTree(c); },
                                     [&](const SketchEdit& c) { return sketchEdit(c); },
+                                    [&](const AddSpecies& c) { return applySpecies(scene_, c, options_, result_); },
+                                    [&](const SetSpecies& c) { return applySpecies(scene_, c, options_, result_); },
+                                    [&](const RenameSpecies& c) { return applySpecies(scene_, c, options_, result_); },
+                                    [&](const DeleteSpecies& c) { return applySpecies(scene_, c, options_, result_); },
+                                    [&](const DeriveSpecies& c) { return applySpecies(scene_, c, options_, result_); },
                                 },
                                 command);
         if (!result_.ok)
@@ -336,6 +342,11 @@ const char* commandName(const Command& command)
                           [](const AddTree&) { return "addTree"; },
                           [](const DeleteTree&) { return "deleteTree"; },
                           [](const SketchEdit& c) { return sketchOpName(c.op); },
+                          [](const AddSpecies&) { return "addSpecies"; },
+                          [](const SetSpecies&) { return "setSpecies"; },
+                          [](const RenameSpecies&) { return "renameSpecies"; },
+                          [](const DeleteSpecies&) { return "deleteSpecies"; },
+                          [](const DeriveSpecies&) { return "deriveSpecies"; },
                       },
                       command);
 }
@@ -348,7 +359,12 @@ std::optional<uint32_t> commandTree(const Command& command)
 {
     return std::visit(Overloaded{
                           [](const AddTree& c) -> std::optional<uint32_t> { return c.tree.id; },
-                          [](const auto& c) -> std::optional<uint32_t> { return c.tree; },
+                          [](const auto& c) -> std::optional<uint32_t> {
+                              if constexpr (isSpeciesCommand<std::decay_t<decltype(c)>>)
+                                  return std::nullopt; // scene-wide (deriveSpecies changes no tree)
+                              else
+                                  return c.tree;
+                          },
                       },
                       command);
 }

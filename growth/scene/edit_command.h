@@ -109,6 +109,46 @@ struct SketchEdit {
     bool operator==(const SketchEdit&) const = default;
 };
 
+// The species commands (scenes/README.md, "Species commands"; applied in species_commands.cpp). All are
+// scene-wide: any number of trees may change.
+
+// Appends a species; its name (and seed name) must be new. With `preset` set it came from that preset
+// file (the path as the scene refers to it) and saving writes only the reference.
+struct AddSpecies {
+    Species species;
+    bool operator==(const AddSpecies&) const = default;
+};
+
+// Replaces species `species.name` with `species` (every field; a preset reference is dropped: the scene
+// then holds the edited species inline). Its trees regrow; trees made unique keep their own volumes.
+struct SetSpecies {
+    Species species;
+    bool operator==(const SetSpecies&) const = default;
+};
+
+// Renames a species and every reference to it (trees, scatter weights). Its seed name stays (set to
+// the old name when it had none), so no tree changes shape, place or species.
+struct RenameSpecies {
+    std::string name;
+    std::string to;
+    bool operator==(const RenameSpecies&) const = default;
+};
+
+// Removes a species no tree or scatter uses.
+struct DeleteSpecies {
+    std::string name;
+    bool operator==(const DeleteSpecies&) const = default;
+};
+
+// Adds species `name` made from tree `tree`'s stacked volumes, its ranges the tree's values +- spread
+// times their size (speciesFromTree() in species_commands.h). The tree itself is unchanged.
+struct DeriveSpecies {
+    uint32_t tree = 0;
+    std::string name;
+    double spread = 0.15; // [0, 1]
+    bool operator==(const DeriveSpecies&) const = default;
+};
+
 // A camera given in world metres as tree `tree` sees it (tree-local: the inverse of the placement the
 // renderer applies: base on the terrain, rotation about +Y, uniform scale). What SketchEdit does with
 // its camera; the window uses it to preview what a stroke will do.
@@ -119,7 +159,7 @@ sketch::SketchCamera treeLocalSketchCamera(const Scene& scene, const Tree& tree,
 const char* sketchOpName(SketchOp op);
 
 using Command = std::variant<SetVolume, MoveVolume, SetVolumeParams, AddVolume, DeleteVolume, SetTreeSeed, AddTree,
-                             DeleteTree, SketchEdit>;
+                             DeleteTree, SketchEdit, AddSpecies, SetSpecies, RenameSpecies, DeleteSpecies, DeriveSpecies>;
 
 // The command's name in scripts ("setVolume", ...).
 const char* commandName(const Command& command);
@@ -150,6 +190,7 @@ struct ApplyResult {
     bool wholeScene = false;
     Revert revert;                 // puts the Document back as it was before
     LoadError error;               // when !ok: file and pointer as given by the caller, and the reason
+    std::string note;              // on success, what the user should know (deriveSpecies: volumes it dropped)
 };
 
 struct ApplyOptions {

@@ -58,7 +58,7 @@ Instance instanceOf(const Scene& scene, const Species& species, uint64_t seed, s
     float randomScale = rng.uniform(0.85f, 1.15f);
     in.rotation = rotation ? rad(*rotation) : randomRotation;
     in.scale = scale ? float(*scale) : randomScale;
-    in.templateSeed = growth::hash64(growth::hash64(scene.seed, nameHash(species.name)), uint64_t(in.variant));
+    in.templateSeed = growth::hash64(growth::hash64(scene.seed, nameHash(speciesSeedName(species))), uint64_t(in.variant));
     return in;
 }
 
@@ -97,26 +97,30 @@ ScatterPlan planScatter(const Scene& scene, size_t i, const std::string& fileNam
                                              " trees: lower count or minDistance, or enlarge the area"});
         return plan;
     }
-    std::vector<const Species*> species;
-    double total = 0;
-    for (const SpeciesWeight& w : sc.species) {
-        species.push_back(findSpecies(scene, w.species));
-        total += w.weight;
-    }
-    if (species.empty() || std::find(species.begin(), species.end(), nullptr) != species.end()) {
+    std::vector<std::pair<const Species*, double>> species;
+    for (const SpeciesWeight& w : sc.species)
+        species.push_back({findSpecies(scene, w.species), w.weight});
+    if (species.empty() || std::any_of(species.begin(), species.end(), [](const auto& s) { return !s.first; })) {
         errors.push_back({fileName, ptr + "/species", "names a species this scene does not have"});
         return plan;
     }
+    // Drawn in the order of their seed names (the weights' order, by name, unless a species was
+    // renamed), so renaming a species changes no pick.
+    std::stable_sort(species.begin(), species.end(),
+                     [](const auto& a, const auto& b) { return speciesSeedName(*a.first) < speciesSeedName(*b.first); });
+    double total = 0;
+    for (const auto& s : species)
+        total += s.second;
     growth::Pcg32 pick(growth::hash64(seed, kSpeciesPickSalt));
     plan.species.reserve(plan.points.size());
     for (size_t k = 0; k < plan.points.size(); ++k) {
         double u = double(pick.next()) * (1.0 / 4294967296.0) * total;
         size_t s = 0;
-        while (s + 1 < species.size() && u >= sc.species[s].weight) {
-            u -= sc.species[s].weight;
+        while (s + 1 < species.size() && u >= species[s].second) {
+            u -= species[s].second;
             ++s;
         }
-        plan.species.push_back(species[s]);
+        plan.species.push_back(species[s].first);
     }
     plan.ok = true;
     return plan;

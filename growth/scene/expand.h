@@ -85,7 +85,8 @@ std::vector<Volume> speciesTreeVolumes(const Species& species, uint64_t seed);
 // Level 0 grows from the origin, level k > 0 from the top centre of level k - 1 (stacked on it).
 std::vector<growth::Volume> speciesVolumes(const Species& species, uint64_t seed);
 
-// FNV-1a 64 of a species name: seeds its templates (hash64(hash64(sceneSeed, this), variant)).
+// FNV-1a 64 of a species' seed name (speciesSeedName()): seeds its templates (hash64(hash64(sceneSeed, this),
+// variant)).
 uint64_t nameHash(std::string_view name);
 
 } // namespace scene

@@ -30,6 +30,9 @@ bool normalizeKeepingUnit(Vec3& v);
 // Versions 1 to `newest` are read; `version` receives the file's.
 bool readHeader(Reader& r, const Json& root, std::string_view format, int newest = kFormatVersion, int* version = nullptr);
 
+// [A-Za-z0-9_-]{1,64}: a species name (or seedName).
+bool validSpeciesName(const std::string& name);
+
 // The body of a species (inline in a scene, or under "species" in a preset file).
 bool readSpeciesBody(Reader& r, const Json& j, const std::string& ptr, int budget, Species& s);
 

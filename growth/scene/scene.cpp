@@ -12,6 +12,8 @@ const Species* findSpecies(const Scene& scene, std::string_view name)
     return nullptr;
 }
 
+std::string_view speciesSeedName(const Species& species) { return species.seedName ? *species.seedName : species.name; }
+
 uint64_t treeSeed(const Scene& scene, const Tree& tree)
 {
     return tree.seed ? *tree.seed : growth::hash64(scene.seed, tree.id);

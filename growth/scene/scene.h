@@ -134,6 +134,9 @@ struct Species {
     // Set when the scene referenced a preset file: the path as written (relative to the scene file).
     // The fields above then hold the preset's content, and saving writes only this reference.
     std::optional<std::string> preset;
+    // The name its random choices are keyed by (its variants' template seeds, its place in a scatter's
+    // draw): set by a rename to the old name, so no tree changes. Unset: its name. Unique in the scene.
+    std::optional<std::string> seedName;
     bool operator==(const Species&) const = default;
 };
 
@@ -213,6 +216,9 @@ struct Scene {
 
 // nullptr when the scene has no species of that name.
 const Species* findSpecies(const Scene& scene, std::string_view name);
+
+// The name a species' randomness is keyed by: its seedName, else its name.
+std::string_view speciesSeedName(const Species& species);
 
 // A tree's seed: its own, else hash64(scene.seed, id).
 uint64_t treeSeed(const Scene& scene, const Tree& tree);

@@ -14,5 +14,7 @@ namespace scene::detail {
 // sketch apart (checkTree).
 nlohmann::json treeJson(const Tree& tree, bool sketchBody = true);
 nlohmann::json volumeJson(const Volume& volume);
+// An inline species as serializeScene() writes it (never its preset reference).
+nlohmann::json speciesJson(const Species& species);
 
 } // namespace scene::detail

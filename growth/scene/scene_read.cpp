@@ -136,6 +136,13 @@ private:
             }
             declaredSpecies_.insert(s.name);
         }
+        for (const Species& other : scene_.species)
+            if (!s.name.empty() && speciesSeedName(other) == speciesSeedName(s)) {
+                r_.error(s.preset ? key(ptr, "preset") : key(ptr, s.seedName ? "seedName" : "name"),
+                         "species \"" + s.name + "\" and \"" + other.name + "\" have the same seed name \"" +
+                             std::string(speciesSeedName(s)) + "\" (a seedName, or the name without one, must be unique)");
+                return;
+            }
         scene_.species.push_back(std::move(s));
     }
 

@@ -25,6 +25,8 @@ Json speciesBody(const Species& s)
 {
     Json o = Json::object();
     o["name"] = s.name;
+    if (s.seedName)
+        o["seedName"] = *s.seedName;
     if (s.variants != 0)
         o["variants"] = s.variants;
     if (s.stackCount != IntRange{1, 1})
@@ -247,6 +249,8 @@ namespace detail {
 nlohmann::json treeJson(const Tree& t, bool sketchBody) { return nlohmann::json(tree(t, sketchBody)); }
 
 nlohmann::json volumeJson(const Volume& v) { return nlohmann::json(volume(v)); }
+
+nlohmann::json speciesJson(const Species& s) { return nlohmann::json(speciesBody(s)); }
 
 } // namespace detail
 

@@ -3,9 +3,8 @@
 #include "load_parts.h"
 
 namespace scene::detail {
-namespace {
 
-bool validName(const std::string& s)
+bool validSpeciesName(const std::string& s)
 {
     if (s.empty() || s.size() > 64)
         return false;
@@ -16,6 +15,8 @@ bool validName(const std::string& s)
     }
     return true;
 }
+
+namespace {
 
 bool readTemplate(Reader& r, const Json& j, const std::string& ptr, int budget, VolumeTemplate& t)
 {
@@ -37,17 +38,19 @@ bool readTemplate(Reader& r, const Json& j, const std::string& ptr, int budget, 
 
 bool readSpeciesBody(Reader& r, const Json& j, const std::string& ptr, int budget, Species& s)
 {
-    if (!r.object(j, ptr, {"name", "variants", "stackCount", "volumes", "bark"}))
+    if (!r.object(j, ptr, {"name", "seedName", "variants", "stackCount", "volumes", "bark"}))
         return false;
-    r.field(j, ptr, "name", true, [&](const Json& v, const std::string& p) {
-        if (!r.string(v, p, s.name))
+    auto name = [&](const Json& v, const std::string& p, std::string& out) {
+        if (!r.string(v, p, out))
             return false;
-        if (!validName(s.name)) {
-            r.error(p, "species names are 1-64 characters of A-Z a-z 0-9 _ -, got \"" + s.name + "\"");
+        if (!validSpeciesName(out)) {
+            r.error(p, "species names are 1-64 characters of A-Z a-z 0-9 _ -, got \"" + out + "\"");
             return false;
         }
         return true;
-    });
+    };
+    r.field(j, ptr, "name", true, [&](const Json& v, const std::string& p) { return name(v, p, s.name); });
+    r.optional(j, ptr, "seedName", s.seedName, name);
     r.field(j, ptr, "variants", false, [&](const Json& v, const std::string& p) { return r.integer(v, p, 0, 4096, s.variants); });
     bool stackOk = r.field(j, ptr, "stackCount", false,
                            [&](const Json& v, const std::string& p) { return r.intRange(v, p, 1, 16, s.stackCount); });
