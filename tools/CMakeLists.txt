@@ -13,6 +13,7 @@ add_library(sylva_app STATIC
   cli/cmd_grow.cpp
   cli/cmd_validate.cpp
   cli/cmd_replay.cpp
+  cli/cmd_species.cpp
   grown/grown_scene.cpp
   grown/render_scene.cpp
   grown/terrain_mesh.cpp

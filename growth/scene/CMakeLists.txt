@@ -19,6 +19,7 @@ add_library(sylva_scene STATIC
   expand.cpp
   edit_command.cpp
   species_commands.cpp
+  species_preset.cpp
   edit_history.cpp
   command_json.cpp
 )

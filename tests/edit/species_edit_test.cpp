@@ -8,6 +8,7 @@
 #include "growth/scene/scene_load.h"
 #include "growth/scene/scene_save.h"
 #include "growth/scene/species_commands.h"
+#include "growth/scene/species_preset.h"
 #include "growth/forest_grower.h"
 #include "growth/tree_hash.h"
 
@@ -17,6 +18,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <limits>
 #include <map>
 #include <set>
@@ -537,6 +540,54 @@ TEST_F(DefaultForest, FromAScatteredTreeWithItsSpeciesBark)
     ASSERT_TRUE(grown.tree);
     ASSERT_EQ(grown.tree->volumes.size(), 1u);
     EXPECT_EQ(std::get<scene::Frustum>(grown.tree->volumes[0].shape), (scene::Frustum{{0, 0, 0}, {0, 5, 0}, 3, 2}));
+}
+
+// ---- saving a species as a preset ----
+
+std::string fileText(const std::filesystem::path& p)
+{
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+TEST_F(DefaultForest, ASpeciesSavedAsAPresetLoadsBack)
+{
+    PresetDir dir;
+    scene::Scene doc = forest();
+    apply(doc, widerBroadleaf(doc));
+    apply(doc, scene::RenameSpecies{"broadleaf", "wideOak"});
+    const scene::Species& oak = speciesNamed(doc, "wideOak");
+    ASSERT_TRUE(oak.seedName);
+    const std::filesystem::path file = dir / "species/wide_oak.json";
+    scene::PresetSaveResult saved = scene::saveSpeciesPreset(oak, file);
+    ASSERT_TRUE(saved.ok) << saved.error;
+    scene::SpeciesLoadResult back = scene::loadSpeciesFile(file);
+    ASSERT_TRUE(back.species) << scene::formatError(back.errors[0]);
+    scene::Species recipe = oak;
+    recipe.seedName.reset(); // a fresh recipe elsewhere
+    EXPECT_EQ(*back.species, recipe);
+    EXPECT_EQ(fileText(file), scene::speciesPresetText(oak));
+
+    // A failed write keeps the old bytes; a bad species or destination is refused before writing.
+    const std::string before = fileText(file);
+    scene::PresetSaveResult failed = scene::saveSpeciesPreset(speciesNamed(doc, "birch"), file, {.failAfterBytes = 10});
+    EXPECT_FALSE(failed.ok);
+    EXPECT_FALSE(failed.refused);
+    EXPECT_EQ(fileText(file), before);
+    scene::Species nan = oak;
+    nan.volumes[0].height.min = std::numeric_limits<double>::quiet_NaN();
+    scene::PresetSaveResult invalid = scene::saveSpeciesPreset(nan, file);
+    EXPECT_TRUE(invalid.refused);
+    EXPECT_NE(invalid.error.find("/species/volumes/0/height/0: must be in (0, 200], got nan"), std::string::npos)
+        << invalid.error;
+    EXPECT_EQ(fileText(file), before);
+    scene::PresetSaveResult device = scene::saveSpeciesPreset(oak, "/dev/null");
+    EXPECT_TRUE(device.refused);
+    EXPECT_EQ(device.error, "cannot write /dev/null: not a regular file");
+    EXPECT_TRUE(scene::saveSpeciesPreset(oak, dir / "species").refused) << "a folder";
+    EXPECT_TRUE(scene::saveSpeciesPreset(oak, dir / "none/x.json").refused);
 }
 
 // ---- scripts ----

@@ -15,6 +15,8 @@ const std::array kCommands = {
     CommandEntry{"export", "SCENE -o GLB", "export trees or a forest to glTF 2.0 (.glb or .gltf)", runExport},
     CommandEntry{"replay", "SCENE SCRIPT", "apply a script of edit commands headlessly (-o OUT.json saves)",
                  runReplay},
+    CommandEntry{"species", "SCENE [NAME]", "list a scene's species, or save one as a preset file (--save OUT.json)",
+                 runSpecies},
     CommandEntry{"inspect", "SCENE --json", "every branch of a scene's trees as JSON (--tree ID for one)", runInspect},
     CommandEntry{"fit", "PHOTO", "propose stacked growth volumes from a tree's silhouette (-o SCENE.json)", runFit},
     CommandEntry{"bench", "NAME", "measure speed: grow, forest, edit, render or sketch", runBench},

@@ -35,6 +35,7 @@ int runGrow(int argc, char** argv);
 int runRender(int argc, char** argv);
 int runExport(int argc, char** argv);
 int runReplay(int argc, char** argv);
+int runSpecies(int argc, char** argv);
 int runFit(int argc, char** argv);
 int runInspect(int argc, char** argv);
 int runView(int argc, char** argv);

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Usage: species_cli_test.sh SYLVA — run from the source root. `sylva species`: the list and its JSON
+# contract, a species printed and saved as a preset file that grows the same trees, and bad paths.
+set -uo pipefail
+sylva=$1
+. "$(dirname "$0")/../lib/checks.sh"
+
+check species-help 0 "$sylva" species --help
+expect species-in-usage grep -q "^  species " <("$sylva" --help)
+check species-no-scene 2 "$sylva" species
+check species-bad-scene 2 "$sylva" species "$tmp/none.json"
+
+# The list: every species with its trees, which add up to the forest's.
+check species-list 0 "$sylva" species scenes/forest.json
+expect species-list-broadleaf grep -Eq '^broadleaf +[0-9]+ trees' "$tmp/out"
+check species-json 0 "$sylva" species scenes/forest.json --json
+expect species-json-keys jq -e '.species | length == 4 and all(has("name") and has("trees") and has("variants")
+  and has("templates") and has("preset") and has("seedName"))' "$tmp/out"
+total=$("$sylva" grow scenes/forest.json --json | jq '.trees | length')
+expect species-json-counts jq -e --argjson total "$total" '[.species[].trees] | add == $total' "$tmp/out"
+
+# One species as preset text, and saved: the saved file is a valid preset, and a scene referring to it
+# grows exactly the trees the original preset grows.
+check species-print 0 "$sylva" species scenes/forest.json birch
+expect species-print-format jq -e '.format == "sylva-species" and .species.name == "birch"' "$tmp/out"
+mkdir -p "$tmp/scene/species"
+cp scenes/forest.json "$tmp/scene/forest.json"
+cp scenes/species/*.json "$tmp/scene/species/"
+check species-save 0 "$sylva" species scenes/forest.json birch --save "$tmp/birch.json"
+expect species-save-says grep -q "wrote $tmp/birch.json" "$tmp/out"
+check species-saved-validates 0 "$sylva" validate "$tmp/birch.json"
+cp "$tmp/birch.json" "$tmp/scene/species/birch.json"
+"$sylva" grow scenes/forest.json --json | jq -c '[.trees[] | [.id, .hash]]' >"$tmp/h1"
+"$sylva" grow "$tmp/scene/forest.json" --json | jq -c '[.trees[] | [.id, .hash]]' >"$tmp/h2"
+expect species-saved-grows-the-same cmp -s "$tmp/h1" "$tmp/h2"
+check species-save-over-file 0 "$sylva" species scenes/forest.json conifer --save "$tmp/birch.json"
+expect species-save-replaced jq -e '.species.name == "conifer"' "$tmp/birch.json"
+
+# Bad input: exit 2 and nothing written.
+check species-unknown 2 "$sylva" species scenes/forest.json larch
+expect species-unknown-lists grep -q 'no species named "larch" (the scene has broadleaf, conifer, birch, poplar)' "$tmp/err"
+check species-save-no-name 2 "$sylva" species scenes/forest.json --save "$tmp/x.json"
+check species-save-device 2 "$sylva" species scenes/forest.json birch --save /dev/null
+expect species-save-device-says grep -q "/dev/null: not a regular file" "$tmp/err"
+mkfifo "$tmp/fifo"
+check species-save-fifo 2 timeout 10 "$sylva" species scenes/forest.json birch --save "$tmp/fifo"
+check species-save-folder 2 "$sylva" species scenes/forest.json birch --save "$tmp/scene"
+check species-save-no-folder 2 "$sylva" species scenes/forest.json birch --save "$tmp/missing/birch.json"
+expect species-save-no-folder-says grep -q "folder $tmp/missing does not exist" "$tmp/err"
+expect species-nothing-left-behind test -z "$(find "$tmp" -name '.*.tmp-*')"
+# A folder that cannot be written (not for root, who writes anyway): a failed write, exit 1.
+if [ "$(id -u)" -ne 0 ]; then
+  mkdir "$tmp/locked" && chmod a-w "$tmp/locked"
+  check species-save-unwritable 1 "$sylva" species scenes/forest.json birch --save "$tmp/locked/birch.json"
+fi
+
+finish "species cli"
