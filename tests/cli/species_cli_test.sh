@@ -54,4 +54,30 @@ if [ "$(id -u)" -ne 0 ]; then
   check species-save-unwritable 1 "$sylva" species scenes/forest.json birch --save "$tmp/locked/birch.json"
 fi
 
+# The species commands through sylva replay (the script of scenes/README.md, Species commands): a
+# derived species, a rename, an undone edit, a delete; every tree reported keeps its hash.
+cat >"$tmp/scene/species_edits.json" <<'JSON'
+{"format": "sylva-script", "version": 1, "commands": [
+  {"op": "deriveSpecies", "tree": 1, "name": "myOak", "spread": 0.2},
+  {"op": "renameSpecies", "name": "broadleaf", "to": "oak"},
+  {"op": "setSpecies", "species": {"name": "poplar", "volumes": [
+    {"height": [9, 12], "bottomWidth": [2, 3], "topWidth": [0.8, 1.2], "gravitropism": 0.3}]}},
+  {"op": "undo"},
+  {"op": "deleteSpecies", "name": "myOak"}
+]}
+JSON
+cp scenes/species/birch.json "$tmp/scene/species/birch.json"
+check species-replay 0 "$sylva" replay "$tmp/scene/forest.json" "$tmp/scene/species_edits.json" --json -o "$tmp/scene/edited.json"
+expect species-replay-keeps-hashes jq -e --slurpfile grown <("$sylva" grow scenes/forest.json --json) '
+  ($grown[0].trees | map({(.id | tostring): .hash}) | add) as $before
+  | (.trees | length) > 100 and (.trees | all(.hash == $before[.id | tostring]))
+  and ([.trees[].species] | unique == ["oak", "poplar"])' "$tmp/out"
+check species-replayed-lists 0 "$sylva" species "$tmp/scene/edited.json" --json
+expect species-replayed-seed-name jq -e '.species[0] | .name == "oak" and .seedName == "broadleaf" and .preset == null' "$tmp/out"
+"$sylva" grow "$tmp/scene/edited.json" --json | jq -c '[.trees[] | [.id, .hash]]' >"$tmp/h3"
+expect species-replayed-grows-the-same cmp -s "$tmp/h1" "$tmp/h3"
+check species-replay-refused 2 "$sylva" replay scenes/forest.json <(echo '{"format": "sylva-script", "version": 1,
+  "commands": [{"op": "deleteSpecies", "name": "birch"}]}')
+expect species-replay-refused-says grep -q '/commands/0/name: species "birch" is still used by scatter 0 and tree 2' "$tmp/err"
+
 finish "species cli"
