@@ -110,7 +110,8 @@ SpeciesUsers usersOf(const Scene& scene, const std::string& name)
     return u;
 }
 
-// The range [v - spread |v|, v + spread |v|] within b (its closed ends; an open end stays where it is).
+// The range [v - spread |v|, v + spread |v|] within b's ends (a height's open end, 0, is never reached:
+// spread is at most 0.9).
 Range bracket(double v, double spread, Bounds b)
 {
     double d = spread * std::abs(v);

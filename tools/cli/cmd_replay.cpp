@@ -133,6 +133,8 @@ std::optional<std::vector<uint32_t>> applyStep(scene::Scene& doc, scene::EditHis
     if (step.kind == scene::ScriptStep::Kind::Apply) {
         scene::ApplyResult a = history.apply(doc, step.command, where);
         ok = a.ok, error = a.error, ids = a.touched, wholeScene = a.wholeScene;
+        if (ok && !a.note.empty()) // what the command could not keep (deriveSpecies: independent volumes)
+            std::fprintf(stderr, "%s: %s: note: %s\n", r.scriptPath.c_str(), step.pointer.c_str(), a.note.c_str());
     } else {
         const scene::Scene old = doc;
         scene::HistoryStep h =
