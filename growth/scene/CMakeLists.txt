@@ -23,6 +23,8 @@ add_library(sylva_scene STATIC
   expand.cpp
   edit_command.cpp
   terrain_commands.cpp
+  species_commands.cpp
+  species_preset.cpp
   edit_history.cpp
   command_json.cpp
 )

@@ -3,6 +3,7 @@
 #include "expand.h"
 #include "overloaded.h"
 #include "scene_load.h"
+#include "species_commands.h"
 #include "terrain.h"
 #include "terrain_commands.h"
 
@@ -118,6 +119,11 @@ public:
                                     [&](const SketchEdit& c) { return sketchEdit(c); },
                                     [&](const SetTerrain& c) { return done(detail::setTerrain(scene_, c, result_.revert)); },
                                     [&](const TerrainStroke& c) { return done(detail::terrainStroke(scene_, c, result_.revert)); },
+                                    [&](const AddSpecies& c) { return applySpecies(scene_, c, options_, result_); },
+                                    [&](const SetSpecies& c) { return applySpecies(scene_, c, options_, result_); },
+                                    [&](const RenameSpecies& c) { return applySpecies(scene_, c, options_, result_); },
+                                    [&](const DeleteSpecies& c) { return applySpecies(scene_, c, options_, result_); },
+                                    [&](const DeriveSpecies& c) { return applySpecies(scene_, c, options_, result_); },
                                 },
                                 command);
         if (!result_.ok)
@@ -347,6 +353,11 @@ const char* commandName(const Command& command)
                           [](const SketchEdit& c) { return sketchOpName(c.op); },
                           [](const SetTerrain&) { return "setTerrain"; },
                           [](const TerrainStroke&) { return "terrainStroke"; },
+                          [](const AddSpecies&) { return "addSpecies"; },
+                          [](const SetSpecies&) { return "setSpecies"; },
+                          [](const RenameSpecies&) { return "renameSpecies"; },
+                          [](const DeleteSpecies&) { return "deleteSpecies"; },
+                          [](const DeriveSpecies&) { return "deriveSpecies"; },
                       },
                       command);
 }
@@ -361,7 +372,12 @@ std::optional<uint32_t> commandTree(const Command& command)
                           [](const AddTree& c) -> std::optional<uint32_t> { return c.tree.id; },
                           [](const SetTerrain&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const TerrainStroke&) -> std::optional<uint32_t> { return std::nullopt; },
-                          [](const auto& c) -> std::optional<uint32_t> { return c.tree; },
+                          [](const auto& c) -> std::optional<uint32_t> {
+                              if constexpr (isSpeciesCommand<std::decay_t<decltype(c)>>)
+                                  return std::nullopt; // scene-wide (deriveSpecies changes no tree)
+                              else
+                                  return c.tree;
+                          },
                       },
                       command);
 }
