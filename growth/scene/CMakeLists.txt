@@ -20,6 +20,13 @@ add_library(sylva_scene STATIC
   edit_command.cpp
   edit_history.cpp
   command_json.cpp
+  scatter_plan.cpp
+  swath.cpp
+  placement_rules.cpp
+  paint.cpp
+  paint_read.cpp
+  paint_save.cpp
+  brush_commands.cpp
 )
 target_link_libraries(sylva_scene
   PUBLIC sylva_growth

@@ -3,6 +3,7 @@
 #include "growth_param_json.h"
 #include "json_reader.h"
 #include "overloaded.h"
+#include "paint_json.h"
 #include "scene_json.h"
 #include "sketch_json.h"
 #include "tree_reader.h"
@@ -215,6 +216,31 @@ private:
         return command<DeleteTree>(j, ptr, {"op", "tree"}, out, [](DeleteTree&) { return true; });
     }
 
+    bool brushStroke(const Json& j, const std::string& ptr, Command& out)
+    {
+        r_.object(j, ptr, {"op", "stroke"});
+        BrushStroke c;
+        bool ok = r_.field(j, ptr, "stroke", true, [&](const Json& v, const std::string& p) {
+            return detail::readStroke(r_, v, p, {context_.terrain, species_}, c.stroke);
+        });
+        out = c;
+        return ok;
+    }
+
+    bool placeTree(const Json& j, const std::string& ptr, Command& out)
+    {
+        return command<PlaceTree>(j, ptr, {"op", "tree", "position", "rotation", "scale"}, out, [&](PlaceTree& c) {
+            r_.optional(j, ptr, "position", c.position, [&](const Json& v, const std::string& p, Vec2& x) { return r_.vec(v, p, detail::kWorld, x); });
+            r_.optNumber(j, ptr, "rotation", {-360, 360}, c.rotation);
+            r_.optNumber(j, ptr, "scale", {0, 100, true}, c.scale);
+            if (!c.position && !c.rotation && !c.scale) {
+                r_.error(ptr, "give a position, rotation or scale");
+                return false;
+            }
+            return true;
+        });
+    }
+
     // The sketch commands: one reader, the op deciding which keys it takes.
     bool sketchCommand(const Json& j, const std::string& ptr, SketchOp op, std::initializer_list<std::string_view> keys,
                        Command& out)
@@ -317,6 +343,7 @@ std::span<const ScriptReader::CommandReader> ScriptReader::commandReaders()
         {"pick", &ScriptReader::pick},                 {"propagate", &ScriptReader::propagate},
         {"sketchLeaves", &ScriptReader::sketchLeaves}, {"sketchTwig", &ScriptReader::sketchTwig},
         {"envelope", &ScriptReader::envelope},         {"sketchLeafShape", &ScriptReader::sketchLeafShape},
+        {"brushStroke", &ScriptReader::brushStroke},   {"placeTree", &ScriptReader::placeTree},
     };
     return readers;
 }
@@ -405,6 +432,16 @@ Out commandJson(const Command& command)
                    [&](const AddTree& c) { o["tree"] = Out(detail::treeJson(c.tree)); },
                    [&](const DeleteTree& c) { o["tree"] = c.tree; },
                    [&](const SketchEdit& c) { sketchInto(o, c); },
+                   [&](const BrushStroke& c) { o["stroke"] = detail::strokeJson(c.stroke); },
+                   [&](const PlaceTree& c) {
+                       o["tree"] = c.tree;
+                       if (c.position)
+                           o["position"] = detail::vecJson(*c.position);
+                       if (c.rotation)
+                           o["rotation"] = *c.rotation;
+                       if (c.scale)
+                           o["scale"] = *c.scale;
+                   },
                },
                command);
     return o;

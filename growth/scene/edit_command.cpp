@@ -1,6 +1,8 @@
 #include "edit_command.h"
 
+#include "brush_commands.h"
 #include "expand.h"
+#include "paint.h"
 #include "overloaded.h"
 #include "scene_load.h"
 #include "terrain.h"
@@ -115,6 +117,8 @@ public:
                                     [&](const AddTree& c) { return addTree(c); },
                                     [&](const DeleteTree& c) { return deleteTree(c); },
                                     [&](const SketchEdit& c) { return sketchEdit(c); },
+                                    [&](const BrushStroke& c) { return detail::applyBrushStroke(scene_, c, options_, result_); },
+                                    [&](const PlaceTree& c) { return detail::applyPlaceTree(scene_, c, options_, result_); },
                                 },
                                 command);
         if (!result_.ok)
@@ -128,6 +132,7 @@ private:
         Tree tree;
         int treeIndex = -1; // its slot in scene.trees, or -1 when it is a scattered tree
         int scatter = -1;   // the scatter to exclude it from when it is one
+        int stroke = -1;    // the paint stroke to exclude it from when it is a painted tree
     };
 
     bool fail(const std::string& field, std::string reason)
@@ -143,7 +148,7 @@ private:
             fail("/tree", u.errors.empty() ? "no tree with id " + std::to_string(id) : u.errors[0].reason);
             return std::nullopt;
         }
-        return Editing{std::move(*u.tree), u.treeIndex, u.scatter};
+        return Editing{std::move(*u.tree), u.treeIndex, u.scatter, u.stroke};
     }
 
     bool volumeIndex(const Tree& t, int volume)
@@ -173,6 +178,8 @@ private:
         }
         if (e.scatter >= 0)
             exclude(size_t(e.scatter), e.tree.id);
+        if (e.stroke >= 0)
+            detail::excludeFromStroke(scene_, size_t(e.stroke), e.tree.id, result_.revert);
         scene_.trees.push_back(std::move(*check.tree));
         result_.revert.steps.push_back({Revert::Step::Kind::RemoveTree, slot, {}, {}, {}});
         return true;
@@ -277,9 +284,9 @@ private:
 
     bool addTree(const AddTree& c)
     {
-        if (hasTree(scene_, c.tree.id))
+        if (idTaken(scene_, c.tree.id))
             return fail("/tree/id", "tree id " + std::to_string(c.tree.id) + " is taken");
-        Editing e{c.tree, -1, -1};
+        Editing e{c.tree, -1, -1, -1};
         return commit(e);
     }
 
@@ -300,6 +307,10 @@ private:
                 exclude(i, c.tree);
                 return true;
             }
+        }
+        if (int s = detail::strokeOf(scene_, c.tree); s >= 0) {
+            detail::excludeFromStroke(scene_, size_t(s), c.tree, result_.revert);
+            return true;
         }
         return fail("/tree", "no tree with id " + std::to_string(c.tree));
     }
@@ -336,6 +347,8 @@ const char* commandName(const Command& command)
                           [](const AddTree&) { return "addTree"; },
                           [](const DeleteTree&) { return "deleteTree"; },
                           [](const SketchEdit& c) { return sketchOpName(c.op); },
+                          [](const BrushStroke&) { return "brushStroke"; },
+                          [](const PlaceTree&) { return "placeTree"; },
                       },
                       command);
 }
@@ -348,6 +361,7 @@ std::optional<uint32_t> commandTree(const Command& command)
 {
     return std::visit(Overloaded{
                           [](const AddTree& c) -> std::optional<uint32_t> { return c.tree.id; },
+                          [](const BrushStroke&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const auto& c) -> std::optional<uint32_t> { return c.tree; },
                       },
                       command);

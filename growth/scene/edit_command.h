@@ -90,6 +90,24 @@ struct DeleteTree {
     bool operator==(const DeleteTree&) const = default;
 };
 
+// Appends a brush stroke to the scene's paint list (scenes/README.md, "Painting"): a scene-wide command.
+// A paint stroke's ids (firstId .. firstId + paintDarts() - 1) must be free.
+struct BrushStroke {
+    Stroke stroke;
+    bool operator==(const BrushStroke&) const = default;
+};
+
+// Moves, turns or scales one tree (at least one of the three given). A scattered or painted tree first
+// becomes an explicit tree of its species where it stands (explicitTreeOf() in paint.h; excluded from
+// its scatter or stroke), so it keeps growing from its species and seed.
+struct PlaceTree {
+    uint32_t tree = 0;
+    std::optional<Vec2> position; // world [x, z] metres, on the terrain
+    std::optional<double> rotation; // degrees, [-360, 360]
+    std::optional<double> scale;    // (0, 100]
+    bool operator==(const PlaceTree&) const = default;
+};
+
 // A sketch operation on a sketched tree (growth/sketch/sketch_edit.h; scenes/README.md, "Sketch
 // commands"). Cameras are in world metres and strokes in that camera's pixels, exactly what the window
 // saw, so replaying a logged drawing gives the same tree. Which fields an op reads: kSketchOps in
@@ -119,7 +137,7 @@ sketch::SketchCamera treeLocalSketchCamera(const Scene& scene, const Tree& tree,
 const char* sketchOpName(SketchOp op);
 
 using Command = std::variant<SetVolume, MoveVolume, SetVolumeParams, AddVolume, DeleteVolume, SetTreeSeed, AddTree,
-                             DeleteTree, SketchEdit>;
+                             DeleteTree, SketchEdit, BrushStroke, PlaceTree>;
 
 // The command's name in scripts ("setVolume", ...).
 const char* commandName(const Command& command);

@@ -1,7 +1,8 @@
 #include "expand.h"
 
 #include "growth_param_table.h"
-#include "scatter.h"
+#include "placed_trees.h"
+#include "scatter_plan.h"
 #include "terrain.h"
 
 #include "growth/rng.h"
@@ -9,6 +10,7 @@
 #include "growth/two_line.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <optional>
 
@@ -18,8 +20,13 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr uint64_t kVolumeSalt = 0x5bec1e5;     // a species tree's volume stream
 constexpr uint64_t kInstanceSalt = 0x1457a1ce;  // a variant tree's variant, rotation and scale
-constexpr uint64_t kSpeciesPickSalt = 0x5be5;   // a scatter's species choices
 constexpr uint64_t kExplicitKeySalt = 0xe7b11c17; // an explicit tree's template key
+constexpr uint64_t kAgeSalt = 0xa9e5;             // a species tree's age, from its template seed
+constexpr uint64_t kAgeKeySalt = 0xa9e5c1a5;      // a variant tree given its own age: its own template
+
+using detail::PlacedTree;
+using detail::planScatter;
+using detail::ScatterPlan;
 
 float rad(double degrees) { return float(degrees * (kPi / 180.0)); }
 
@@ -71,55 +78,14 @@ double degreesOf(float radians)
     return d;
 }
 
-// A scatter's placement and species choices, made for all its trees (excluded ones too).
-struct ScatterPlan {
-    std::vector<Vec2> points;
-    std::vector<const Species*> species; // per point
-    bool ok = false;
-};
-
-ScatterPlan planScatter(const Scene& scene, size_t i, const std::string& fileName, std::vector<LoadError>& errors)
+// A young tree puts out fewer buds: each count times sqrt(age), rounded, and at least 1 where it was.
+void ageBuds(GrowthParams& g, double age)
 {
-    ScatterPlan plan;
-    const Scatter& sc = scene.scatter[i];
-    const std::string ptr = "/scatter/" + std::to_string(i);
-    const uint64_t seed = scatterSeed(scene, i);
-    PoissonOptions options;
-    options.center = sc.area ? sc.area->center : Vec2{0, 0};
-    options.size = sc.area ? sc.area->size : scene.terrain.size;
-    options.minDistance = sc.minDistance;
-    options.count = sc.count;
-    options.seed = seed;
-    plan.points = poissonDisk(options);
-    if (int(plan.points.size()) < sc.count) {
-        errors.push_back({fileName, ptr, "placed only " + std::to_string(plan.points.size()) + " of " +
-                                             std::to_string(sc.count) +
-                                             " trees: lower count or minDistance, or enlarge the area"});
-        return plan;
+    const double f = std::sqrt(age);
+    for (IntRange* r : {&g.firstBuds, &g.secondBuds}) {
+        r->min = r->min > 0 ? std::max(1, int(std::lround(r->min * f))) : 0;
+        r->max = r->max > 0 ? std::max(1, int(std::lround(r->max * f))) : 0;
     }
-    std::vector<const Species*> species;
-    double total = 0;
-    for (const SpeciesWeight& w : sc.species) {
-        species.push_back(findSpecies(scene, w.species));
-        total += w.weight;
-    }
-    if (species.empty() || std::find(species.begin(), species.end(), nullptr) != species.end()) {
-        errors.push_back({fileName, ptr + "/species", "names a species this scene does not have"});
-        return plan;
-    }
-    growth::Pcg32 pick(growth::hash64(seed, kSpeciesPickSalt));
-    plan.species.reserve(plan.points.size());
-    for (size_t k = 0; k < plan.points.size(); ++k) {
-        double u = double(pick.next()) * (1.0 / 4294967296.0) * total;
-        size_t s = 0;
-        while (s + 1 < species.size() && u >= sc.species[s].weight) {
-            u -= sc.species[s].weight;
-            ++s;
-        }
-        plan.species.push_back(species[s]);
-    }
-    plan.ok = true;
-    return plan;
 }
 
 bool excluded(const Scatter& sc, uint32_t id) { return std::binary_search(sc.exclude.begin(), sc.exclude.end(), id); }
@@ -174,7 +140,7 @@ public:
             t.spec.seed = seed;
             t.spec.volumes = toGrowthVolumes(tree.volumes);
         } else if (sp) {
-            fromSpecies(t, *sp, seed, tree.rotation, tree.scale);
+            fromSpecies(t, *sp, seed, tree.rotation, tree.scale, tree.age);
         } else {
             errors_.push_back({file_, ptr, "needs a species, volumes or a sketch"});
             return std::nullopt;
@@ -189,8 +155,20 @@ public:
         ExpandedTree t;
         t.id = uint32_t(scene_.scatter[i].firstId + k);
         place(t, plan.points[k]);
-        fromSpecies(t, *plan.species[k], growth::hash64(scene_.seed, t.id), std::nullopt, std::nullopt);
+        fromSpecies(t, *plan.species[k], growth::hash64(scene_.seed, t.id), std::nullopt, std::nullopt, std::nullopt);
         if (!check(t, "/scatter/" + std::to_string(i)))
+            return std::nullopt;
+        return t;
+    }
+
+    // A scattered or painted tree after the brush strokes (placed_trees.h).
+    std::optional<ExpandedTree> placedTree(const PlacedTree& p)
+    {
+        ExpandedTree t;
+        t.id = p.id;
+        place(t, p.position);
+        fromSpecies(t, *p.species, p.seed, std::nullopt, std::nullopt, std::nullopt);
+        if (!check(t, p.scatter >= 0 ? "/scatter/" + std::to_string(p.scatter) : "/paint/" + std::to_string(p.stroke)))
             return std::nullopt;
         return t;
     }
@@ -204,7 +182,7 @@ private:
     }
 
     void fromSpecies(ExpandedTree& t, const Species& sp, uint64_t seed, std::optional<double> rotation,
-                     std::optional<double> scale)
+                     std::optional<double> scale, std::optional<double> age)
     {
         Instance in = instanceOf(scene_, sp, seed, rotation, scale);
         t.species = sp.name;
@@ -212,8 +190,11 @@ private:
         t.scale = in.scale;
         t.variant = in.variant;
         t.templateKey = in.templateSeed;
+        // A variant tree given its own age no longer looks like its template: it gets a key of its own.
+        if (age && in.variant >= 0)
+            t.templateKey = growth::hash64(in.templateSeed, kAgeKeySalt, std::bit_cast<uint64_t>(*age));
         t.spec.seed = in.templateSeed;
-        t.spec.volumes = speciesVolumes(sp, in.templateSeed);
+        t.spec.volumes = toGrowthVolumes(speciesTreeVolumes(sp, in.templateSeed, age));
     }
 
     bool check(const ExpandedTree& t, const std::string& ptr)
@@ -285,8 +266,20 @@ std::vector<growth::Volume> toGrowthVolumes(const std::vector<Volume>& volumes)
     return out;
 }
 
-std::vector<Volume> speciesTreeVolumes(const Species& species, uint64_t seed)
+std::optional<double> speciesAge(const Species& species, uint64_t seed)
 {
+    if (!species.age)
+        return std::nullopt;
+    growth::Pcg32 rng(growth::hash64(seed, kAgeSalt));
+    return species.age->min + (species.age->max - species.age->min) * double(rng.uniform());
+}
+
+std::vector<Volume> speciesTreeVolumes(const Species& species, uint64_t seed, std::optional<double> age)
+{
+    if (!age)
+        age = speciesAge(species, seed);
+    // An older tree is larger (size ~ age^0.7) and denser (buds ~ age^0.5); no age: the template as written.
+    const float size = age ? float(std::pow(*age, 0.7)) : 1.0f;
     growth::Pcg32 rng(growth::hash64(seed, kVolumeSalt));
     int levels = rng.uniformInt(species.stackCount.min, species.stackCount.max);
     levels = std::clamp(levels, 1, int(species.volumes.size()));
@@ -298,6 +291,11 @@ std::vector<Volume> speciesTreeVolumes(const Species& species, uint64_t seed)
         float height = draw(rng, t.height);
         float wb = draw(rng, t.bottomWidth);
         float wt = draw(rng, t.topWidth);
+        if (age) {
+            height *= size;
+            wb *= size;
+            wt *= size;
+        }
         float tilt = rad(draw(rng, t.tilt));
         float azimuth = rng.uniform(0.0f, float(2.0 * kPi));
         glm::vec3 dir(std::sin(tilt) * std::cos(azimuth), std::cos(tilt), std::sin(tilt) * std::sin(azimuth));
@@ -307,6 +305,8 @@ std::vector<Volume> speciesTreeVolumes(const Species& species, uint64_t seed)
         v.parent = k - 1;
         v.shape = Frustum{d3(base), d3(top), double(wb), double(wt)};
         v.params = t.params;
+        if (age)
+            ageBuds(v.params, *age);
         // Then every ranged parameter (the tropisms), in table order.
         for (const GrowthParam& row : growthParams()) {
             ParamRef ref = row.member(v.params);
@@ -321,9 +321,9 @@ std::vector<Volume> speciesTreeVolumes(const Species& species, uint64_t seed)
     return out;
 }
 
-std::vector<growth::Volume> speciesVolumes(const Species& species, uint64_t seed)
+std::vector<growth::Volume> speciesVolumes(const Species& species, uint64_t seed, std::optional<double> age)
 {
-    return toGrowthVolumes(speciesTreeVolumes(species, seed));
+    return toGrowthVolumes(speciesTreeVolumes(species, seed, age));
 }
 
 ExpandResult expandScene(const Scene& scene, const std::string& fileName)
@@ -333,7 +333,14 @@ ExpandResult expandScene(const Scene& scene, const std::string& fileName)
     for (size_t i = 0; i < scene.trees.size(); ++i)
         if (std::optional<ExpandedTree> t = expander.explicitTree(i))
             result.trees.push_back(std::move(*t));
-    for (size_t i = 0; i < scene.scatter.size(); ++i) {
+    if (!scene.paint.empty()) { // the strokes decide which scattered trees stand, and add painted ones
+        detail::PlacedTrees placed = detail::placeTrees(scene, fileName, result.errors);
+        for (const PlacedTree& p : placed.trees)
+            if (!p.excluded)
+                if (std::optional<ExpandedTree> t = expander.placedTree(p))
+                    result.trees.push_back(std::move(*t));
+    }
+    for (size_t i = 0; i < scene.scatter.size() && scene.paint.empty(); ++i) {
         ScatterPlan plan = planScatter(scene, i, fileName, result.errors);
         if (!plan.ok)
             continue;
@@ -365,7 +372,14 @@ ExpandResult expandTree(const Scene& scene, uint32_t id, const std::string& file
             result.trees.push_back(std::move(*t));
         return result;
     }
-    if (int i = scatterOf(scene, id); i >= 0) {
+    if (!scene.paint.empty()) {
+        std::optional<PlacedTree> p = detail::placedTree(scene, id, fileName, result.errors);
+        if (p && !p->excluded)
+            if (std::optional<ExpandedTree> t = expander.placedTree(*p))
+                result.trees.push_back(std::move(*t));
+        if (!result.errors.empty() || (p && !p->excluded))
+            return result;
+    } else if (int i = scatterOf(scene, id); i >= 0) {
         ScatterPlan plan = planScatter(scene, size_t(i), fileName, result.errors);
         if (plan.ok)
             if (std::optional<ExpandedTree> t = expander.scatteredTree(size_t(i), plan, id - scene.scatter[size_t(i)].firstId))
@@ -403,6 +417,11 @@ bool hasTree(const Scene& scene, uint32_t id)
     for (const Tree& t : scene.trees)
         if (t.id == id)
             return true;
+    if (!scene.paint.empty()) {
+        std::vector<LoadError> errors;
+        std::optional<PlacedTree> p = detail::placedTree(scene, id, {}, errors);
+        return p && !p->excluded;
+    }
     return scatterOf(scene, id) >= 0;
 }
 
@@ -426,6 +445,18 @@ UniqueTreeResult uniqueTree(const Scene& scene, uint32_t id, const std::string& 
         out = *tree;
         species = tree->species ? findSpecies(scene, *tree->species) : nullptr;
         seed = treeSeed(scene, *tree);
+    } else if (!scene.paint.empty()) {
+        if (std::optional<PlacedTree> p = detail::placedTree(scene, id, fileName, result.errors); p && !p->excluded) {
+            species = p->species;
+            out.id = id;
+            out.position = p->position;
+            out.species = species->name;
+            seed = p->seed;
+            result.scatter = p->scatter;
+            result.stroke = p->stroke;
+        }
+        if (!result.errors.empty())
+            return result;
     } else {
         if (int i = scatterOf(scene, id); i >= 0) {
             ScatterPlan plan = planScatter(scene, size_t(i), fileName, result.errors);
@@ -453,7 +484,8 @@ UniqueTreeResult uniqueTree(const Scene& scene, uint32_t id, const std::string& 
         if (!out.scale)
             out.scale = double(in.scale);
     }
-    out.volumes = speciesTreeVolumes(*species, in.templateSeed);
+    out.volumes = speciesTreeVolumes(*species, in.templateSeed, out.age);
+    out.age.reset(); // the volumes have the tree's size now
     result.tree = std::move(out);
     return result;
 }

@@ -48,13 +48,15 @@ ExpandResult expandTree(const Scene& scene, uint32_t id, const std::string& file
 // spec (growth::sameSpec). Sorted. What a scene-wide command (ApplyResult::wholeScene) changed.
 std::vector<uint32_t> changedTrees(const std::vector<ExpandedTree>& before, const std::vector<ExpandedTree>& after);
 
-// True when the Document has a tree `id`: an explicit one, or a scattered one not excluded.
+// True when the Document has a tree `id`: an explicit one, or a scattered or painted one not excluded
+// (nor erased or thinned by a stroke). With brush strokes, a painted id costs evaluating them.
 bool hasTree(const Scene& scene, uint32_t id);
 
 struct UniqueTreeResult {
     std::optional<Tree> tree;      // unset exactly when errors is not empty
     int treeIndex = -1;            // the explicit tree it is (or replaces) in scene.trees, or -1
     int scatter = -1;              // the scatter that placed it, for a scattered tree; else -1
+    int stroke = -1;               // the paint stroke that placed it, for a painted tree; else -1
     std::vector<LoadError> errors;
 };
 
@@ -78,12 +80,17 @@ std::vector<growth::Volume> toGrowthVolumes(const std::vector<Volume>& volumes);
 
 // speciesVolumes() as Document volumes (floats widened to double, so toGrowthVolumes() of them is
 // bit-identical to speciesVolumes()): generated frusta, level k > 0 stacked on k - 1, tropisms fixed.
-std::vector<Volume> speciesTreeVolumes(const Species& species, uint64_t seed);
+std::vector<Volume> speciesTreeVolumes(const Species& species, uint64_t seed, std::optional<double> age = std::nullopt);
 
 // A species tree's volumes drawn from Pcg32(hash64(seed, 0x5bec1e5)): the stack count, then per level
 // height, bottom width, top width, tilt, lean azimuth, gravitropism and phototropism, in that order.
 // Level 0 grows from the origin, level k > 0 from the top centre of level k - 1 (stacked on it).
-std::vector<growth::Volume> speciesVolumes(const Species& species, uint64_t seed);
+// At an age (`age`, else speciesAge()): heights and widths times age^0.7, bud counts times age^0.5.
+std::vector<growth::Volume> speciesVolumes(const Species& species, uint64_t seed, std::optional<double> age = std::nullopt);
+
+// The age a species gives a tree of template seed `seed`: drawn from Pcg32(hash64(seed, 0xa9e5)) in the
+// species' age range; nullopt when the species has none (the template at its full size).
+std::optional<double> speciesAge(const Species& species, uint64_t seed);
 
 // FNV-1a 64 of a species name: seeds its templates (hash64(hash64(sceneSeed, this), variant)).
 uint64_t nameHash(std::string_view name);

@@ -23,4 +23,10 @@ uint64_t scatterSeed(const Scene& scene, size_t scatterIndex)
     return s.seed ? *s.seed : growth::hash64(scene.seed, 0x5ca77e70ull + scatterIndex);
 }
 
+uint64_t strokeSeed(const Scene& scene, size_t strokeIndex)
+{
+    const Stroke& s = scene.paint[strokeIndex];
+    return s.seed ? *s.seed : growth::hash64(scene.seed, 0x9a1a7000ull + strokeIndex);
+}
+
 } // namespace scene

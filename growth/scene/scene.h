@@ -125,12 +125,25 @@ struct Bark {
     bool operator==(const Bark&) const = default;
 };
 
+// Where a species' trees may stand, for scatters and paint strokes (scenes/README.md, "Placement rules").
+// Ranges are hard limits; softEdge thins the density toward their ends.
+struct Placement {
+    std::optional<Range> altitude; // ground height, world metres
+    std::optional<Range> slope;    // ground slope, degrees [0, 90]
+    double moisture = 0;           // [-1, 1]: > 0 prefers wet valleys, < 0 dry ridges (terrain curvature)
+    double softEdge = 0;           // [0, 0.5]: fraction of each range's width over which density fades to 0
+    double clustering = 0;         // [0, 1]: fraction of darts thrown near trees of the same species
+    bool operator==(const Placement&) const = default;
+};
+
 struct Species {
     std::string name;                    // [A-Za-z0-9_-]{1,64}, unique in the scene
     int variants = 0;                    // 0: every tree unique; K in [1, 4096]: K shared grown templates
     IntRange stackCount = {1, 1};        // stacked volumes per tree, [1, 16], max <= volumes.size()
     std::vector<VolumeTemplate> volumes; // 1..16; template k gives stack level k
     Bark bark;
+    std::optional<Placement> placement;  // none: placed anywhere (scatters as before)
+    std::optional<Range> age;            // [0.05, 1] drawn per tree (per template with variants); 1 = as written
     // Set when the scene referenced a preset file: the path as written (relative to the scene file).
     // The fields above then hold the preset's content, and saving writes only this reference.
     std::optional<std::string> preset;
@@ -148,6 +161,7 @@ struct Tree {
     // Format version 2: a tree made by sketching (growth/sketch/, docs/sketch-model.md) instead of from
     // volumes or a species; then volumes is empty and species unset.
     std::optional<sketch::SketchTree> sketch;
+    std::optional<double> age;          // [0.05, 1], a species tree only (no volumes, no sketch): its size class
     bool operator==(const Tree&) const = default;
 };
 
@@ -176,6 +190,28 @@ struct Scatter {
     // Placement and species choices are made for them all the same, so no other tree moves.
     std::vector<uint32_t> exclude;
     bool operator==(const Scatter&) const = default;
+};
+
+// A brush stroke (scenes/README.md, "Painting"): its swath is the union of discs of `radius` centred on
+// the polyline `path`. Strokes apply in order, after the scatters.
+enum class StrokeKind : uint8_t { Paint, Erase, Thin, Reseed };
+
+struct Stroke {
+    StrokeKind kind = StrokeKind::Paint;
+    std::vector<Vec2> path;              // 1..4096 world [x, z] points on the terrain
+    double radius = 10;                  // metres, (0, 1000]
+    // Paint only:
+    double falloff = 0.5;                // [0, 1]: fraction of the radius over which acceptance fades to the edge
+    double density = 100;                // trees per hectare, (0, 10000]
+    double minDistance = 4;              // metres, (0, 1000], against every tree already there
+    std::vector<SpeciesWeight> species;  // non-empty, sorted by name
+    uint32_t firstId = 0;                // dart k gives tree firstId + k (paintDarts() darts)
+    std::vector<uint32_t> exclude;       // painted ids not grown (deleted or made explicit), increasing
+    // Thin only: the fraction of the trees under it removed.
+    double fraction = 0.5;               // (0, 1]
+    // Paint, thin, reseed: default hash64(scene seed, 0x9a1a7000 + stroke index).
+    std::optional<uint64_t> seed;
+    bool operator==(const Stroke&) const = default;
 };
 
 struct Terrain {
@@ -208,6 +244,7 @@ struct Scene {
     std::vector<Species> species;
     std::vector<Tree> trees;
     std::vector<Scatter> scatter;
+    std::vector<Stroke> paint; // brush strokes, applied in order
     bool operator==(const Scene&) const = default;
 };
 
@@ -219,5 +256,8 @@ uint64_t treeSeed(const Scene& scene, const Tree& tree);
 
 // A scatter's seed: its own, else hash64(scene.seed, 0x5ca77e70 + index).
 uint64_t scatterSeed(const Scene& scene, size_t scatterIndex);
+
+// A stroke's seed: its own, else hash64(scene.seed, 0x9a1a7000 + index).
+uint64_t strokeSeed(const Scene& scene, size_t strokeIndex);
 
 } // namespace scene

@@ -1,4 +1,6 @@
 #include "load_parts.h"
+#include "paint.h"
+#include "paint_json.h"
 #include "tree_reader.h"
 
 #include <algorithm>
@@ -23,7 +25,7 @@ public:
         if (!readHeader(r_, root, "sylva-scene", kSceneFormatVersion, &version_))
             return;
         r_.object(root, "", {"format", "version", "seed", "branchBudget", "light", "terrain", "cameras", "species",
-                             "trees", "scatter"});
+                             "trees", "scatter", "paint"});
         r_.field(root, "", "seed", false, [&](const Json& v, const std::string& p) { return r_.u64(v, p, scene_.seed); });
         r_.field(root, "", "branchBudget", false,
                  [&](const Json& v, const std::string& p) { return r_.integer(v, p, 1, kMaxBudget, scene_.branchBudget); });
@@ -33,6 +35,7 @@ public:
         readArray(root, "species", [&](const Json& v, const std::string& p) { readSpecies(v, p); });
         readArray(root, "trees", [&](const Json& v, const std::string& p) { readTree(v, p); });
         readArray(root, "scatter", [&](const Json& v, const std::string& p) { readScatter(v, p); });
+        r_.field(root, "", "paint", false, [&](const Json& v, const std::string& p) { return readPaint(v, p); });
         checkIds();
     }
 
@@ -203,6 +206,36 @@ private:
         scene_.scatter.push_back(std::move(s));
     }
 
+    // Brush strokes; a paint stroke's ids join the scatters' in checkIds().
+    bool readPaint(const Json& v, const std::string& p)
+    {
+        if (!r_.array(v, p, "paint", kMaxStrokes, "strokes"))
+            return false;
+        size_t points = 0;
+        int64_t darts = 0;
+        for (size_t i = 0; i < v.size(); ++i) {
+            const std::string sp = idx(p, i);
+            Stroke s;
+            size_t before = errors_.size();
+            if (!readStroke(r_, v[i], sp, {scene_.terrain, declaredSpecies_}, s))
+                continue;
+            points += s.path.size();
+            if (errors_.size() == before && s.kind == StrokeKind::Paint) {
+                const int64_t n = paintDarts(s);
+                darts += n;
+                if (n > 0)
+                    scatterIds_.push_back({s.firstId, uint64_t(s.firstId) + uint64_t(n) - 1, sp, s.exclude});
+            }
+            scene_.paint.push_back(std::move(s));
+        }
+        if (points > kMaxPaintPoints)
+            r_.error(p, "the strokes have " + std::to_string(points) + " path points in all: at most " + std::to_string(kMaxPaintPoints));
+        if (darts > kMaxPaintDarts)
+            r_.error(p, "the paint strokes throw " + std::to_string(darts) + " darts in all: at most " +
+                            std::to_string(kMaxPaintDarts) + " (lower their density, or shorten them)");
+        return true;
+    }
+
     bool readArea(const Json& v, const std::string& p, Scatter& s)
     {
         if (!r_.object(v, p, {"center", "size"}))
@@ -299,7 +332,7 @@ private:
                 if (id >= s.first && id <= s.last && !std::binary_search(s.exclude.begin(), s.exclude.end(), id))
                     r_.error(key(ptr, "id"), "tree id " + std::to_string(id) + " is also given to a tree of " + s.ptr +
                                                  " (ids " + std::to_string(s.first) + ".." + std::to_string(s.last) +
-                                                 "; list it in the scatter's \"exclude\" to replace that tree)");
+                                                 "; list it in its \"exclude\" to replace that tree)");
         }
         for (size_t b = 0; b < scatterIds_.size(); ++b)
             for (size_t a = 0; a < b; ++a) {

@@ -2,6 +2,7 @@
 
 #include "growth_param_json.h"
 #include "json_write.h"
+#include "paint_json.h"
 #include "scene_json.h"
 #include "sketch_json.h"
 
@@ -43,6 +44,10 @@ Json speciesBody(const Species& s)
     o["volumes"] = std::move(vs);
     if (s.bark != Bark{})
         o["bark"] = Json{{"color", vecJson(s.bark.color)}};
+    if (s.placement)
+        o["placement"] = detail::placementJson(*s.placement);
+    if (s.age)
+        o["age"] = minMaxJson(*s.age);
     return o;
 }
 
@@ -93,6 +98,8 @@ Json tree(const Tree& t, bool sketchBody = true)
     }
     if (t.sketch)
         j["sketch"] = sketchBody ? detail::sketchJson(*t.sketch) : Json::object();
+    if (t.age)
+        j["age"] = *t.age;
     return j;
 }
 
@@ -166,6 +173,12 @@ Json toJson(const Scene& s)
             ss.push_back(std::move(j));
         }
         o["scatter"] = std::move(ss);
+    }
+    if (!s.paint.empty()) {
+        Json ps = Json::array();
+        for (const Stroke& st : s.paint)
+            ps.push_back(detail::strokeJson(st));
+        o["paint"] = std::move(ps);
     }
     return o;
 }

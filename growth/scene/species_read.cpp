@@ -1,6 +1,7 @@
 #include "growth_param_json.h"
 #include "growth_param_table.h"
 #include "load_parts.h"
+#include "paint_json.h"
 
 namespace scene::detail {
 namespace {
@@ -37,7 +38,7 @@ bool readTemplate(Reader& r, const Json& j, const std::string& ptr, int budget, 
 
 bool readSpeciesBody(Reader& r, const Json& j, const std::string& ptr, int budget, Species& s)
 {
-    if (!r.object(j, ptr, {"name", "variants", "stackCount", "volumes", "bark"}))
+    if (!r.object(j, ptr, {"name", "variants", "stackCount", "volumes", "bark", "placement", "age"}))
         return false;
     r.field(j, ptr, "name", true, [&](const Json& v, const std::string& p) {
         if (!r.string(v, p, s.name))
@@ -69,6 +70,8 @@ bool readSpeciesBody(Reader& r, const Json& j, const std::string& ptr, int budge
         r.field(v, p, "color", false, [&](const Json& x, const std::string& q) { return r.vec(x, q, kUnit, s.bark.color); });
         return true;
     });
+    r.optional(j, ptr, "placement", s.placement, [&](const Json& v, const std::string& p, Placement& x) { return readPlacement(r, v, p, x); });
+    r.optional(j, ptr, "age", s.age, [&](const Json& v, const std::string& p, Range& x) { return r.range(v, p, kAge, x); });
     return true;
 }
 

@@ -1,6 +1,7 @@
 #include "growth_param_json.h"
 #include "growth_param_table.h"
 #include "load_parts.h"
+#include "paint_json.h"
 #include "scene_json.h"
 #include "sketch_json.h"
 #include "terrain.h"
@@ -221,7 +222,7 @@ void TreeReader::checkVolumeGraph(const std::vector<Volume>& vs, const std::vect
 
 bool TreeReader::readTree(const Json& j, const std::string& ptr, Tree& t, bool& idOk)
 {
-    if (!r_.object(j, ptr, {"id", "position", "seed", "rotation", "scale", "species", "volumes", "sketch"}))
+    if (!r_.object(j, ptr, {"id", "position", "seed", "rotation", "scale", "species", "volumes", "sketch", "age"}))
         return false;
     idOk = r_.field(j, ptr, "id", true, [&](const Json& v, const std::string& p) { return r_.u32(v, p, t.id); });
     r_.field(j, ptr, "position", true, [&](const Json& v, const std::string& p) {
@@ -277,6 +278,9 @@ bool TreeReader::readTree(const Json& j, const std::string& ptr, Tree& t, bool& 
     });
     if (!j.contains("volumes") && !j.contains("species") && !j.contains("sketch"))
         r_.error(ptr, "needs a species, volumes or a sketch");
+    r_.optNumber(j, ptr, "age", kAge, t.age);
+    if (j.contains("age") && (j.contains("volumes") || j.contains("sketch")))
+        r_.error(key(ptr, "age"), "only a tree grown from its species has an age (own volumes have their size)");
     return true;
 }
 
