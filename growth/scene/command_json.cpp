@@ -4,6 +4,7 @@
 #include "json_reader.h"
 #include "load_parts.h"
 #include "overloaded.h"
+#include "paint_json.h"
 #include "scene_json.h"
 #include "scene_load.h"
 #include "sketch_json.h"
@@ -228,6 +229,31 @@ private:
                 return false;
             if (!detail::validSpeciesName(out)) {
                 r_.error(p, "species names are 1-64 characters of A-Z a-z 0-9 _ -, got \"" + out + "\"");
+                return false;
+            }
+            return true;
+        });
+    }
+
+    bool brushStroke(const Json& j, const std::string& ptr, Command& out)
+    {
+        r_.object(j, ptr, {"op", "stroke"});
+        BrushStroke c;
+        bool ok = r_.field(j, ptr, "stroke", true, [&](const Json& v, const std::string& p) {
+            return detail::readStroke(r_, v, p, {context_.terrain, species_}, c.stroke);
+        });
+        out = c;
+        return ok;
+    }
+
+    bool placeTree(const Json& j, const std::string& ptr, Command& out)
+    {
+        return command<PlaceTree>(j, ptr, {"op", "tree", "position", "rotation", "scale"}, out, [&](PlaceTree& c) {
+            r_.optional(j, ptr, "position", c.position, [&](const Json& v, const std::string& p, Vec2& x) { return r_.vec(v, p, detail::kWorld, x); });
+            r_.optNumber(j, ptr, "rotation", {-360, 360}, c.rotation);
+            r_.optNumber(j, ptr, "scale", {0, 100, true}, c.scale);
+            if (!c.position && !c.rotation && !c.scale) {
+                r_.error(ptr, "give a position, rotation or scale");
                 return false;
             }
             return true;
@@ -463,6 +489,7 @@ std::span<const ScriptReader::CommandReader> ScriptReader::commandReaders()
         {"addSpecies", &ScriptReader::addSpecies},     {"setSpecies", &ScriptReader::setSpecies},
         {"renameSpecies", &ScriptReader::renameSpecies}, {"deleteSpecies", &ScriptReader::deleteSpecies},
         {"deriveSpecies", &ScriptReader::deriveSpecies},
+        {"brushStroke", &ScriptReader::brushStroke},   {"placeTree", &ScriptReader::placeTree},
     };
     return readers;
 }
@@ -583,6 +610,16 @@ Out commandJson(const Command& command)
                        o["tree"] = c.tree;
                        o["name"] = c.name;
                        o["spread"] = c.spread;
+                   },
+                   [&](const BrushStroke& c) { o["stroke"] = detail::strokeJson(c.stroke); },
+                   [&](const PlaceTree& c) {
+                       o["tree"] = c.tree;
+                       if (c.position)
+                           o["position"] = detail::vecJson(*c.position);
+                       if (c.rotation)
+                           o["rotation"] = *c.rotation;
+                       if (c.scale)
+                           o["scale"] = *c.scale;
                    },
                },
                command);

@@ -1,6 +1,8 @@
 #include "edit_command.h"
 
+#include "brush_commands.h"
 #include "expand.h"
+#include "paint.h"
 #include "overloaded.h"
 #include "scene_load.h"
 #include "species_commands.h"
@@ -124,6 +126,8 @@ public:
                                     [&](const RenameSpecies& c) { return applySpecies(scene_, c, options_, result_); },
                                     [&](const DeleteSpecies& c) { return applySpecies(scene_, c, options_, result_); },
                                     [&](const DeriveSpecies& c) { return applySpecies(scene_, c, options_, result_); },
+                                    [&](const BrushStroke& c) { return detail::applyBrushStroke(scene_, c, options_, result_); },
+                                    [&](const PlaceTree& c) { return detail::applyPlaceTree(scene_, c, options_, result_); },
                                 },
                                 command);
         if (!result_.ok)
@@ -137,6 +141,7 @@ private:
         Tree tree;
         int treeIndex = -1; // its slot in scene.trees, or -1 when it is a scattered tree
         int scatter = -1;   // the scatter to exclude it from when it is one
+        int stroke = -1;    // the paint stroke to exclude it from when it is a painted tree
     };
 
     bool fail(const std::string& field, std::string reason)
@@ -158,7 +163,7 @@ private:
             fail("/tree", u.errors.empty() ? "no tree with id " + std::to_string(id) : u.errors[0].reason);
             return std::nullopt;
         }
-        return Editing{std::move(*u.tree), u.treeIndex, u.scatter};
+        return Editing{std::move(*u.tree), u.treeIndex, u.scatter, u.stroke};
     }
 
     bool volumeIndex(const Tree& t, int volume)
@@ -188,6 +193,8 @@ private:
         }
         if (e.scatter >= 0)
             exclude(size_t(e.scatter), e.tree.id);
+        if (e.stroke >= 0)
+            detail::excludeFromStroke(scene_, size_t(e.stroke), e.tree.id, result_.revert);
         scene_.trees.push_back(std::move(*check.tree));
         result_.revert.steps.push_back({Revert::Step::Kind::RemoveTree, slot, {}, {}, {}});
         return true;
@@ -292,9 +299,9 @@ private:
 
     bool addTree(const AddTree& c)
     {
-        if (hasTree(scene_, c.tree.id))
+        if (idTaken(scene_, c.tree.id))
             return fail("/tree/id", "tree id " + std::to_string(c.tree.id) + " is taken");
-        Editing e{c.tree, -1, -1};
+        Editing e{c.tree, -1, -1, -1};
         return commit(e);
     }
 
@@ -315,6 +322,10 @@ private:
                 exclude(i, c.tree);
                 return true;
             }
+        }
+        if (int s = detail::strokeOf(scene_, c.tree); s >= 0) {
+            detail::excludeFromStroke(scene_, size_t(s), c.tree, result_.revert);
+            return true;
         }
         return fail("/tree", "no tree with id " + std::to_string(c.tree));
     }
@@ -358,6 +369,8 @@ const char* commandName(const Command& command)
                           [](const RenameSpecies&) { return "renameSpecies"; },
                           [](const DeleteSpecies&) { return "deleteSpecies"; },
                           [](const DeriveSpecies&) { return "deriveSpecies"; },
+                          [](const BrushStroke&) { return "brushStroke"; },
+                          [](const PlaceTree&) { return "placeTree"; },
                       },
                       command);
 }
@@ -372,6 +385,7 @@ std::optional<uint32_t> commandTree(const Command& command)
                           [](const AddTree& c) -> std::optional<uint32_t> { return c.tree.id; },
                           [](const SetTerrain&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const TerrainStroke&) -> std::optional<uint32_t> { return std::nullopt; },
+                          [](const BrushStroke&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const auto& c) -> std::optional<uint32_t> {
                               if constexpr (isSpeciesCommand<std::decay_t<decltype(c)>>)
                                   return std::nullopt; // scene-wide (deriveSpecies changes no tree)

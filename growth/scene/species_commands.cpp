@@ -94,7 +94,8 @@ void restoreSpeciesList(Scene& scene, ApplyResult& result)
 struct SpeciesUsers {
     std::vector<size_t> scatters;
     std::vector<uint32_t> trees;
-    bool any() const { return !scatters.empty() || !trees.empty(); }
+    std::vector<size_t> strokes; // paint strokes
+    bool any() const { return !scatters.empty() || !trees.empty() || !strokes.empty(); }
 };
 
 SpeciesUsers usersOf(const Scene& scene, const std::string& name)
@@ -107,6 +108,10 @@ SpeciesUsers usersOf(const Scene& scene, const std::string& name)
     for (const Tree& t : scene.trees)
         if (t.species == name)
             u.trees.push_back(t.id);
+    for (size_t i = 0; i < scene.paint.size(); ++i)
+        for (const SpeciesWeight& w : scene.paint[i].species)
+            if (w.species == name)
+                u.strokes.push_back(i);
     return u;
 }
 
@@ -267,28 +272,36 @@ bool applySpecies(Scene& scene, const RenameSpecies& c, const ApplyOptions& o, A
     for (size_t t = 0; t < scene.trees.size(); ++t)
         if (scene.trees[t].species == c.name)
             trees.push_back(t);
-    std::vector<std::pair<size_t, std::vector<SpeciesWeight>>> weights;
-    for (size_t k : usersOf(scene, c.name).scatters)
+    std::vector<std::pair<size_t, std::vector<SpeciesWeight>>> weights, strokes;
+    const SpeciesUsers users = usersOf(scene, c.name);
+    for (size_t k : users.scatters)
         weights.push_back({k, scene.scatter[k].species});
+    for (size_t k : users.strokes)
+        strokes.push_back({k, scene.paint[k].species});
     result.revert.steps.push_back({Revert::Step::Kind::Restore, 0, {}, {},
-                                   [i, old = scene.species[size_t(i)], trees, weights](Scene& sc) {
+                                   [i, old = scene.species[size_t(i)], trees, weights, strokes](Scene& sc) {
                                        sc.species[size_t(i)] = old;
                                        for (size_t t : trees)
                                            sc.trees[t].species = old.name;
                                        for (const auto& [k, w] : weights)
                                            sc.scatter[k].species = w;
+                                       for (const auto& [k, w] : strokes)
+                                           sc.paint[k].species = w;
                                    }});
     scene.species[size_t(i)] = std::move(renamed);
     for (size_t t : trees)
         scene.trees[t].species = c.to;
-    for (const auto& entry : weights) {
-        std::vector<SpeciesWeight>& w = scene.scatter[entry.first].species;
+    auto rename = [&](std::vector<SpeciesWeight>& w) {
         for (SpeciesWeight& x : w)
             if (x.species == c.name)
                 x.species = c.to;
-        // Sorted by name, as the loader gives them (the draw order is by seed name: expand.cpp).
+        // Sorted by name, as the loader gives them (the draw order is by seed name: scatter_plan.cpp, paint.cpp).
         std::sort(w.begin(), w.end(), [](const SpeciesWeight& a, const SpeciesWeight& b) { return a.species < b.species; });
-    }
+    };
+    for (const auto& entry : weights)
+        rename(scene.scatter[entry.first].species);
+    for (const auto& entry : strokes)
+        rename(scene.paint[entry.first].species);
     return true;
 }
 
@@ -306,6 +319,9 @@ bool applySpecies(Scene& scene, const DeleteSpecies& c, const ApplyOptions& o, A
         if (!users.trees.empty())
             what += (what.empty() ? "" : " and ") + std::string(users.trees.size() == 1 ? "tree " : "trees ") +
                     listed(users.trees, [](uint32_t id) { return std::to_string(id); });
+        if (!users.strokes.empty())
+            what += (what.empty() ? "" : " and ") + std::string(users.strokes.size() == 1 ? "paint stroke " : "paint strokes ") +
+                    listed(users.strokes, [](size_t k) { return std::to_string(k); });
         return fail(result, o, "/name",
                     "species \"" + c.name + "\" is still used by " + what +
                         ": give them another species or delete them first");
