@@ -23,6 +23,7 @@ add_library(sylva_scene STATIC
   expand.cpp
   edit_command.cpp
   terrain_commands.cpp
+  understory_commands.cpp
   edit_history.cpp
   command_json.cpp
 )

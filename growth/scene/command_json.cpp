@@ -7,6 +7,7 @@
 #include "sketch_json.h"
 #include "terrain_json.h"
 #include "tree_reader.h"
+#include "understory_json.h"
 
 #include <set>
 #include <span>
@@ -327,6 +328,41 @@ private:
         return ok;
     }
 
+    // The understory commands: no tree; layer and stroke objects as in the document ("Understory").
+    bool setUnderstoryLayer(const Json& j, const std::string& ptr, Command& out)
+    {
+        r_.object(j, ptr, {"op", "layer"});
+        SetUnderstoryLayer c;
+        bool ok = r_.field(j, ptr, "layer", true, [&](const Json& v, const std::string& p) {
+            return detail::readUnderstoryLayer(r_, v, p, {}, c.layer);
+        });
+        out = c;
+        return ok;
+    }
+
+    bool deleteUnderstoryLayer(const Json& j, const std::string& ptr, Command& out)
+    {
+        r_.object(j, ptr, {"op", "name"});
+        DeleteUnderstoryLayer c;
+        bool ok = r_.field(j, ptr, "name", true,
+                           [&](const Json& v, const std::string& p) { return detail::readLayerName(r_, v, p, c.name); });
+        out = c;
+        return ok;
+    }
+
+    bool understoryStroke(const Json& j, const std::string& ptr, Command& out)
+    {
+        r_.object(j, ptr, {"op", "layer", "stroke"});
+        UnderstoryStroke c;
+        bool ok = r_.field(j, ptr, "layer", true,
+                           [&](const Json& v, const std::string& p) { return detail::readLayerName(r_, v, p, c.layer); });
+        ok = r_.field(j, ptr, "stroke", true,
+                      [&](const Json& v, const std::string& p) { return detail::readCoverStroke(r_, v, p, c.stroke); }) &&
+             ok;
+        out = c;
+        return ok;
+    }
+
     struct CommandReader {
         const char* op;
         bool (ScriptReader::*read)(const Json&, const std::string&, Command&);
@@ -353,6 +389,9 @@ std::span<const ScriptReader::CommandReader> ScriptReader::commandReaders()
         {"sketchLeaves", &ScriptReader::sketchLeaves}, {"sketchTwig", &ScriptReader::sketchTwig},
         {"envelope", &ScriptReader::envelope},         {"sketchLeafShape", &ScriptReader::sketchLeafShape},
         {"setTerrain", &ScriptReader::setTerrain},     {"terrainStroke", &ScriptReader::terrainStroke},
+        {"setUnderstoryLayer", &ScriptReader::setUnderstoryLayer},
+        {"deleteUnderstoryLayer", &ScriptReader::deleteUnderstoryLayer},
+        {"understoryStroke", &ScriptReader::understoryStroke},
     };
     return readers;
 }
@@ -457,6 +496,12 @@ Out commandJson(const Command& command)
                    [&](const SketchEdit& c) { sketchInto(o, c); },
                    [&](const SetTerrain& c) { setTerrainInto(o, c); },
                    [&](const TerrainStroke& c) { o["edit"] = detail::terrainEditJson(c.edit); },
+                   [&](const SetUnderstoryLayer& c) { o["layer"] = detail::understoryLayerJson(c.layer); },
+                   [&](const DeleteUnderstoryLayer& c) { o["name"] = c.name; },
+                   [&](const UnderstoryStroke& c) {
+                       o["layer"] = c.layer;
+                       o["stroke"] = detail::coverStrokeJson(c.stroke);
+                   },
                },
                command);
     return o;

@@ -5,6 +5,7 @@
 #include "scene_load.h"
 #include "terrain.h"
 #include "terrain_commands.h"
+#include "understory_commands.h"
 
 #include "growth/sketch/sketch_camera.h"
 #include "growth/sketch/leaf_shape.h"
@@ -118,6 +119,9 @@ public:
                                     [&](const SketchEdit& c) { return sketchEdit(c); },
                                     [&](const SetTerrain& c) { return done(detail::setTerrain(scene_, c, result_.revert)); },
                                     [&](const TerrainStroke& c) { return done(detail::terrainStroke(scene_, c, result_.revert)); },
+                                    [&](const SetUnderstoryLayer& c) { return done(detail::setUnderstoryLayer(scene_, c, result_.revert)); },
+                                    [&](const DeleteUnderstoryLayer& c) { return done(detail::deleteUnderstoryLayer(scene_, c, result_.revert)); },
+                                    [&](const UnderstoryStroke& c) { return done(detail::understoryStroke(scene_, c, result_.revert)); },
                                 },
                                 command);
         if (!result_.ok)
@@ -347,6 +351,9 @@ const char* commandName(const Command& command)
                           [](const SketchEdit& c) { return sketchOpName(c.op); },
                           [](const SetTerrain&) { return "setTerrain"; },
                           [](const TerrainStroke&) { return "terrainStroke"; },
+                          [](const SetUnderstoryLayer&) { return "setUnderstoryLayer"; },
+                          [](const DeleteUnderstoryLayer&) { return "deleteUnderstoryLayer"; },
+                          [](const UnderstoryStroke&) { return "understoryStroke"; },
                       },
                       command);
 }
@@ -361,6 +368,9 @@ std::optional<uint32_t> commandTree(const Command& command)
                           [](const AddTree& c) -> std::optional<uint32_t> { return c.tree.id; },
                           [](const SetTerrain&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const TerrainStroke&) -> std::optional<uint32_t> { return std::nullopt; },
+                          [](const SetUnderstoryLayer&) -> std::optional<uint32_t> { return std::nullopt; },
+                          [](const DeleteUnderstoryLayer&) -> std::optional<uint32_t> { return std::nullopt; },
+                          [](const UnderstoryStroke&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const auto& c) -> std::optional<uint32_t> { return c.tree; },
                       },
                       command);

@@ -125,6 +125,25 @@ struct TerrainStroke {
     bool operator==(const TerrainStroke&) const = default;
 };
 
+// Scene-wide understory commands (understory_commands.cpp): the ground cover changes, no tree does.
+// Adds the layer when no layer has its name, else replaces that layer (its place in the list stays).
+struct SetUnderstoryLayer {
+    UnderstoryLayer layer;
+    bool operator==(const SetUnderstoryLayer&) const = default;
+};
+
+struct DeleteUnderstoryLayer {
+    std::string name;
+    bool operator==(const DeleteUnderstoryLayer&) const = default;
+};
+
+// Appends one brush stroke to layer `layer`'s strokes.
+struct UnderstoryStroke {
+    std::string layer;
+    CoverStroke stroke;
+    bool operator==(const UnderstoryStroke&) const = default;
+};
+
 // A camera given in world metres as tree `tree` sees it (tree-local: the inverse of the placement the
 // renderer applies: base on the terrain, rotation about +Y, uniform scale). What SketchEdit does with
 // its camera; the window uses it to preview what a stroke will do.
@@ -135,7 +154,8 @@ sketch::SketchCamera treeLocalSketchCamera(const Scene& scene, const Tree& tree,
 const char* sketchOpName(SketchOp op);
 
 using Command = std::variant<SetVolume, MoveVolume, SetVolumeParams, AddVolume, DeleteVolume, SetTreeSeed, AddTree,
-                             DeleteTree, SketchEdit, SetTerrain, TerrainStroke>;
+                             DeleteTree, SketchEdit, SetTerrain, TerrainStroke, SetUnderstoryLayer,
+                             DeleteUnderstoryLayer, UnderstoryStroke>;
 
 // The command's name in scripts ("setVolume", ...).
 const char* commandName(const Command& command);

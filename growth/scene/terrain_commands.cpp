@@ -5,6 +5,7 @@
 #include "scene_save.h"
 #include "terrain.h"
 #include "terrain_json.h"
+#include "understory_json.h"
 
 #include <utility>
 
@@ -78,6 +79,8 @@ std::optional<CommandFailure> setTerrain(Scene& scene, const SetTerrain& c, Reve
         t.seed = c.seed;
     if (std::optional<CommandFailure> f = checkValues(t))
         return f;
+    if (std::optional<std::string> bound = tuftBoundError(scene.understory, t)) // a larger terrain, more tufts
+        return failure("/size", *bound);
     Terrain old = std::exchange(scene.terrain, std::move(t));
     if (c.size && scene.terrain.size != old.size)
         if (std::optional<CommandFailure> f = checkPlacement(scene)) {

@@ -25,7 +25,9 @@ bool readKind(Reader& r, const Json& v, const std::string& p, CoverKind& kind)
     return true;
 }
 
-bool readStroke(Reader& r, const Json& j, const std::string& ptr, CoverStroke& s)
+} // namespace
+
+bool readCoverStroke(Reader& r, const Json& j, const std::string& ptr, CoverStroke& s)
 {
     if (!r.object(j, ptr, {"mode", "path", "radius", "falloff"}))
         return false;
@@ -58,6 +60,19 @@ bool readStroke(Reader& r, const Json& j, const std::string& ptr, CoverStroke& s
     return ok;
 }
 
+bool readLayerName(Reader& r, const Json& v, const std::string& p, std::string& name)
+{
+    if (!r.string(v, p, name))
+        return false;
+    if (!validLayerName(name)) {
+        r.error(p, "layer names are 1-64 characters of A-Z a-z 0-9 _ -, got \"" + name + "\"");
+        return false;
+    }
+    return true;
+}
+
+namespace {
+
 bool readHeight(Reader& r, const Json& v, const std::string& p, std::array<double, 2>& h)
 {
     Range range;
@@ -67,20 +82,19 @@ bool readHeight(Reader& r, const Json& v, const std::string& p, std::array<doubl
     return true;
 }
 
-void readLayer(Reader& r, const Json& j, const std::string& ptr, std::vector<UnderstoryLayer>& out)
+} // namespace
+
+bool readUnderstoryLayer(Reader& r, const Json& j, const std::string& ptr, const std::vector<UnderstoryLayer>& others,
+                         UnderstoryLayer& l)
 {
+    const size_t errors = r.errorCount();
     if (!r.object(j, ptr, {"name", "kind", "density", "height", "width", "color", "colorJitter", "cover", "maxSlope",
                            "shade", "patchSize", "patchCover", "seed", "strokes"}))
-        return;
-    UnderstoryLayer l;
+        return false;
     r.field(j, ptr, "name", true, [&](const Json& v, const std::string& p) {
-        if (!r.string(v, p, l.name))
+        if (!readLayerName(r, v, p, l.name))
             return false;
-        if (!validLayerName(l.name)) {
-            r.error(p, "layer names are 1-64 characters of A-Z a-z 0-9 _ -, got \"" + l.name + "\"");
-            return false;
-        }
-        for (const UnderstoryLayer& other : out)
+        for (const UnderstoryLayer& other : others)
             if (other.name == l.name) {
                 r.error(p, "duplicate understory layer name \"" + l.name + "\"");
                 return false;
@@ -110,15 +124,25 @@ void readLayer(Reader& r, const Json& j, const std::string& ptr, std::vector<Und
         }
         for (size_t i = 0; i < v.size(); ++i) {
             CoverStroke s;
-            if (readStroke(r, v[i], idx(p, i), s))
+            if (readCoverStroke(r, v[i], idx(p, i), s))
                 l.strokes.push_back(std::move(s));
         }
         return true;
     });
-    out.push_back(std::move(l));
+    return r.errorCount() == errors;
 }
 
-} // namespace
+std::optional<std::string> tuftBoundError(const std::vector<UnderstoryLayer>& layers, const Terrain& terrain)
+{
+    // Placement makes at most density x area tufts a layer (cover, patches and strokes only thin it).
+    double area = terrain.size[0] * terrain.size[1], tufts = 0;
+    for (const UnderstoryLayer& l : layers)
+        tufts += l.density * area;
+    if (tufts <= kMaxTufts)
+        return std::nullopt;
+    return "the layers' densities over the " + num(terrain.size[0]) + " x " + num(terrain.size[1]) + " m terrain allow " +
+           num(std::round(tufts)) + " tufts, more than the " + num(kMaxTufts) + " the understory may hold";
+}
 
 bool readUnderstory(Reader& r, const Json& j, const std::string& ptr, const Terrain& terrain,
                     std::vector<UnderstoryLayer>& out)
@@ -132,16 +156,13 @@ bool readUnderstory(Reader& r, const Json& j, const std::string& ptr, const Terr
                          std::to_string(j.size()));
         return false;
     }
-    for (size_t i = 0; i < j.size(); ++i)
-        readLayer(r, j[i], idx(ptr, i), out);
-    // Placement makes at most density x area tufts a layer (cover, patches and strokes only thin it).
-    double area = terrain.size[0] * terrain.size[1], tufts = 0;
-    for (const UnderstoryLayer& l : out)
-        tufts += l.density * area;
-    if (tufts > kMaxTufts) {
-        r.error(ptr, "the layers' densities over the " + num(terrain.size[0]) + " x " + num(terrain.size[1]) +
-                         " m terrain allow " + num(std::round(tufts)) + " tufts, more than the " + num(kMaxTufts) +
-                         " the understory may hold");
+    for (size_t i = 0; i < j.size(); ++i) {
+        UnderstoryLayer l;
+        readUnderstoryLayer(r, j[i], idx(ptr, i), out, l);
+        out.push_back(std::move(l));
+    }
+    if (std::optional<std::string> bound = tuftBoundError(out, terrain)) {
+        r.error(ptr, *bound);
         return false;
     }
     return true;
@@ -157,7 +178,20 @@ OrderedJson pointsJson(const std::vector<std::array<double, 2>>& path)
     return a;
 }
 
-OrderedJson layerJson(const UnderstoryLayer& l)
+} // namespace
+
+OrderedJson coverStrokeJson(const CoverStroke& s)
+{
+    OrderedJson j = OrderedJson::object();
+    j["mode"] = s.remove ? "remove" : "add";
+    j["path"] = pointsJson(s.path);
+    j["radius"] = s.radius;
+    if (s.falloff != CoverStroke{}.falloff)
+        j["falloff"] = s.falloff;
+    return j;
+}
+
+OrderedJson understoryLayerJson(const UnderstoryLayer& l)
 {
     const UnderstoryLayer d;
     OrderedJson o = OrderedJson::object();
@@ -183,27 +217,18 @@ OrderedJson layerJson(const UnderstoryLayer& l)
         o["seed"] = *l.seed;
     if (!l.strokes.empty()) {
         OrderedJson ss = OrderedJson::array();
-        for (const CoverStroke& s : l.strokes) {
-            OrderedJson j = OrderedJson::object();
-            j["mode"] = s.remove ? "remove" : "add";
-            j["path"] = pointsJson(s.path);
-            j["radius"] = s.radius;
-            if (s.falloff != CoverStroke{}.falloff)
-                j["falloff"] = s.falloff;
-            ss.push_back(std::move(j));
-        }
+        for (const CoverStroke& s : l.strokes)
+            ss.push_back(coverStrokeJson(s));
         o["strokes"] = std::move(ss);
     }
     return o;
 }
 
-} // namespace
-
 OrderedJson understoryJson(const std::vector<UnderstoryLayer>& layers)
 {
     OrderedJson a = OrderedJson::array();
     for (const UnderstoryLayer& l : layers)
-        a.push_back(layerJson(l));
+        a.push_back(understoryLayerJson(l));
     return a;
 }
 
