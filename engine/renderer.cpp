@@ -314,17 +314,100 @@ void Renderer::setGroundCover(std::span<const GroundCoverMeshDesc> meshes, std::
                                 {m.leaves.begin(), m.leaves.end()}, {m.leafBlade.begin(), m.leafBlade.end()},
                                 m.boundsMin, m.boundsMax, g.castsShadows});
     }
-    coverInstances_.assign(instances.begin(), instances.end());
-    // A fixed hashed rank per instance (its index's), so thinning keeps the same tufts frame to frame.
-    coverRank_.resize(coverInstances_.size());
-    for (size_t i = 0; i < coverRank_.size(); ++i) {
-        uint64_t h = (uint64_t(i) + 0x9e3779b97f4a7c15ull) * 0xbf58476d1ce4e5b9ull;
-        h = (h ^ (h >> 31)) * 0x94d049bb133111ebull;
-        coverRank_[i] = float(double((h ^ (h >> 29)) >> 40) / double(1ull << 24));
-    }
+    setCoverInstances(instances);
     coverPlaced_ = false;
     std::vector<TreeInstanceDesc> trees(instanceDescs_.begin(), instanceDescs_.begin() + treeInstanceCount_);
     setInstances(trees);
+}
+
+bool Renderer::updateGroundCover(std::span<const GroundCoverMeshDesc> meshes, std::span<const TreeInstanceDesc> instances)
+{
+    auto same = [](const auto& a, const auto& b) {
+        return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size_bytes()) == 0);
+    };
+    if (meshes.size() != coverMeshes_.size())
+        return false;
+    for (size_t m = 0; m < meshes.size(); ++m) {
+        const TreeMeshDesc& d = meshes[m].mesh;
+        const OwnedMesh& o = coverMeshes_[m];
+        if (!same(d.vertices, std::span(o.vertices)) || !same(d.indices, std::span(o.indices)) ||
+            !same(d.leaves, std::span(o.leaves)) || !same(d.leafBlade, std::span(o.leafBlade)) ||
+            d.boundsMin != o.boundsMin || d.boundsMax != o.boundsMax || meshes[m].castsShadows != o.castsShadows)
+            return false;
+    }
+    for (const TreeInstanceDesc& d : instances)
+        if (d.mesh >= meshes.size())
+            return false;
+    // The per-slot instance buffers are written when each frame is recorded, so only the CPU lists change.
+    setCoverInstances(instances);
+    std::vector<TreeInstanceDesc> trees(instanceDescs_.begin(), instanceDescs_.begin() + treeInstanceCount_);
+    assignInstances(trees);
+    shadowsStale_ = true; // shrubs' shadows and the scene's bounds wait for edits to settle, as after updateInstances
+    return true;
+}
+
+void Renderer::setCoverInstances(std::span<const TreeInstanceDesc> instances)
+{
+    coverInstances_.assign(instances.begin(), instances.end());
+    // A fixed hashed rank per tuft, from its position, so thinning keeps the same tufts frame to frame
+    // and a tuft keeps its rank when the cover is placed again after an edit elsewhere.
+    coverRank_.resize(coverInstances_.size());
+    for (size_t i = 0; i < coverRank_.size(); ++i) {
+        uint32_t x, z;
+        std::memcpy(&x, &coverInstances_[i].position.x, 4);
+        std::memcpy(&z, &coverInstances_[i].position.z, 4);
+        uint64_t h = ((uint64_t(x) << 32 | z) + 0x9e3779b97f4a7c15ull) * 0xbf58476d1ce4e5b9ull;
+        h = (h ^ (h >> 31)) * 0x94d049bb133111ebull;
+        coverRank_[i] = float(double((h ^ (h >> 29)) >> 40) / double(1ull << 24));
+    }
+    coverTilesStale_ = true;
+}
+
+void Renderer::buildCoverTiles()
+{
+    // Square tiles of kCoverTile metres over the tufts' extent; each tile's tufts in rank order.
+    coverTiles_.clear();
+    coverTileOrder_.clear();
+    coverTilesStale_ = false;
+    const uint32_t first = treeInstanceCount_, n = uint32_t(coverInstances_.size());
+    if (!coverPlaced_ || n == 0)
+        return;
+    glm::vec2 lo(INFINITY), hi(-INFINITY);
+    for (uint32_t c = 0; c < n; ++c) {
+        lo = glm::min(lo, glm::vec2(instanceSpheres_[first + c].x, instanceSpheres_[first + c].z));
+        hi = glm::max(hi, glm::vec2(instanceSpheres_[first + c].x, instanceSpheres_[first + c].z));
+    }
+    const glm::uvec2 cells = glm::uvec2(glm::min(glm::floor((hi - lo) / kCoverTile), glm::vec2(4095))) + 1u;
+    std::vector<uint32_t> tileOf(n), start(size_t(cells.x) * cells.y + 1, 0);
+    for (uint32_t c = 0; c < n; ++c) {
+        glm::uvec2 cell = glm::min(glm::uvec2((glm::vec2(instanceSpheres_[first + c].x, instanceSpheres_[first + c].z) - lo) /
+                                              kCoverTile),
+                                   cells - 1u);
+        tileOf[c] = cell.y * cells.x + cell.x;
+        ++start[tileOf[c] + 1];
+    }
+    for (size_t t = 1; t < start.size(); ++t)
+        start[t] += start[t - 1];
+    coverTileOrder_.resize(n);
+    std::vector<uint32_t> next(start.begin(), start.end() - 1);
+    for (uint32_t c = 0; c < n; ++c)
+        coverTileOrder_[next[tileOf[c]]++] = c;
+    for (size_t t = 0; t + 1 < start.size(); ++t) {
+        if (start[t] == start[t + 1])
+            continue;
+        auto b = coverTileOrder_.begin() + start[t], e = coverTileOrder_.begin() + start[t + 1];
+        std::sort(b, e, [&](uint32_t a, uint32_t c) { return coverRank_[a] < coverRank_[c] || (coverRank_[a] == coverRank_[c] && a < c); });
+        glm::vec3 bmin(INFINITY), bmax(-INFINITY);
+        float height = 0;
+        for (auto it = b; it != e; ++it) {
+            const glm::vec4& sp = instanceSpheres_[first + *it];
+            bmin = glm::min(bmin, glm::vec3(sp) - sp.w);
+            bmax = glm::max(bmax, glm::vec3(sp) + sp.w);
+            height = std::max(height, instanceHeights_[first + *it]);
+        }
+        coverTiles_.push_back({glm::vec4(0.5f * (bmin + bmax), 0.5f * glm::length(bmax - bmin)), height, start[t],
+                               start[t + 1] - start[t]});
+    }
 }
 
 void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
@@ -445,6 +528,7 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
     instanceDescs_.clear();
     treeInstanceCount_ = 0;
     coverPlaced_ = true;
+    coverTilesStale_ = true;
     setInstances({});
     captureImpostors();
 }
@@ -481,6 +565,8 @@ void Renderer::assignInstances(std::span<const TreeInstanceDesc> instances)
     std::stable_sort(instanceOrder_.begin(), instanceOrder_.end(),
                      [&](uint32_t a, uint32_t b) { return instanceDescs_[a].mesh < instanceDescs_[b].mesh; });
     updateInstanceBounds();
+    if (coverTilesStale_)
+        buildCoverTiles(); // tiles name ground-cover instances, so only a new cover moves them
 }
 
 void Renderer::updateInstanceBounds()

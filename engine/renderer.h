@@ -111,6 +111,12 @@ public:
     // setTreeMeshes() (call this first; until then only the trees are drawn); the instances name them
     // by their index in `meshes`.
     void setGroundCover(std::span<const GroundCoverMeshDesc> meshes, std::span<const TreeInstanceDesc> instances);
+    // Replaces the ground cover's instances between frames without waiting for the GPU or a rebuild
+    // (the understory placed again, on a worker, after an edit), as updateInstances() replaces the
+    // trees'. True when `meshes` equal, by content, those setGroundCover() gave, which stay; false,
+    // changing nothing, when they differ (a layer added, removed or reshaped): the caller then calls
+    // setGroundCover() and setTreeMeshes(). Shrubs' shadows are refreshed by refreshShadowsAndImpostors().
+    bool updateGroundCover(std::span<const GroundCoverMeshDesc> meshes, std::span<const TreeInstanceDesc> instances);
     void setTerrain(const TerrainDesc& terrain);
     void setLighting(const Lighting& lighting);
     // Overlay lines for frame slot `slot` (pairs of vertices; drawn on top of the scene, depth-tested).
@@ -208,6 +214,17 @@ private:
     // buffers, for the caller to free once the commands have run.
     std::vector<Buffer> recordPendingUploads(VkCommandBuffer cmd);
     void updateInstanceBounds();
+    // Ground cover (renderer.cpp): its instances and ranks, and its tiles (culled as one, their tufts
+    // in rank order, so thinning stops at the first tuft it drops).
+    void setCoverInstances(std::span<const TreeInstanceDesc> instances);
+    void buildCoverTiles();
+    // One instance chosen for this frame: its (level, mesh, instance) as a sort key and its screen size.
+    struct Drawn {
+        uint64_t key;
+        float distance, pixels, growth;
+    };
+    void selectGroundCover(const glm::vec4 planes[6], const Camera& camera, float k, std::vector<Drawn>& drawn) const;
+    void emitDraws(std::span<const Drawn> drawn, float k);
     void renderShadowMap(VkCommandBuffer cmd, uint32_t slot);
     void cullAndSelect(const Camera& camera, float aspect, uint32_t viewportHeight, uint32_t slot);
     void drawTrees(VkCommandBuffer cmd, VkBuffer barkCommands, uint32_t barkCount, VkBuffer leafCommands,
@@ -259,6 +276,14 @@ private:
     std::vector<OwnedMesh> coverMeshes_;
     std::vector<TreeInstanceDesc> coverInstances_;
     std::vector<float> coverRank_;          // per ground-cover instance: thinned away below this fraction
+    struct CoverTile {
+        glm::vec4 sphere;       // bounds every tuft's sphere
+        float height;           // the tallest tuft's, metres
+        uint32_t first, count;  // into coverTileOrder_
+    };
+    std::vector<CoverTile> coverTiles_;
+    std::vector<uint32_t> coverTileOrder_;  // ground-cover instance indices, tile by tile, each by rank
+    bool coverTilesStale_ = true;
     uint32_t treeMeshCount_ = 0, treeInstanceCount_ = 0;
     bool coverPlaced_ = false;              // coverMeshes_ are in the arenas (meshes_ from treeMeshCount_)
 

@@ -120,84 +120,87 @@ void Renderer::buildShadowDraws(uint32_t slot)
     }
 }
 
-void Renderer::cullAndSelect(const Camera& camera, float aspect, uint32_t viewportHeight, uint32_t slot)
+namespace {
+
+bool inFrustum(const glm::vec4 planes[6], const glm::vec4& sphere)
 {
-    glm::vec4 planes[6];
-    frustumPlanes(viewProjection(camera, aspect), planes);
-    // Pixels per metre at distance 1: a tree h metres tall at distance d is h * k / d pixels.
-    const float k = 0.5f * float(viewportHeight) / std::tan(0.5f * camera.fovY);
+    for (int p = 0; p < 6; ++p)
+        if (glm::dot(glm::vec3(planes[p]), glm::vec3(sphere)) + planes[p].w <= -sphere.w)
+            return false;
+    return true;
+}
 
-    frameInstances_.clear();
-    frameBark_.clear();
-    frameLeaves_.clear();
-    lodStats_ = LodStats{};
-    std::vector<uint32_t> levelOf(instanceOrder_.size());
-    std::vector<float> distanceOf(instanceOrder_.size(), 0.0f), pixelsOf(instanceOrder_.size(), 0.0f);
-    std::vector<float> growthOf(instanceOrder_.size(), 1.0f);
-    for (size_t o = 0; o < instanceOrder_.size(); ++o) {
-        uint32_t i = instanceOrder_[o];
-        const glm::vec4& s = instanceSpheres_[i];
-        const bool cover = i >= treeInstanceCount_;
-        bool visible = true;
-        for (const glm::vec4& p : planes)
-            visible = visible && glm::dot(glm::vec3(p), glm::vec3(s)) + p.w > -s.w;
-        if (!visible) {
-            levelOf[o] = 3;
-            lodStats_.culled += !cover;
+uint64_t drawnKey(uint32_t level, uint32_t mesh, uint32_t instance)
+{
+    return uint64_t(level) << 60 | uint64_t(mesh) << 32 | instance;
+}
+
+} // namespace
+
+void Renderer::selectGroundCover(const glm::vec4 planes[6], const Camera& camera, float k, std::vector<Drawn>& drawn) const
+{
+    // Ground cover thinned with distance to about a constant number of tufts on screen (a fraction
+    // (pixels / coverFullPixels)^2, by each tuft's fixed rank), the kept ones grown to keep the cover,
+    // up to kCoverMaxGrowth; level 0 near, else an impostor. A tile is culled as one, and since its
+    // tufts are in rank order the walk stops at the first rank above what its nearest point keeps.
+    const float full = options_.coverFullPixels;
+    for (const CoverTile& tile : coverTiles_) {
+        if (!inFrustum(planes, tile.sphere))
             continue;
-        }
-        float distance = std::max(glm::length(glm::vec3(s) - camera.position) - s.w, 0.1f);
-        distanceOf[o] = distance;
-        float pixels = instanceHeights_[i] * k / distance;
-        pixelsOf[o] = pixels;
-        uint32_t level = pixels >= options_.lod0Pixels ? 0 : pixels >= options_.lod1Pixels ? 1 : 2;
-        if (cover) {
-            // Ground cover thinned with distance to about a constant number of tufts on screen (a
-            // fraction (pixels / coverFullPixels)^2, by each tuft's fixed rank), the kept ones grown to
-            // keep the cover, up to kCoverMaxGrowth; level 0 near, else an impostor.
-            float f = std::min((pixels / options_.coverFullPixels) * (pixels / options_.coverFullPixels), 1.0f);
-            if (coverRank_[i - treeInstanceCount_] >= f) {
-                levelOf[o] = 3;
+        const float nearest = std::max(glm::length(glm::vec3(tile.sphere) - camera.position) - tile.sphere.w, 0.1f);
+        const float most = tile.height * k / nearest;
+        const float keepAtMost = std::min((most / full) * (most / full), 1.0f);
+        for (uint32_t j = tile.first; j < tile.first + tile.count; ++j) {
+            const uint32_t c = coverTileOrder_[j];
+            if (coverRank_[c] >= keepAtMost)
+                break;
+            const uint32_t i = treeInstanceCount_ + c;
+            const glm::vec4& s = instanceSpheres_[i];
+            if (!inFrustum(planes, s))
                 continue;
-            }
-            growthOf[o] = std::min(1.0f / std::sqrt(f), kCoverMaxGrowth);
-            level = pixels >= options_.lod1Pixels ? 0 : 2;
+            const float distance = std::max(glm::length(glm::vec3(s) - camera.position) - s.w, 0.1f);
+            const float pixels = instanceHeights_[i] * k / distance;
+            const float f = std::min((pixels / full) * (pixels / full), 1.0f);
+            if (coverRank_[c] >= f)
+                continue;
+            const uint32_t mesh = instanceDescs_[i].mesh;
+            uint32_t level = forcedLod_ >= 0 ? uint32_t(forcedLod_) : pixels >= options_.lod1Pixels ? 0 : 2;
+            if (level == 2 && meshes_[mesh].impostorCell < 0)
+                level = 1;
+            drawn.push_back({drawnKey(level, mesh, i), distance, pixels, std::min(1.0f / std::sqrt(f), kCoverMaxGrowth)});
         }
-        if (forcedLod_ >= 0)
-            level = uint32_t(forcedLod_);
-        if (level == 2 && meshes_[instanceDescs_[i].mesh].impostorCell < 0)
-            level = 1;
-        levelOf[o] = level;
     }
+}
 
-    // Instances in level order, grouped by mesh within a level; a command per (level, mesh), the
-    // commands of a level sorted front to back so near trees fill the depth buffer first and hide
-    // the fragments behind them (shading, not triangles, is what lavapipe pays most for).
+void Renderer::emitDraws(std::span<const Drawn> drawn, float k)
+{
+    // A command per (level, mesh), the commands of a level sorted front to back so near trees fill the
+    // depth buffer first and hide the fragments behind them (shading, not triangles, is what lavapipe
+    // pays most for).
     std::vector<float> barkKey, leafKey;
+    size_t g = 0;
     for (uint32_t level = 0; level < 3; ++level) {
         size_t barkStart = frameBark_.size(), leafStart = frameLeaves_.size();
         if (level == 2)
             impostorFirst_ = uint32_t(frameInstances_.size());
-        for (size_t o = 0; o < instanceOrder_.size();) {
-            uint32_t mesh = instanceDescs_[instanceOrder_[o]].mesh;
-            uint32_t first = uint32_t(frameInstances_.size());
+        while (g < drawn.size() && drawn[g].key >> 60 == level) {
+            const uint64_t group = drawn[g].key >> 32; // level and mesh
+            const uint32_t mesh = uint32_t(group) & 0x0fffffffu;
+            const uint32_t first = uint32_t(frameInstances_.size());
             const MeshRange& r = meshes_[mesh];
             float nearest = INFINITY, leafPixels = 0, treePixels = 0;
-            for (; o < instanceOrder_.size() && instanceDescs_[instanceOrder_[o]].mesh == mesh; ++o) {
-                if (levelOf[o] != level)
-                    continue;
-                nearest = std::min(nearest, distanceOf[o]);
-                treePixels = std::max(treePixels, pixelsOf[o]);
-                const TreeInstanceDesc& d = instanceDescs_[instanceOrder_[o]];
-                leafPixels = std::max(leafPixels, r.leafSize * d.scale * k / distanceOf[o]);
+            for (; g < drawn.size() && drawn[g].key >> 32 == group; ++g) {
+                const Drawn& e = drawn[g];
+                nearest = std::min(nearest, e.distance);
+                treePixels = std::max(treePixels, e.pixels);
+                const TreeInstanceDesc& d = instanceDescs_[uint32_t(e.key)];
+                leafPixels = std::max(leafPixels, r.leafSize * d.scale * k / e.distance);
                 // params.z = 1: ground cover, whose impostors take the shadow map (impostor.vert.glsl).
-                frameInstances_.push_back({glm::vec4(d.position, d.scale * growthOf[o]), d.rotation,
+                frameInstances_.push_back({glm::vec4(d.position, d.scale * e.growth), d.rotation,
                                            glm::vec4(d.barkColor, d.highlighted ? 1.0f : 0.0f),
                                            glm::vec4(1.0f, float(mesh), r.groundCover ? 1.0f : 0.0f, 0)});
             }
-            uint32_t count = uint32_t(frameInstances_.size()) - first;
-            if (count == 0)
-                continue;
+            const uint32_t count = uint32_t(frameInstances_.size()) - first;
             (r.groundCover ? lodStats_.groundCover : lodStats_.instances[level]) += count;
             // Leaves thinned with distance (and grown to keep the crown's cover), so that no card is
             // drawn much smaller than kMinLeafPixels: level 0 draws all to a quarter of them, level 1
@@ -236,6 +239,43 @@ void Renderer::cullAndSelect(const Camera& camera, float aspect, uint32_t viewpo
         sortByKey(frameBark_, barkKey, barkStart);
         sortByKey(frameLeaves_, leafKey, leafStart);
     }
+}
+
+void Renderer::cullAndSelect(const Camera& camera, float aspect, uint32_t viewportHeight, uint32_t slot)
+{
+    glm::vec4 planes[6];
+    frustumPlanes(viewProjection(camera, aspect), planes);
+    // Pixels per metre at distance 1: a tree h metres tall at distance d is h * k / d pixels.
+    const float k = 0.5f * float(viewportHeight) / std::tan(0.5f * camera.fovY);
+
+    frameInstances_.clear();
+    frameBark_.clear();
+    frameLeaves_.clear();
+    lodStats_ = LodStats{};
+    // The trees (instanceOrder_ begins with them: their meshes come before the ground cover's), then
+    // the ground cover's tiles.
+    std::vector<Drawn> drawn;
+    for (size_t o = 0; o < treeInstanceCount_; ++o) {
+        const uint32_t i = instanceOrder_[o];
+        const glm::vec4& s = instanceSpheres_[i];
+        if (!inFrustum(planes, s)) {
+            lodStats_.culled++;
+            continue;
+        }
+        const float distance = std::max(glm::length(glm::vec3(s) - camera.position) - s.w, 0.1f);
+        const float pixels = instanceHeights_[i] * k / distance;
+        const uint32_t mesh = instanceDescs_[i].mesh;
+        uint32_t level = pixels >= options_.lod0Pixels ? 0 : pixels >= options_.lod1Pixels ? 1 : 2;
+        if (forcedLod_ >= 0)
+            level = uint32_t(forcedLod_);
+        if (level == 2 && meshes_[mesh].impostorCell < 0)
+            level = 1;
+        drawn.push_back({drawnKey(level, mesh, i), distance, pixels, 1.0f});
+    }
+    selectGroundCover(planes, camera, k, drawn);
+    // Level order, grouped by mesh within a level, instances in index order within a mesh.
+    std::sort(drawn.begin(), drawn.end(), [](const Drawn& a, const Drawn& b) { return a.key < b.key; });
+    emitDraws(drawn, k);
     impostorCount_ = uint32_t(frameInstances_.size()) - impostorFirst_;
     barkCount_ = uint32_t(frameBark_.size());
     leafCount_ = uint32_t(frameLeaves_.size());

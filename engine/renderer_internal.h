@@ -23,6 +23,8 @@ constexpr uint32_t kLod1LeafDivisor = 4;
 constexpr float kLod1LeafScale = 2.0f;
 // Thinned ground cover grows by at most this much (beyond, it fades out): RendererOptions::coverFullPixels.
 constexpr float kCoverMaxGrowth = 2.0f;
+// Ground cover is culled in square tiles this many metres wide (Renderer::buildCoverTiles).
+constexpr float kCoverTile = 8.0f;
 // Leaves thinned with distance (cullAndSelect): cards are drawn at least about this many pixels
 // large, down to this fraction of a tree's leaves.
 constexpr float kMinLeafPixels = 8.0f;

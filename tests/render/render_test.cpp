@@ -8,6 +8,7 @@
 #include "engine/headless.h"
 #include "engine/lod.h"
 #include "engine/vk/device.h"
+#include "growth/scene/edit_command.h"
 #include "growth/scene/expand.h"
 #include "growth/tree_builder.h"
 #include "growth/tree_hash.h"
@@ -451,6 +452,42 @@ TEST(Render, GroundCoverIsDrawnButNeverOneOfTheTrees)
         EXPECT_EQ(without.instances[level], with.instances[level]) << "level " << level;
     EXPECT_EQ(without.culled, with.culled);
     EXPECT_NE(view.target->pixels(), withPixels);
+}
+
+TEST(Render, GroundCoverUpdatedLiveDrawsLikeTheSameCoverUploadedWhole)
+{
+    Fig3View view("tests/scenes/render_understory.json");
+    ASSERT_TRUE(view.ready);
+    const std::vector<uint8_t> before = view.target->pixels();
+    const uint32_t drawnBefore = view.renderer->lodStats().groundCover;
+    // A stroke clearing grass in front of the camera; the cover placed again and handed over live, its
+    // shadows refreshed as the window does once edits settle.
+    scene::UnderstoryStroke clear;
+    clear.layer = "grass";
+    clear.stroke.remove = true;
+    clear.stroke.path = {{-6, -11}, {6, -9}};
+    clear.stroke.radius = 3;
+    ASSERT_TRUE(scene::applyCommand(view.grown.scene, clear).ok);
+    ASSERT_TRUE(updateGroundCover(makeGroundCover(view.grown), *view.renderer));
+    view.renderer->refreshShadowsAndImpostors();
+    view.target->renderFrame(*view.renderer, view.camera, true);
+    const std::vector<uint8_t> live = view.target->pixels();
+    const uint32_t drawnLive = view.renderer->lodStats().groundCover;
+    EXPECT_LT(drawnLive, drawnBefore);
+    EXPECT_NE(live, before);
+    // The same Document uploaded whole (every mesh placed again).
+    uploadScene(view.grown, *view.renderer);
+    view.target->renderFrame(*view.renderer, view.camera, true);
+    EXPECT_EQ(view.renderer->lodStats().groundCover, drawnLive);
+    EXPECT_TRUE(view.target->pixels() == live);
+    // A layer added brings new tuft shapes: refused, and nothing changes until a rebuild.
+    scene::UnderstoryLayer moss;
+    moss.name = "moss";
+    moss.density = 2;
+    ASSERT_TRUE(scene::applyCommand(view.grown.scene, scene::SetUnderstoryLayer{moss}).ok);
+    EXPECT_FALSE(updateGroundCover(makeGroundCover(view.grown), *view.renderer));
+    view.target->renderFrame(*view.renderer, view.camera, true);
+    EXPECT_TRUE(view.target->pixels() == live);
 }
 
 TEST(Render, GroundCoverIsTheSameForOneAndTwoThreads)

@@ -44,14 +44,19 @@ std::vector<scene::CanopyDisc> canopyDiscs(const GrownScene& grown)
 
 GroundCover makeGroundCover(const GrownScene& grown)
 {
+    if (grown.scene.understory.empty())
+        return {};
+    return makeGroundCover(grown.scene, canopyDiscs(grown));
+}
+
+GroundCover makeGroundCover(const scene::Scene& s, std::span<const scene::CanopyDisc> canopy)
+{
     GroundCover g;
-    const scene::Scene& s = grown.scene;
     if (s.understory.empty())
         return g;
     for (size_t l = 0; l < s.understory.size(); ++l)
         for (uint16_t v = 0; v < scene::kTuftVariants; ++v)
             g.meshes.push_back(makeTuftMesh(s.understory[l], growth::hash64(scene::understorySeed(s, l), kTuftShapeSalt, v)));
-    std::vector<scene::CanopyDisc> canopy = canopyDiscs(grown);
     std::vector<scene::Tuft> tufts = scene::placeUnderstory(s, canopy);
     g.instances.reserve(tufts.size());
     for (const scene::Tuft& t : tufts) {

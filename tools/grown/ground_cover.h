@@ -9,6 +9,7 @@
 #include "engine/render_types.h"
 #include "growth/scene/understory.h"
 
+#include <span>
 #include <vector>
 
 namespace sylva {
@@ -22,6 +23,12 @@ struct GroundCover {
 // that disc (their blades' area over the disc's, at most 1).
 std::vector<scene::CanopyDisc> canopyDiscs(const GrownScene& grown);
 
+// The scene's ground cover under the grown trees' crowns. Pure: a worker may run it after an edit (an
+// understory command, a terrain stroke, trees that changed) on a GrownScene no other thread changes
+// meanwhile, and the frame thread hand it over with updateGroundCover() (render_scene.h).
 GroundCover makeGroundCover(const GrownScene& grown);
+// The same from a copy of the Document and the canopy (canopyDiscs() of the grown trees, taken where
+// the trees are grown), for a worker that holds no GrownScene.
+GroundCover makeGroundCover(const scene::Scene& scene, std::span<const scene::CanopyDisc> canopy);
 
 } // namespace sylva

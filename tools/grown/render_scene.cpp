@@ -52,13 +52,27 @@ engine::TreeMeshDesc meshDesc(const growth::TreeResult& r)
     return m;
 }
 
-void uploadGroundCover(const GrownScene& grown, engine::Renderer& renderer)
+namespace {
+
+std::vector<engine::GroundCoverMeshDesc> coverMeshes(const GroundCover& cover)
 {
-    GroundCover cover = makeGroundCover(grown);
     std::vector<engine::GroundCoverMeshDesc> meshes;
     for (const TuftMesh& m : cover.meshes)
         meshes.push_back({m.desc(), !m.vertices.empty()}); // shrubs (stems) cast shadows; grass does not
-    renderer.setGroundCover(meshes, cover.instances);
+    return meshes;
+}
+
+} // namespace
+
+void uploadGroundCover(const GrownScene& grown, engine::Renderer& renderer)
+{
+    GroundCover cover = makeGroundCover(grown);
+    renderer.setGroundCover(coverMeshes(cover), cover.instances);
+}
+
+bool updateGroundCover(const GroundCover& cover, engine::Renderer& renderer)
+{
+    return renderer.updateGroundCover(coverMeshes(cover), cover.instances);
 }
 
 void uploadScene(const GrownScene& grown, engine::Renderer& renderer)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "grown/grown_scene.h"
+#include "grown/ground_cover.h"
 
 #include "engine/render_types.h"
 #include "engine/renderer.h"
@@ -22,6 +23,13 @@ void uploadScene(const GrownScene& grown, engine::Renderer& renderer);
 // The understory placed under the grown trees' crowns, as the renderer's ground cover; drawn from the
 // next setTreeMeshes() (uploadScene calls both).
 void uploadGroundCover(const GrownScene& grown, engine::Renderer& renderer);
+
+// Ground cover placed again (makeGroundCover(), on a worker) handed to the renderer on the frame thread,
+// between frames, without waiting for the GPU or a rebuild (Renderer::updateGroundCover); call
+// refreshShadowsAndImpostors() once edits settle, as after tree edits. False, changing nothing, when its
+// tuft shapes differ from those uploaded (a layer added, removed or given another kind, width, height
+// or colour): the caller then calls uploadGroundCover() and setTreeMeshes() (a rebuild).
+bool updateGroundCover(const GroundCover& cover, engine::Renderer& renderer);
 
 // One instance per tree (in grown.trees order), drawing its grown result.
 std::vector<engine::TreeInstanceDesc> sceneInstances(const GrownScene& grown);
