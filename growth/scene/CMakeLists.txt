@@ -25,6 +25,7 @@ add_library(sylva_scene STATIC
   terrain_commands.cpp
   species_commands.cpp
   species_preset.cpp
+  understory_commands.cpp
   edit_history.cpp
   command_json.cpp
   scatter_plan.cpp

@@ -8,6 +8,7 @@
 #include "species_commands.h"
 #include "terrain.h"
 #include "terrain_commands.h"
+#include "understory_commands.h"
 
 #include "growth/sketch/sketch_camera.h"
 #include "growth/sketch/leaf_shape.h"
@@ -128,6 +129,9 @@ public:
                                     [&](const DeriveSpecies& c) { return applySpecies(scene_, c, options_, result_); },
                                     [&](const BrushStroke& c) { return detail::applyBrushStroke(scene_, c, options_, result_); },
                                     [&](const PlaceTree& c) { return detail::applyPlaceTree(scene_, c, options_, result_); },
+                                    [&](const SetUnderstoryLayer& c) { return done(detail::setUnderstoryLayer(scene_, c, result_.revert)); },
+                                    [&](const DeleteUnderstoryLayer& c) { return done(detail::deleteUnderstoryLayer(scene_, c, result_.revert)); },
+                                    [&](const UnderstoryStroke& c) { return done(detail::understoryStroke(scene_, c, result_.revert)); },
                                 },
                                 command);
         if (!result_.ok)
@@ -371,6 +375,9 @@ const char* commandName(const Command& command)
                           [](const DeriveSpecies&) { return "deriveSpecies"; },
                           [](const BrushStroke&) { return "brushStroke"; },
                           [](const PlaceTree&) { return "placeTree"; },
+                          [](const SetUnderstoryLayer&) { return "setUnderstoryLayer"; },
+                          [](const DeleteUnderstoryLayer&) { return "deleteUnderstoryLayer"; },
+                          [](const UnderstoryStroke&) { return "understoryStroke"; },
                       },
                       command);
 }
@@ -385,6 +392,9 @@ std::optional<uint32_t> commandTree(const Command& command)
                           [](const AddTree& c) -> std::optional<uint32_t> { return c.tree.id; },
                           [](const SetTerrain&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const TerrainStroke&) -> std::optional<uint32_t> { return std::nullopt; },
+                          [](const SetUnderstoryLayer&) -> std::optional<uint32_t> { return std::nullopt; },
+                          [](const DeleteUnderstoryLayer&) -> std::optional<uint32_t> { return std::nullopt; },
+                          [](const UnderstoryStroke&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const BrushStroke&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const auto& c) -> std::optional<uint32_t> {
                               if constexpr (isSpeciesCommand<std::decay_t<decltype(c)>>)
