@@ -37,6 +37,7 @@ add_library(sylva_app STATIC
   bench/bench_edit.cpp
   bench/bench_render.cpp
   bench/bench_sketch.cpp
+  bench/bench_species.cpp
   bench/cmd_bench.cpp
   view/camera.cpp
   view/picking.cpp
@@ -46,6 +47,9 @@ add_library(sylva_app STATIC
   view/select_tool.cpp
   view/volume_tool.cpp
   view/sketch_tool.cpp
+  view/ground_pick.cpp
+  view/ecosystem_tool.cpp
+  view/species_panel.cpp
   view/keyboard.cpp
   view/key_bindings.cpp
   view/reference_photo.cpp

@@ -410,6 +410,73 @@ TEST(Render, FullArenasGrowBetweenFramesAndDrawLikeAWholeUpload)
     EXPECT_EQ(swapped.target->pixels(), whole.target->pixels()) << updates << " updates";
 }
 
+// Runs frames until no regrowth is pending and shadows and impostors have been refreshed.
+void settle(LiveForest& live, Fig3View& view)
+{
+    auto start = std::chrono::steady_clock::now();
+    while (std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+        double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        live.update(now, 0.0);
+        view.target->renderFrame(*view.renderer, view.camera, true);
+        if (live.pending() == 0 && !view.renderer->shadowsStale())
+            break;
+    }
+    live.update(1e9, 0.0);
+    view.target->renderFrame(*view.renderer, view.camera, true);
+}
+
+scene::Species widened(const scene::Scene& doc, const char* name, double k)
+{
+    scene::Species s = *scene::findSpecies(doc, name);
+    s.volumes[0].bottomWidth = {s.volumes[0].bottomWidth.min * k, s.volumes[0].bottomWidth.max * k};
+    s.volumes[0].topWidth = {s.volumes[0].topWidth.min * k, s.volumes[0].topWidth.max * k};
+    return s;
+}
+
+TEST(Render, ASpeciesEditSupersededMidwayLeavesOnlyTheNewestTreesOnScreen)
+{
+    // A species edit regrows its trees as slow jobs; a second edit arrives while the first is half
+    // done. Once regrowth settles the frame is exactly the one of the second edit alone, and every tree
+    // of the species is the second edit's tree (its hash as a fresh build of the edited document gives).
+    Fig3View superseded("tests/scenes/render_forest.json");
+    Fig3View direct("tests/scenes/render_forest.json");
+    ASSERT_TRUE(superseded.ready && direct.ready);
+    LiveForest live(superseded.grown, superseded.renderer.get());
+    live.setJobDelayForTesting(0.02);
+    ASSERT_EQ(live.apply(scene::SetSpecies{widened(live.document(), "broadleaf", 1.5)}), "");
+    int swapsBefore = 0;
+    auto start = std::chrono::steady_clock::now();
+    while (swapsBefore < 2 && std::chrono::steady_clock::now() - start < std::chrono::seconds(20)) {
+        swapsBefore += live.update(0, 1e9);
+        superseded.target->renderFrame(*superseded.renderer, superseded.camera, true);
+    }
+    ASSERT_GE(swapsBefore, 2) << "some trees of the first edit are on screen";
+    ASSERT_GT(live.pending(), 0u) << "the first edit is still regrowing";
+    ASSERT_EQ(live.apply(scene::SetSpecies{widened(live.document(), "broadleaf", 0.6 / 1.5)}), "");
+    live.setJobDelayForTesting(0);
+    settle(live, superseded);
+
+    LiveForest once(direct.grown, direct.renderer.get());
+    ASSERT_EQ(once.apply(scene::SetSpecies{widened(once.document(), "broadleaf", 0.6)}), "");
+    settle(once, direct);
+    EXPECT_EQ(live.document(), once.document());
+    EXPECT_EQ(superseded.target->pixels(), direct.target->pixels());
+
+    scene::ExpandResult expanded = scene::expandScene(live.document());
+    growth::TreeBuilder builder;
+    growth::TreeResult fresh;
+    int broadleaf = 0;
+    for (const scene::ExpandedTree& t : expanded.trees) {
+        std::optional<size_t> i = live.indexOf(t.id);
+        ASSERT_TRUE(i);
+        builder.build(t.spec, fresh);
+        const growth::TreeResult& shown = superseded.grown.results[superseded.grown.resultOfTree[*i]];
+        EXPECT_EQ(growth::hashTree(shown), growth::hashTree(fresh)) << "tree " << t.id;
+        broadleaf += t.species == "broadleaf" ? 1 : 0;
+    }
+    EXPECT_GE(broadleaf, 3);
+}
+
 } // namespace
 
 int main(int argc, char** argv)

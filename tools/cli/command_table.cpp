@@ -19,7 +19,7 @@ const std::array kCommands = {
                  runSpecies},
     CommandEntry{"inspect", "SCENE --json", "every branch of a scene's trees as JSON (--tree ID for one)", runInspect},
     CommandEntry{"fit", "PHOTO", "propose stacked growth volumes from a tree's silhouette (-o SCENE.json)", runFit},
-    CommandEntry{"bench", "NAME", "measure speed: grow, forest, edit, render or sketch", runBench},
+    CommandEntry{"bench", "NAME", "measure speed: grow, forest, edit, render, sketch or species", runBench},
 };
 
 const std::array kBenchmarks = {
@@ -30,6 +30,8 @@ const std::array kBenchmarks = {
                  runBenchRender},
     CommandEntry{"sketch", "", "sketch edits on a 7,900-branch sketched tree, median and 95th percentile",
                  runBenchSketch},
+    CommandEntry{"species", "", "from a species template edit to all its trees regrown, as the window does it",
+                 runBenchSpecies},
 };
 
 } // namespace

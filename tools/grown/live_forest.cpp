@@ -30,12 +30,13 @@ int arenaThreads(const LiveForestOptions& options)
 } // namespace
 
 LiveForest::LiveForest(GrownScene& grown, engine::Renderer* renderer, const LiveForestOptions& options)
-    : grown_(grown), renderer_(renderer), expanded_(grown.trees),
+    : grown_(grown), renderer_(renderer), shownTerrain_(grown.scene.terrain), expanded_(grown.trees),
       // No slot reserved for the frame thread: the workers run the jobs while it draws.
       arena_(arenaThreads(options), 0)
 {
     for (size_t i = 0; i < grown_.trees.size(); ++i)
         index_[grown_.trees[i].id] = i;
+    hadCover_ = !grown_.scene.understory.empty();
 }
 
 LiveForest::~LiveForest()
@@ -127,6 +128,7 @@ void LiveForest::notify(scene::ScriptStep::Kind kind, const scene::Command* comm
 
 void LiveForest::changed(const std::vector<uint32_t>& touched, bool wholeScene)
 {
+    coverStale_ = true;
     std::lock_guard lock(mutex_);
     ++generation_;
     auto document = std::make_shared<const scene::Scene>(grown_.scene);
@@ -156,8 +158,10 @@ void LiveForest::schedule(const std::vector<uint32_t>& ids, const std::shared_pt
         job.id = id;
         job.version = generation_ << kFrameBits | kFinalFrame;
         job.document = document;
-        if (std::optional<size_t> i = indexOf(id))
+        if (std::optional<size_t> i = indexOf(id)) {
             job.distance = distanceTo(grown_.trees[*i].position);
+            job.shownSpec = grown_.trees[*i].spec; // a tree moved or turned needs no regrowth
+        }
         enqueue(std::move(job));
     }
 }
@@ -268,6 +272,9 @@ void LiveForest::rescan()
             job.version = version;
             job.tree = *it;
             job.distance = distanceTo(it->position);
+            auto old = std::lower_bound(expanded_.begin(), expanded_.end(), id, byId);
+            if (old != expanded_.end() && old->id == id)
+                job.shownSpec = old->spec; // e.g. a renamed species: same trees, new label
             enqueue(std::move(job));
         }
         expanded_ = std::move(expanded.trees);
@@ -295,7 +302,7 @@ void LiveForest::grow(Job& job)
     if (double delay = jobDelay_.load(); delay > 0)
         std::this_thread::sleep_for(std::chrono::duration<double>(delay));
     const Clock::time_point t0 = Clock::now();
-    Done done{job.id, job.version, {}, {}, {}, 0, job.showAt};
+    Done done{job.id, job.version, {}, false, {}, {}, 0, job.showAt};
     bool ok = true;
     if (job.tree) {
         done.tree = std::move(*job.tree);
@@ -305,7 +312,9 @@ void LiveForest::grow(Job& job)
         if (ok)
             done.tree = std::move(expanded.trees[0]);
     }
-    if (ok) {
+    if (ok && job.growFrom == UINT32_MAX && job.shownSpec && growth::sameSpec(*job.shownSpec, done.tree.spec)) {
+        done.placementOnly = true; // the frame thread keeps the mesh and moves the instance
+    } else if (ok) {
         growth::BuildOptions options;
         options.sketchGrowFrom = job.growFrom;
         options.sketchGrowFraction = job.growFraction;
@@ -368,7 +377,14 @@ int LiveForest::update(double now, double settleSeconds)
         ++swaps_;
         lastSwap_ = now;
     }
+    coverStale_ = coverStale_ || swapped > 0 || rebuild; // the canopy over the cover changed
+    placeGroundCover(now, rebuild);
     upload(now, rebuild);
+    if (renderer_ && !(grown_.scene.terrain == shownTerrain_)) {
+        // The ground changed (a terrain stroke, or its undo): the trees come with the re-expansion.
+        shownTerrain_ = grown_.scene.terrain;
+        uploadTerrain(grown_.scene, *renderer_);
+    }
     if (renderer_ && renderer_->shadowsStale() && pending() == 0 && now - lastSwap_ >= settleSeconds)
         renderer_->refreshShadowsAndImpostors();
     return swapped;
@@ -376,6 +392,12 @@ int LiveForest::update(double now, double settleSeconds)
 
 void LiveForest::swapIn(Done& d, size_t i, bool& rebuild)
 {
+    if (d.placementOnly && growth::sameSpec(grown_.trees[i].spec, d.tree.spec)) {
+        grown_.trees[i] = std::move(d.tree);
+        hidden_ = true; // instances again: moved, turned or rescaled
+        coverStale_ = true;
+        return;
+    }
     size_t result = grown_.resultOfTree[i];
     bool shared = false;
     for (size_t j = 0; j < grown_.trees.size() && !shared; ++j)
@@ -434,6 +456,35 @@ void LiveForest::upload(double now, bool rebuild)
     if (highlight_ && *highlight_ < instances.size())
         instances[*highlight_].highlighted = true;
     renderer_->updateInstances(instances);
+}
+
+void LiveForest::placeGroundCover(double now, bool& rebuild)
+{
+    std::optional<GroundCover> ready;
+    {
+        std::lock_guard lock(mutex_);
+        ready.swap(coverReady_);
+    }
+    if (ready) {
+        lastSwap_ = now;
+        if (renderer_ && !rebuild && !sylva::updateGroundCover(*ready, *renderer_))
+            rebuild = true; // its tuft shapes changed (a layer added or reshaped): uploadScene places them
+    }
+    // Placed again once the trees over it have settled, from a copy of the Document and the canopy.
+    const bool cover = !grown_.scene.understory.empty();
+    if (!coverStale_ || coverRunning_ || (!cover && !hadCover_) || pending() > 0)
+        return;
+    coverStale_ = false;
+    coverRunning_ = true;
+    hadCover_ = cover;
+    auto document = std::make_shared<const scene::Scene>(grown_.scene);
+    auto canopy = std::make_shared<const std::vector<scene::CanopyDisc>>(canopyDiscs(grown_));
+    spawn([this, document, canopy] {
+        GroundCover placed = makeGroundCover(*document, *canopy);
+        std::lock_guard lock(mutex_);
+        coverReady_ = std::move(placed);
+        coverRunning_ = false;
+    });
 }
 
 std::string LiveForest::save(const std::string& path)

@@ -13,6 +13,7 @@
 #pragma once
 
 #include "grown/grown_scene.h"
+#include "grown/ground_cover.h"
 
 #include "engine/lod.h"
 #include "engine/renderer.h"
@@ -105,6 +106,7 @@ private:
         uint64_t version = 0;
         std::shared_ptr<const scene::Scene> document;  // expandTree() from it, unless `tree` is set
         std::optional<scene::ExpandedTree> tree;        // a re-expansion already expanded it
+        std::optional<growth::TreeSpec> shownSpec;     // the spec on screen when queued: same spec, no regrowth
         uint32_t growFrom = UINT32_MAX; // an animation frame: sketch branches from this id part grown
         float growFraction = 1;
         Clock::time_point showAt{};     // not swapped in before this
@@ -114,6 +116,7 @@ private:
         uint32_t id;
         uint64_t version;
         scene::ExpandedTree tree;
+        bool placementOnly = false; // the tree grows as before: only its place, turn, scale or species label changed
         growth::TreeResult result;
         engine::SimplifiedBark bark;
         double seconds;
@@ -147,9 +150,13 @@ private:
     bool join(Done& d); // true when the renderer must rebuild its meshes
     void addMesh(const growth::TreeResult& result, const engine::SimplifiedBark& bark, bool& rebuild);
     void upload(double now, bool rebuild);
+    // Ground cover: placed again on a worker once regrowth settles after a change that may move it (the
+    // understory, the terrain, the trees over it), handed to the renderer on the frame thread.
+    void placeGroundCover(double now, bool& rebuild);
 
     GrownScene& grown_;
     engine::Renderer* renderer_;
+    scene::Terrain shownTerrain_; // the ground the renderer draws
     scene::EditHistory history_;
     bool lastReplaceable_ = false;
     StepListener listener_;
@@ -172,6 +179,10 @@ private:
     size_t running_ = 0;
     bool hidden_ = false;                            // a tree was hidden: upload instances again
     std::optional<size_t> highlight_;
+    bool coverStale_ = false;                   // the Document or the trees changed since the cover was placed
+    std::atomic<bool> coverRunning_{false};     // a placement task is running
+    bool hadCover_ = false;                     // the scene had an understory when it was last placed
+    std::optional<GroundCover> coverReady_;     // placed, not handed over yet (under mutex_)
 
     tbb::task_arena arena_;
     tbb::task_group group_;

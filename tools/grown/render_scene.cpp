@@ -84,16 +84,20 @@ void uploadScene(const GrownScene& grown, engine::Renderer& renderer)
     renderer.setTreeMeshes(meshes);
 
     renderer.setInstances(sceneInstances(grown));
+    uploadTerrain(grown.scene, renderer);
+    renderer.setLighting(sceneLighting(grown));
+}
 
+void uploadTerrain(const scene::Scene& scene, engine::Renderer& renderer)
+{
     // 2 m cells: the terrain's features are tens of metres, and lavapipe pays per triangle.
     TerrainMeshOptions terrainOptions;
     terrainOptions.cellSize = 2.0f;
-    TerrainMesh terrain = makeTerrainMesh(grown.scene, terrainOptions);
+    TerrainMesh terrain = makeTerrainMesh(scene, terrainOptions);
     std::vector<engine::MeshVertex> vertices(terrain.positions.size());
     for (size_t i = 0; i < vertices.size(); ++i)
         vertices[i] = terrainVertex(terrain.positions[i], terrain.normals[i]);
     renderer.setTerrain({vertices, terrain.indices});
-    renderer.setLighting(sceneLighting(grown));
 }
 
 std::vector<engine::TreeInstanceDesc> sceneInstances(const GrownScene& grown)

@@ -31,6 +31,9 @@ void uploadGroundCover(const GrownScene& grown, engine::Renderer& renderer);
 // or colour): the caller then calls uploadGroundCover() and setTreeMeshes() (a rebuild).
 bool updateGroundCover(const GroundCover& cover, engine::Renderer& renderer);
 
+// The scene's terrain as the renderer's ground mesh (2 m cells); waits for the GPU (setTerrain).
+void uploadTerrain(const scene::Scene& scene, engine::Renderer& renderer);
+
 // One instance per tree (in grown.trees order), drawing its grown result.
 std::vector<engine::TreeInstanceDesc> sceneInstances(const GrownScene& grown);
 

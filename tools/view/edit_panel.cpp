@@ -20,15 +20,6 @@ double distance(const scene::Vec3& a, const scene::Vec3& b)
     return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-// Applies `command`; a change from the widget group already being dragged replaces the previous one
-// (one drag, one undo step).
-void applyFromWidget(LiveForest& live, const scene::Command& command, EditUiState& ui, const char* group)
-{
-    unsigned id = ImGui::GetID(group);
-    std::string error = live.apply(command, ui.activeWidget == id);
-    ui.activeWidget = id;
-    ui.status = error.empty() ? ui.status : error;
-}
 
 void drawHierarchy(const scene::Tree& tree, int v, EditUiState& ui)
 {
@@ -53,8 +44,32 @@ void drawHierarchy(const scene::Tree& tree, int v, EditUiState& ui)
 
 using scene::Overloaded;
 
-// One row of the growth-parameter table as a slider over its typical range; true when it changed g.
-bool paramSlider(const scene::GrowthParam& row, const char* label, scene::GrowthParams& g)
+// The volume's growth parameters, one slider per row of the table; each row is its own undo group.
+void drawParamSliders(LiveForest& live, uint32_t id, const scene::Volume& vol, EditUiState& ui)
+{
+    if (!ImGui::CollapsingHeader("growth parameters", ImGuiTreeNodeFlags_DefaultOpen))
+        return;
+    for (const scene::GrowthParam& row : scene::growthParams()) {
+        const std::string label = row.pointer().substr(1) + " (" + std::string(row.unit) + ")";
+        scene::SetVolumeParams c{id, ui.volume, vol.params, row.bit()};
+        if (paramSlider(row, label.c_str(), c.params))
+            applyFromWidget(live, c, ui, label.c_str());
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("%.*s", int(row.description.size()), row.description.data());
+    }
+}
+
+} // namespace
+
+void applyFromWidget(LiveForest& live, const scene::Command& command, EditUiState& ui, const char* group)
+{
+    unsigned id = ImGui::GetID(group);
+    std::string error = live.apply(command, ui.activeWidget == id);
+    ui.activeWidget = id;
+    ui.status = error.empty() ? ui.status : error;
+}
+
+bool paramSlider(const scene::GrowthParam& row, const char* label, scene::GrowthParams& g, bool ranges)
 {
     const float lo = float(row.typical.lo), hi = float(row.typical.hi);
     const ImGuiSliderFlags clamp = ImGuiSliderFlags_AlwaysClamp;
@@ -67,8 +82,14 @@ bool paramSlider(const scene::GrowthParam& row, const char* label, scene::Growth
     return std::visit(Overloaded{
                           [&](double* x) { return real(*x); },
                           [&](int* x) { return ImGui::SliderInt(label, x, int(lo), int(hi), "%d", clamp); },
-                          [&](scene::Range* x) { // a volume's value is fixed: min == max
-                              bool changed = real(x->min);
+                          [&](scene::Range* x) {
+                              if (ranges) { // a template's range, drawn per tree
+                                  float v[2] = {float(x->min), float(x->max)};
+                                  bool changed = ImGui::SliderFloat2(label, v, lo, hi, "%.3g", clamp);
+                                  *x = changed ? scene::Range{v[0], std::max(v[0], v[1])} : *x;
+                                  return changed;
+                              }
+                              bool changed = real(x->min); // a volume's value is fixed: min == max
                               x->max = x->min;
                               return changed;
                           },
@@ -87,23 +108,6 @@ bool paramSlider(const scene::GrowthParam& row, const char* label, scene::Growth
                       },
                       row.member(g));
 }
-
-// The volume's growth parameters, one slider per row of the table; each row is its own undo group.
-void drawParamSliders(LiveForest& live, uint32_t id, const scene::Volume& vol, EditUiState& ui)
-{
-    if (!ImGui::CollapsingHeader("growth parameters", ImGuiTreeNodeFlags_DefaultOpen))
-        return;
-    for (const scene::GrowthParam& row : scene::growthParams()) {
-        const std::string label = row.pointer().substr(1) + " (" + std::string(row.unit) + ")";
-        scene::SetVolumeParams c{id, ui.volume, vol.params, row.bit()};
-        if (paramSlider(row, label.c_str(), c.params))
-            applyFromWidget(live, c, ui, label.c_str());
-        if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("%.*s", int(row.description.size()), row.description.data());
-    }
-}
-
-} // namespace
 
 void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, const std::string& savePath,
                    EditUiState& ui)

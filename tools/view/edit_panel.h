@@ -4,6 +4,8 @@
 
 #include "grown/live_forest.h"
 
+#include "growth/scene/growth_param_table.h"
+
 #include <string>
 
 namespace sylva {
@@ -15,6 +17,14 @@ struct EditUiState {
     int toolRequest = 0;       // set by the panels' tool buttons: 1 draw a stacked volume, 2 an independent one,
                                // 3 the sketch tool (the scene panel)
 };
+
+// Applies `command`; a change from the widget group already being dragged replaces the previous one
+// (one drag, one undo step). Errors go to ui.status.
+void applyFromWidget(LiveForest& live, const scene::Command& command, EditUiState& ui, const char* group);
+
+// One row of the growth-parameter table as a slider over its typical range; true when it changed g.
+// `ranges`: tropisms as [min, max] ranges (a species template), else one fixed value (a volume).
+bool paramSlider(const scene::GrowthParam& row, const char* label, scene::GrowthParams& g, bool ranges = false);
 
 // Draws the panel for tree `treeIndex` (into grown.trees) and applies what the user changes.
 void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, const std::string& savePath,

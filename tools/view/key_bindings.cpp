@@ -40,6 +40,11 @@ const std::array kBindings = {
                "independent-branch tool: click the trunk, then drag the two lines of a volume that grows its "
                "own sub-trunk from there; B again to leave",
                [](App& a) { a.toggleTool(ViewApp::Tool::DrawIndependent); }},
+    KeyBinding{Trigger::Press, GLFW_KEY_T, kNoModifier, "T",
+               "ecosystem tool and panel: species (edit a template and every tree of it regrows), place, move "
+               "and turn trees, paint / erase / thin / reseed trees with a brush, raise / lower / smooth / "
+               "flatten the ground; T again to leave",
+               [](App& a) { a.toggleTool(ViewApp::Tool::Ecosystem); }},
     KeyBinding{Trigger::Press, GLFW_KEY_K, kNoModifier, "K",
                "sketch tool: click the terrain to plant a sketched tree; two outline strokes draw a branch, a "
                "stroke across a branch cuts it (crossing twice erases it), a loop picks predicted branches, a "

@@ -207,9 +207,36 @@ void ViewApp::drawUi()
         sketchTool_.drawPanel(context);
         if (selected_ != before)
             live_.setHighlight(selected_);
+    } else if (activeTool_ == Tool::Ecosystem) {
+        drawEcosystemPanel();
     } else if (selected_) {
         drawEditPanel(live_, grown_, *selected_, options_.savePath, editUi_);
     }
+}
+
+void ViewApp::drawEcosystemPanel()
+{
+    const std::optional<uint32_t> before = selected_;
+    ImGui::SetNextWindowPos(ImVec2(10, 300), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(430, 560), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Ecosystem");
+    ImGui::TextDisabled("%zu jobs pending, %llu trees regrown", live_.pending(), (unsigned long long)live_.swaps());
+    if (ImGui::CollapsingHeader("species", ImGuiTreeNodeFlags_DefaultOpen)) {
+        std::optional<uint32_t> selectedId;
+        if (selected_ && *selected_ < grown_.trees.size())
+            selectedId = grown_.trees[*selected_].id;
+        drawSpeciesPanel(live_, grown_, selectedId, speciesUi_, editUi_);
+        ecosystemTool_.settings().species = speciesUi_.chosen;
+    }
+    if (ImGui::CollapsingHeader("brush", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ToolContext context = toolContext();
+        ecosystemTool_.drawPanel(context);
+    }
+    if (!editUi_.status.empty())
+        ImGui::TextWrapped("%s", editUi_.status.c_str());
+    ImGui::End();
+    if (selected_ != before)
+        live_.setHighlight(selected_);
 }
 
 InteractionTool& ViewApp::tool(Tool which)
@@ -218,6 +245,7 @@ InteractionTool& ViewApp::tool(Tool which)
     case Tool::DrawStacked: return stackedTool_;
     case Tool::DrawIndependent: return independentTool_;
     case Tool::Sketch: return sketchTool_;
+    case Tool::Ecosystem: return ecosystemTool_;
     case Tool::Select: break;
     }
     return selectTool_;

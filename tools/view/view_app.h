@@ -6,6 +6,7 @@
 #pragma once
 
 #include "view/camera.h"
+#include "view/ecosystem_tool.h"
 #include "view/edit_panel.h"
 #include "view/export_job.h"
 #include "view/interaction_tool.h"
@@ -13,6 +14,7 @@
 #include "view/reference_photo.h"
 #include "view/select_tool.h"
 #include "view/sketch_tool.h"
+#include "view/species_panel.h"
 #include "view/volume_tool.h"
 
 #include "grown/live_forest.h"
@@ -52,7 +54,7 @@ struct ViewReport {
 
 class ViewApp {
 public:
-    enum class Tool { Select, DrawStacked, DrawIndependent, Sketch };
+    enum class Tool { Select, DrawStacked, DrawIndependent, Sketch, Ecosystem };
 
     // `grown` is the grown scene, which the renderer already shows (uploadScene).
     ViewApp(engine::Window& window, engine::Renderer& renderer, GrownScene& grown, const ViewOptions& options);
@@ -89,6 +91,7 @@ private:
     void finishJobs();
     void drawOverlays(uint32_t slot);
     void drawUi();
+    void drawEcosystemPanel();
     void saveScreenshot(const std::vector<uint8_t>& pixels);
     InteractionTool& tool(Tool which);
     ToolContext toolContext();
@@ -108,6 +111,8 @@ private:
     VolumeTool stackedTool_{VolumeTool::Mode::Stacked};
     VolumeTool independentTool_{VolumeTool::Mode::Independent};
     SketchTool sketchTool_;
+    EcosystemTool ecosystemTool_;
+    SpeciesUiState speciesUi_;
     Tool activeTool_ = Tool::Select;
     ToolReport toolReport_;
     std::optional<CommandLog> log_; // with --command-log
