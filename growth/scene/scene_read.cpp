@@ -209,8 +209,14 @@ private:
     // Brush strokes; a paint stroke's ids join the scatters' in checkIds().
     bool readPaint(const Json& v, const std::string& p)
     {
-        if (!r_.array(v, p, "paint", kMaxStrokes, "strokes"))
+        if (!v.is_array()) {
+            r_.wrongType(v, p, "an array of strokes");
             return false;
+        }
+        if (v.size() > kMaxStrokes) {
+            r_.error(p, "at most " + std::to_string(kMaxStrokes) + " strokes, got " + std::to_string(v.size()));
+            return false;
+        }
         size_t points = 0;
         int64_t darts = 0;
         for (size_t i = 0; i < v.size(); ++i) {

@@ -6,6 +6,7 @@ add_executable(scene_tests
   atomic_save_test.cpp
   expand_test.cpp
   param_table_test.cpp
+  paint_test.cpp
 )
 target_link_libraries(scene_tests PRIVATE sylva_scene GTest::gtest_main)
 # The tests find the shipped scenes and the bad fixtures through the source folder.
