@@ -34,6 +34,7 @@ add_library(sylva_app STATIC
   bench/bench_edit.cpp
   bench/bench_render.cpp
   bench/bench_sketch.cpp
+  bench/bench_brush.cpp
   bench/cmd_bench.cpp
   view/camera.cpp
   view/picking.cpp

@@ -17,7 +17,7 @@ const std::array kCommands = {
                  runReplay},
     CommandEntry{"inspect", "SCENE --json", "every branch of a scene's trees as JSON (--tree ID for one)", runInspect},
     CommandEntry{"fit", "PHOTO", "propose stacked growth volumes from a tree's silhouette (-o SCENE.json)", runFit},
-    CommandEntry{"bench", "NAME", "measure speed: grow, forest, edit, render or sketch", runBench},
+    CommandEntry{"bench", "NAME", "measure speed: grow, forest, edit, render, sketch or brush", runBench},
 };
 
 const std::array kBenchmarks = {
@@ -28,6 +28,8 @@ const std::array kBenchmarks = {
                  runBenchRender},
     CommandEntry{"sketch", "", "sketch edits on a 7,900-branch sketched tree, median and 95th percentile",
                  runBenchSketch},
+    CommandEntry{"brush", "", "a paint stroke of about 200 trees, from the command to all grown, and their levels",
+                 runBenchBrush},
 };
 
 } // namespace

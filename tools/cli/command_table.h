@@ -44,6 +44,7 @@ int runBenchForest(int argc, char** argv);
 int runBenchEdit(int argc, char** argv);
 int runBenchRender(int argc, char** argv);
 int runBenchSketch(int argc, char** argv);
+int runBenchBrush(int argc, char** argv);
 
 // Shared by the commands: prints `usage` for --help (returns 0), or "sylva CMD: error" and `usage` to
 // stderr for a usage error (returns 2).
