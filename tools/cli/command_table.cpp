@@ -19,7 +19,7 @@ const std::array kCommands = {
                  runSpecies},
     CommandEntry{"inspect", "SCENE --json", "every branch of a scene's trees as JSON (--tree ID for one)", runInspect},
     CommandEntry{"fit", "PHOTO", "propose stacked growth volumes from a tree's silhouette (-o SCENE.json)", runFit},
-    CommandEntry{"bench", "NAME", "measure speed: grow, forest, edit, render, sketch or species", runBench},
+    CommandEntry{"bench", "NAME", "measure speed: grow, forest, edit, render, sketch, species or brush", runBench},
 };
 
 const std::array kBenchmarks = {
@@ -32,6 +32,8 @@ const std::array kBenchmarks = {
                  runBenchSketch},
     CommandEntry{"species", "", "from a species template edit to all its trees regrown, as the window does it",
                  runBenchSpecies},
+    CommandEntry{"brush", "", "a paint stroke of about 200 trees, from the command to all grown, and their levels",
+                 runBenchBrush},
 };
 
 } // namespace
