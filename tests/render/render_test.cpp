@@ -452,7 +452,7 @@ TEST(Render, ASpeciesEditSupersededMidwayLeavesOnlyTheNewestTreesOnScreen)
     }
     ASSERT_GE(swapsBefore, 2) << "some trees of the first edit are on screen";
     ASSERT_GT(live.pending(), 0u) << "the first edit is still regrowing";
-    ASSERT_EQ(live.apply(scene::SetSpecies{widened(live.document(), "broadleaf", 0.6 / 1.5)}), "");
+    ASSERT_EQ(live.apply(scene::SetSpecies{widened(direct.grown.scene, "broadleaf", 0.6)}), ""); // from the original
     live.setJobDelayForTesting(0);
     settle(live, superseded);
 
