@@ -19,21 +19,28 @@ namespace sylva {
 namespace {
 
 const char* kBenchRenderUsage = R"(usage: sylva bench render [--scene S] [--frames N] [--width W] [--height H]
-                          [--camera NAME] [--device D] [--lod N] [--no-shadows] [--fly] [--edits] [--json]
+                          [--camera NAME] [--device D] [--lod N] [--no-shadows] [--fly] [--edits]
+                          [--species-edit] [--json]
 
 Renders N frames (default 30, after 3 warm-up frames) of SCENE (default scenes/forest.json) and
 reports the median and 95th-percentile frame time, triangles and draw calls per frame, and how many
 trees each level of detail drew. --fly renders N more frames along a scripted 60 m fly-through from
 the camera. --edits renders N more frames while the tree nearest the camera is edited every frame
-and regrows in the background, and compares their frame times with the idle ones.
+and regrows in the background, and compares their frame times with the idle ones. --species-edit
+edits the scene's first species once (its first template's widths by 1.1) and renders frames until all
+of its trees have regrown and been swapped in, as the window does: the time to the last swap and the
+frame times meanwhile against the idle ones.
 )";
 
 struct RenderTimes {
     double firstMs = 0;
     bool firstRendersShadows = false;
     engine::FrameStats stats;
-    std::vector<double> idle, fly, editing;
+    std::vector<double> idle, fly, editing, species;
     uint64_t editSwaps = 0;
+    double speciesSettleMs = 0;
+    std::vector<double> speciesSwapMs; // of each frame's time, in LiveForest::update
+    uint64_t speciesSwaps = 0;
 };
 
 // The first frame, two warm-up frames, then `frames` timed ones at the scene's camera.
@@ -110,6 +117,36 @@ void timeEdits(RenderSession& s, int frames, RenderTimes& t)
     t.editSwaps = live.swaps();
 }
 
+// One species edit in the window: frames go on while its trees regrow on the other cores and stream in.
+void timeSpeciesEdit(RenderSession& s, RenderTimes& t)
+{
+    if (s.grown.scene.species.empty())
+        return;
+    LiveForest live(s.grown, s.renderer.get());
+    live.setViewpoint(s.camera.position);
+    scene::Species edited = s.grown.scene.species[0];
+    for (scene::Range* r : {&edited.volumes[0].bottomWidth, &edited.volumes[0].topWidth})
+        *r = {r->min * 1.1, r->max * 1.1};
+    auto start = BenchClock::now();
+    if (!live.apply(scene::SetSpecies{edited}).empty())
+        return;
+    while (secondsSince(start) < 120) {
+        auto t0 = BenchClock::now();
+        live.setViewpoint(s.camera.position);
+        live.update(secondsSince(start), 1e9); // shadows wait for the edits to settle
+        const double swapMs = millisecondsSince(t0);
+        s.target->renderFrame(*s.renderer, s.camera, false);
+        t.species.push_back(millisecondsSince(t0));
+        t.speciesSwapMs.push_back(swapMs);
+        if (live.pending() == 0 && live.swaps() > 0) {
+            live.update(secondsSince(start), 1e9);
+            break;
+        }
+    }
+    t.speciesSettleMs = millisecondsSince(start);
+    t.speciesSwaps = live.swaps();
+}
+
 void printJson(const RenderSetup& setup, const RenderSession& s, int frames, const RenderTimes& t)
 {
     nlohmann::ordered_json out;
@@ -122,6 +159,14 @@ void printJson(const RenderSetup& setup, const RenderSession& s, int frames, con
         out["editing_median_ms"] = percentile(t.editing, 0.5);
         out["editing_p95_ms"] = percentile(t.editing, 0.95);
         out["editing_swaps"] = t.editSwaps;
+    }
+    if (!t.species.empty()) {
+        out["species_edit_settle_ms"] = t.speciesSettleMs;
+        out["species_edit_trees"] = t.speciesSwaps;
+        out["species_edit_frames"] = t.species.size();
+        out["species_edit_median_ms"] = percentile(t.species, 0.5);
+        out["species_edit_p95_ms"] = percentile(t.species, 0.95);
+        out["species_edit_update_median_ms"] = percentile(t.speciesSwapMs, 0.5);
     }
     const double median = percentile(t.idle, 0.5);
     out["scene"] = setup.scenePath;
@@ -170,6 +215,11 @@ void printText(const RenderSetup& setup, const RenderSession& s, int frames, con
                     "regrown meshes swapped in\n",
                     percentile(t.editing, 0.5), percentile(t.editing, 0.95),
                     100.0 * percentile(t.editing, 0.95) / percentile(t.idle, 0.95), (unsigned long long)t.editSwaps);
+    if (!t.species.empty())
+        std::printf("  one species edit: %llu trees regrown and swapped in %.0f ms, over %zu frames of %.2f ms "
+                    "(p95 %.2f ms, %.0f%% of idle)\n",
+                    (unsigned long long)t.speciesSwaps, t.speciesSettleMs, t.species.size(), percentile(t.species, 0.5),
+                    percentile(t.species, 0.95), 100.0 * percentile(t.species, 0.95) / percentile(t.idle, 0.95));
 }
 
 } // namespace
@@ -177,7 +227,7 @@ void printText(const RenderSetup& setup, const RenderSession& s, int frames, con
 int runBenchRender(int argc, char** argv)
 {
     CliArgs args(argc, argv, {"scene", "frames", "width", "height", "camera", "device", "lod"},
-                 {"validate", "no-shadows", "edits", "fly", "json", "help"});
+                 {"validate", "no-shadows", "edits", "fly", "species-edit", "json", "help"});
     if (args.flag("help"))
         return printHelp(kBenchRenderUsage);
     RenderSetup setup;
@@ -194,6 +244,8 @@ int runBenchRender(int argc, char** argv)
         timeFly(s, frames, t);
     if (args.flag("edits"))
         timeEdits(s, frames, t);
+    if (args.flag("species-edit"))
+        timeSpeciesEdit(s, t);
     (args.flag("json") ? printJson : printText)(setup, s, frames, t);
     return 0;
 }

@@ -28,7 +28,9 @@ Grows the scene (default scenes/forest.json), then edits species NAME (default: 
 times (default 12): its first volume template's bottom width alternately 1.1 and 1/1.1 times the
 original, one setSpecies command each, applied through LiveForest as the window applies it (without a
 renderer; the viewpoint is the scene's first camera). Times each edit from the command to every one of
-its trees regrown with its quick bark levels, ready for upload, on N threads (default all cores).
+its trees regrown with its quick bark levels, ready for upload, on N threads (default all cores):
+the nearest one to the camera (first_tree_ms) and the last (median_ms, p95_ms); nearest_first counts
+the edits whose first tree ready was the nearest.
   --json   {"median_ms", "p95_ms", "first_tree_ms", "first_tree_p95_ms", "trees", "nearest_first", ...}
 )";
 
@@ -82,12 +84,14 @@ bool timeEdits(GrownScene& grown, SpeciesFigures& f, glm::dvec3 viewpoint)
         }
         auto [firstAt, lastAt] = std::minmax_element(ready.begin(), ready.end(),
                                                      [](const auto& a, const auto& b) { return a.second < b.second; });
-        f.first.push_back(millisecondsBetween(t0, firstAt->second));
-        f.last.push_back(millisecondsBetween(t0, lastAt->second));
         std::vector<uint32_t> ids;
         for (const auto& r : ready)
             ids.push_back(r.first);
-        f.nearestFirst += firstAt->first == nearestOf(grown, ids, viewpoint) ? 1 : 0;
+        const uint32_t nearest = nearestOf(grown, ids, viewpoint);
+        auto nearestAt = std::find_if(ready.begin(), ready.end(), [&](const auto& r) { return r.first == nearest; });
+        f.first.push_back(millisecondsBetween(t0, nearestAt->second));
+        f.last.push_back(millisecondsBetween(t0, lastAt->second));
+        f.nearestFirst += firstAt->first == nearest ? 1 : 0;
         f.trees = ready.size();
         live.update(0); // swap in, as the next frame would
     }
@@ -114,7 +118,7 @@ void print(const SpeciesFigures& f, bool json)
     std::printf("species edit of '%s' (%zu trees), %d edits on %d threads:\n", f.species.c_str(), f.trees, f.edits,
                 f.threads);
     std::printf("  all trees ready: median %.1f ms, p95 %.1f ms\n", median(f.last), percentile(f.last, 0.95));
-    std::printf("  first (nearest) tree ready: median %.2f ms, p95 %.2f ms; nearest first in %d of %d edits\n",
+    std::printf("  nearest tree ready: median %.2f ms, p95 %.2f ms; the first ready in %d of %d edits\n",
                 median(f.first), percentile(f.first, 0.95), f.nearestFirst, f.edits);
 }
 

@@ -20,19 +20,25 @@ constexpr int kFrameBits = 2;
 constexpr uint64_t kFinalFrame = 3;
 uint64_t generationOf(uint64_t version) { return version >> kFrameBits; }
 
-int arenaThreads(const LiveForestOptions& options)
+size_t resultBytes(const growth::TreeResult& r)
 {
-    if (options.threads > 0)
-        return options.threads;
-    return std::max(1, int(std::thread::hardware_concurrency()) - 1);
+    return r.bark.vertices.size() * sizeof(r.bark.vertices[0]) + r.bark.indices.size() * sizeof(uint32_t) +
+           r.leaves.size() * sizeof(r.leaves[0]);
 }
+
+int workersAvailable() { return std::max(1, int(std::thread::hardware_concurrency()) - 1); }
+
+int arenaThreads(const LiveForestOptions& options) { return options.threads > 0 ? options.threads : workersAvailable(); }
+
+// The window's frame thread never joins: no slot for it. A caller asking for more threads than oneTBB
+// has workers (a benchmark using every core) joins in wait(): one slot for it.
+unsigned reservedSlots(const LiveForestOptions& options) { return arenaThreads(options) > workersAvailable() ? 1u : 0u; }
 
 } // namespace
 
 LiveForest::LiveForest(GrownScene& grown, engine::Renderer* renderer, const LiveForestOptions& options)
     : grown_(grown), renderer_(renderer), shownTerrain_(grown.scene.terrain), expanded_(grown.trees),
-      // No slot reserved for the frame thread: the workers run the jobs while it draws.
-      arena_(arenaThreads(options), 0)
+      arena_(arenaThreads(options), reservedSlots(options)), uploadBytesPerFrame_(options.uploadBytesPerFrame)
 {
     for (size_t i = 0; i < grown_.trees.size(); ++i)
         index_[grown_.trees[i].id] = i;
@@ -362,7 +368,18 @@ int LiveForest::update(double now, double settleSeconds)
     std::stable_sort(finished.begin(), finished.end(), [](const Done& a, const Done& b) { return a.version > b.version; });
     bool rebuild = false;
     int swapped = 0;
-    for (Done& d : finished) {
+    size_t bytes = 0;
+    for (size_t k = 0; k < finished.size(); ++k) {
+        Done& d = finished[k];
+        // A frame uploads at most about uploadBytesPerFrame of regrown meshes: the rest waits a frame, so
+        // a species edit of hundreds of trees streams in instead of stalling one frame.
+        if (bytes > 0 && bytes + resultBytes(d.result) > uploadBytesPerFrame_ && !d.placementOnly) {
+            std::lock_guard lock(mutex_);
+            done_.insert(done_.end(), std::make_move_iterator(finished.begin() + std::ptrdiff_t(k)),
+                         std::make_move_iterator(finished.end()));
+            break;
+        }
+        bytes += d.placementOnly ? 0 : resultBytes(d.result);
         uint64_t& shown = shown_[d.id];
         if (d.version <= shown)
             continue; // older than what is on screen (or than its deletion)

@@ -44,6 +44,8 @@ struct LiveForestOptions {
     // Worker threads for regrowth; 0: oneTBB's workers (all cores but the frame thread's). The window
     // keeps a core for rendering; a headless benchmark joins in with wait().
     int threads = 0;
+    // Regrown meshes handed to the renderer per frame, about (at least one tree a frame).
+    size_t uploadBytesPerFrame = 16u << 20;
 };
 
 class LiveForest {
@@ -185,6 +187,7 @@ private:
     std::optional<GroundCover> coverReady_;     // placed, not handed over yet (under mutex_)
 
     tbb::task_arena arena_;
+    size_t uploadBytesPerFrame_;
     tbb::task_group group_;
     tbb::enumerable_thread_specific<growth::TreeBuilder> builders_;
 
