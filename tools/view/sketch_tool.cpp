@@ -3,6 +3,7 @@
 #include "grown/volume_edits.h"
 
 #include "growth/scene/expand.h"
+#include "growth/scene/paint.h"
 #include "growth/scene/terrain.h"
 #include "growth/sketch/branch_axis.h"
 #include "growth/sketch/sketch_camera.h"
@@ -72,20 +73,8 @@ std::optional<glm::dvec2> terrainPoint(const scene::Scene& document, const PickR
     return glm::dvec2(p.x, p.z);
 }
 
-// 1 + the largest id of the document's trees and its scatters' id ranges, made free.
-uint32_t freeTreeId(const scene::Scene& document)
-{
-    uint32_t largest = 0;
-    for (const scene::Tree& t : document.trees)
-        largest = std::max(largest, t.id);
-    for (const scene::Scatter& s : document.scatter)
-        if (s.count > 0)
-            largest = std::max(largest, s.firstId + uint32_t(s.count) - 1);
-    uint32_t id = largest + 1;
-    while (scene::hasTree(document, id))
-        ++id;
-    return id;
-}
+// 1 + the largest id the document gives away (trees, scatters, paint strokes).
+uint32_t freeTreeId(const scene::Scene& document) { return scene::nextFreeId(document); }
 
 // The branch whose projected axis passes nearest `pixel`, within kBranchPixels; -1 for none.
 int branchUnder(const sketch::SketchTree& tree, const sketch::SketchCamera& local, glm::dvec2 pixel)
