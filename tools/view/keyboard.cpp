@@ -32,6 +32,10 @@ void Keyboard::sample(GLFWwindow* window)
         modifiers_ |= kShift;
     if (down_[GLFW_KEY_LEFT_ALT] || down_[GLFW_KEY_RIGHT_ALT])
         modifiers_ |= kAlt;
+    // A key that went down with a modifier (the S of Ctrl+S) stays part of that chord until released,
+    // even when the modifier is let go first.
+    for (int key = 0; key < kKeyCount; ++key)
+        chord_[key] = down_[key] && (chord_[key] || (!previous_[key] && modifiers_ != kNoModifier));
 }
 
 } // namespace sylva

@@ -14,6 +14,8 @@ public:
     void sample(GLFWwindow* window);
     bool held(int key) const { return valid(key) && down_[key]; }
     bool pressed(int key) const { return valid(key) && down_[key] && !previous_[key]; }
+    // Held since it went down with a modifier (a chord's key: not a key held alone to fly).
+    bool chorded(int key) const { return valid(key) && chord_[key]; }
     // The Modifier flags held now.
     uint8_t modifiers() const { return modifiers_; }
 
@@ -23,6 +25,7 @@ private:
 
     bool down_[kKeyCount] = {};
     bool previous_[kKeyCount] = {};
+    bool chord_[kKeyCount] = {};
     uint8_t modifiers_ = 0;
 };
 

@@ -96,7 +96,8 @@ void ViewApp::handleKeys(float dt)
         for (const KeyBinding& b : keyBindings()) {
             if (!b.run || b.modifiers != keys_.modifiers())
                 continue;
-            bool fire = b.trigger == Trigger::Hold ? keys_.held(b.key) : keys_.pressed(b.key);
+            // A held key flies only when it went down alone: letting go of Ctrl before S is no flight.
+            bool fire = b.trigger == Trigger::Hold ? keys_.held(b.key) && !keys_.chorded(b.key) : keys_.pressed(b.key);
             if (fire)
                 b.run(*this);
         }
