@@ -93,7 +93,8 @@ bool timeEdits(GrownScene& grown, SpeciesFigures& f, glm::dvec3 viewpoint)
         f.last.push_back(millisecondsBetween(t0, lastAt->second));
         f.nearestFirst += firstAt->first == nearest ? 1 : 0;
         f.trees = ready.size();
-        live.update(0); // swap in, as the next frame would
+        while (live.pending() > 0) // swap in, as the next frames would (a frame takes about 16 MiB)
+            live.update(0);
     }
     return true;
 }

@@ -237,7 +237,7 @@ void LiveForest::scheduleGrowIn(uint32_t id, uint32_t growFrom)
 size_t LiveForest::pending() const
 {
     std::lock_guard lock(mutex_);
-    return queue_.size() + running_ + (rescanning_ ? 1 : 0);
+    return queue_.size() + running_ + (rescanning_ ? 1 : 0) + done_.size();
 }
 
 void LiveForest::wait()

@@ -82,7 +82,8 @@ public:
     // Saves the document atomically to `path` (the file it was loaded from by default).
     std::string save(const std::string& path);
 
-    // Jobs queued or running (a re-expansion counts as one).
+    // Jobs queued or running (a re-expansion counts as one), and results not swapped in yet: 0 once
+    // regrowth has settled.
     size_t pending() const;
     // Blocks until no job is queued or running, the calling thread helping (benchmarks, tests).
     void wait();
