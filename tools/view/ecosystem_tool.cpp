@@ -1,5 +1,6 @@
 #include "view/ecosystem_tool.h"
 
+#include "view/edit_panel.h"
 #include "view/ground_pick.h"
 
 #include "growth/rng.h"
@@ -224,6 +225,31 @@ void EcosystemTool::drawPanel(ToolContext& context)
                settings_.strength, 0.05f, settings_.mode == EcoMode::Raise || settings_.mode == EcoMode::Lower ? 20 : 1,
                "%.2f");
     selectedTreeButtons(context);
+}
+
+void EcosystemTool::drawTerrainPanel(ToolContext& context)
+{
+    const scene::Terrain& t = context.live.document().terrain;
+    float size[2] = {float(t.size[0]), float(t.size[1])};
+    float height = float(t.height), feature = float(t.featureSize);
+    auto apply = [&](const scene::SetTerrain& c, const char* group) { applyFromWidget(context.live, c, context.ui, group); };
+    // Applied when the drag ends: a resize or a new relief moves every tree.
+    ImGui::SliderFloat2("size (m)", size, 10, 2000, "%.0f", ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemDeactivatedAfterEdit())
+        apply({.size = scene::Vec2{size[0], size[1]}, .height = {}, .featureSize = {}, .resolution = {}, .seed = {}}, "size");
+    ImGui::SliderFloat("relief (m)", &height, 0, 100, "%.1f", ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemDeactivatedAfterEdit())
+        apply({.size = {}, .height = double(height), .featureSize = {}, .resolution = {}, .seed = {}}, "relief");
+    ImGui::SliderFloat("feature size (m)", &feature, 5, 500, "%.0f", ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemDeactivatedAfterEdit())
+        apply({.size = {}, .height = {}, .featureSize = double(feature), .resolution = {}, .seed = {}}, "feature size");
+    if (ImGui::Button("new terrain seed")) {
+        const uint64_t seed = growth::hash64(scene::terrainSeed(context.live.document()), 0x5eed);
+        context.ui.status = context.live.apply(
+            scene::SetTerrain{.size = {}, .height = {}, .featureSize = {}, .resolution = {}, .seed = seed});
+    }
+    ImGui::SameLine();
+    ImGui::TextDisabled("%zu ground strokes", t.edits.size());
 }
 
 void EcosystemTool::selectedTreeButtons(ToolContext& context)

@@ -44,6 +44,8 @@ public:
 
     // The panel's brush and placement section; the selected tree's place, turn, duplicate, delete.
     void drawPanel(ToolContext& context);
+    // The terrain section: its size, relief, feature size and seed (setTerrain; a drag is one undo step).
+    void drawTerrainPanel(ToolContext& context);
     BrushSettings& settings() { return settings_; }
     int strokes() const { return strokes_; }
 

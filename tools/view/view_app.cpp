@@ -233,6 +233,10 @@ void ViewApp::drawEcosystemPanel()
         ToolContext context = toolContext();
         ecosystemTool_.drawPanel(context);
     }
+    if (ImGui::CollapsingHeader("terrain")) { // closed at first: the window test clicks the brush section
+        ToolContext context = toolContext();
+        ecosystemTool_.drawTerrainPanel(context);
+    }
     if (!editUi_.status.empty())
         ImGui::TextWrapped("%s", editUi_.status.c_str());
     ImGui::End();
