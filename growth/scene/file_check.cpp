@@ -1,8 +1,34 @@
 #include "expand.h"
 #include "load_parts.h"
+#include "paint.h"
 #include "scene_load.h"
 
+#include <unordered_set>
+
 namespace scene {
+
+namespace {
+
+// The expanded trees a paint stroke grows (in a paint stroke's id range, not an explicit tree).
+size_t paintedTrees(const Scene& scene, const std::vector<ExpandedTree>& trees)
+{
+    std::unordered_set<uint32_t> explicitIds;
+    for (const Tree& t : scene.trees)
+        explicitIds.insert(t.id);
+    size_t painted = 0;
+    for (const ExpandedTree& t : trees) {
+        if (explicitIds.count(t.id))
+            continue;
+        for (const Stroke& st : scene.paint)
+            if (st.kind == StrokeKind::Paint && t.id >= st.firstId && int64_t(t.id - st.firstId) < paintDarts(st)) {
+                ++painted;
+                break;
+            }
+    }
+    return painted;
+}
+
+} // namespace
 
 using detail::Json;
 
@@ -42,10 +68,13 @@ FileCheck checkFile(const std::filesystem::path& path)
         return check;
     ExpandResult e = expandScene(*r.scene, file);
     check.errors = std::move(e.errors);
-    if (check.errors.empty())
+    if (check.errors.empty()) {
+        const size_t painted = paintedTrees(*r.scene, e.trees);
         check.summary = "scene: " + std::to_string(r.scene->species.size()) + " species, " +
                         std::to_string(e.trees.size()) + " trees (" + std::to_string(r.scene->trees.size()) +
-                        " explicit, " + std::to_string(e.trees.size() - r.scene->trees.size()) + " scattered)";
+                        " explicit, " + std::to_string(e.trees.size() - r.scene->trees.size() - painted) + " scattered" +
+                        (painted > 0 ? ", " + std::to_string(painted) + " painted)" : ")");
+    }
     return check;
 }
 
