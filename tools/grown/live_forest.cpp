@@ -409,22 +409,29 @@ int LiveForest::update(double now, double settleSeconds)
 
 void LiveForest::swapIn(Done& d, size_t i, bool& rebuild)
 {
-    if (d.placementOnly && growth::sameSpec(grown_.trees[i].spec, d.tree.spec)) {
+    size_t result = grown_.resultOfTree[i];
+    std::vector<size_t> sharers; // the other trees drawing this tree's result (a species variant)
+    for (size_t j = 0; j < grown_.trees.size(); ++j)
+        if (j != i && grown_.resultOfTree[j] == result)
+            sharers.push_back(j);
+    // Trees of one template share one spec, so a template that changed (a species edit) changed for all
+    // of its trees: the first of them to finish replaces the shared result, the others only take their
+    // places. A tree that left its template (made unique) gets a mesh of its own.
+    const bool sameTemplate = !sharers.empty() && grown_.trees[i].templateKey == d.tree.templateKey;
+    if ((d.placementOnly || sameTemplate) && growth::sameSpec(grown_.trees[i].spec, d.tree.spec)) {
         grown_.trees[i] = std::move(d.tree);
         hidden_ = true; // instances again: moved, turned or rescaled
         coverStale_ = true;
         return;
     }
-    size_t result = grown_.resultOfTree[i];
-    bool shared = false;
-    for (size_t j = 0; j < grown_.trees.size() && !shared; ++j)
-        shared = j != i && grown_.resultOfTree[j] == result;
     const bool moved = grown_.trees[i].position != d.tree.position || grown_.trees[i].rotation != d.tree.rotation ||
                        grown_.trees[i].scale != d.tree.scale;
-    grown_.trees[i] = std::move(d.tree);
     hidden_ = hidden_ || moved;
-    if (shared) {
-        // The tree drew a shared template (a species variant) and is now unique: a mesh of its own.
+    if (sameTemplate)
+        for (size_t j : sharers)
+            grown_.trees[j].spec = d.tree.spec; // their own results, when they come, only place them
+    grown_.trees[i] = std::move(d.tree);
+    if (!sharers.empty() && !sameTemplate) {
         grown_.resultOfTree[i] = grown_.results.size();
         grown_.results.push_back(std::move(d.result));
         grown_.seconds.push_back(d.seconds);
