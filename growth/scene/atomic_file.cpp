@@ -82,4 +82,21 @@ WriteResult writeFileAtomic(const std::filesystem::path& path, std::string_view 
     return {};
 }
 
+std::string destinationProblem(const std::filesystem::path& path)
+{
+    std::filesystem::path dir = path.parent_path();
+    if (dir.empty())
+        dir = ".";
+    struct stat st {};
+    if (::stat(dir.c_str(), &st) != 0)
+        return "cannot write " + path.string() + ": folder " + dir.string() + " does not exist";
+    if (!S_ISDIR(st.st_mode))
+        return "cannot write " + path.string() + ": " + dir.string() + " is not a folder";
+    if (::access(dir.c_str(), W_OK) != 0)
+        return "cannot write " + path.string() + ": folder " + dir.string() + " is not writable";
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+        return "cannot write " + path.string() + ": not a regular file";
+    return {};
+}
+
 } // namespace scene

@@ -26,4 +26,9 @@ struct AtomicWriteOptions {
 WriteResult writeFileAtomic(const std::filesystem::path& path, std::string_view bytes,
                             const AtomicWriteOptions& options = {});
 
+// Why `path` cannot take a new file, told before any work is done ("cannot write P: ..."): its folder is
+// missing, not a folder or not writable, or it exists and is not a regular file (a folder, a device, a
+// FIFO). Empty when it looks writable.
+std::string destinationProblem(const std::filesystem::path& path);
+
 } // namespace scene

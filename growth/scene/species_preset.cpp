@@ -5,28 +5,7 @@
 #include "scene_save.h"
 #include "species_commands.h"
 
-#include <sys/stat.h>
-
 namespace scene {
-namespace {
-
-// Why `path` cannot take a new file, or empty.
-std::string destinationProblem(const std::filesystem::path& path)
-{
-    std::filesystem::path dir = path.parent_path();
-    if (dir.empty())
-        dir = ".";
-    struct stat st {};
-    if (::stat(dir.c_str(), &st) != 0)
-        return "cannot write " + path.string() + ": folder " + dir.string() + " does not exist";
-    if (!S_ISDIR(st.st_mode))
-        return "cannot write " + path.string() + ": " + dir.string() + " is not a folder";
-    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
-        return "cannot write " + path.string() + ": not a regular file";
-    return {};
-}
-
-} // namespace
 
 std::string speciesPresetText(const Species& species)
 {

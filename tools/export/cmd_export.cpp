@@ -8,8 +8,7 @@
 #include "grown/grown_scene.h"
 #include "grown/terrain_mesh.h"
 
-#include <sys/stat.h>
-#include <unistd.h>
+#include "growth/scene/atomic_file.h"
 
 #include <chrono>
 #include <cstdio>
@@ -45,24 +44,6 @@ int usageError(const std::string& message)
     return 2;
 }
 
-// A destination we can tell is unusable before growing anything: its folder is missing or not
-// writable, or it exists and is not a regular file.
-std::string checkDestination(const std::filesystem::path& path)
-{
-    std::filesystem::path dir = path.parent_path();
-    if (dir.empty())
-        dir = ".";
-    struct stat st {};
-    if (::stat(dir.c_str(), &st) != 0)
-        return "cannot write " + path.string() + ": folder " + dir.string() + " does not exist";
-    if (!S_ISDIR(st.st_mode))
-        return "cannot write " + path.string() + ": " + dir.string() + " is not a folder";
-    if (::access(dir.c_str(), W_OK) != 0)
-        return "cannot write " + path.string() + ": folder " + dir.string() + " is not writable";
-    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
-        return "cannot write " + path.string() + ": not a regular file";
-    return {};
-}
 
 std::string jsonString(const std::string& s)
 {
@@ -122,7 +103,7 @@ int runExport(int argc, char** argv)
         format = GltfFormat::Text;
     else
         return usageError("OUT must end in .glb or .gltf: " + *output);
-    if (std::string problem = checkDestination(outPath); !problem.empty()) {
+    if (std::string problem = scene::destinationProblem(outPath); !problem.empty()) {
         std::fprintf(stderr, "sylva export: %s\n", problem.c_str());
         return 2;
     }
