@@ -4,6 +4,8 @@
 // (file_check.cpp).
 #pragma once
 
+#include <functional>
+
 #include "json_reader.h"
 #include "scene.h"
 #include "scene_load.h"
@@ -29,6 +31,12 @@ bool normalizeKeepingUnit(Vec3& v);
 // Checks "format" and "version" of a file; false (after reporting) when the rest cannot be read.
 // Versions 1 to `newest` are read; `version` receives the file's.
 bool readHeader(Reader& r, const Json& root, std::string_view format, int newest = kFormatVersion, int* version = nullptr);
+
+// An "exclude" list (a scatter's or a paint stroke's): tree ids, strictly increasing, appended to
+// `out`. `outOfRange` returns why an id is not one of the owner's, or empty when it is. False when `v`
+// is not an array; bad ids are reported and skipped.
+bool readExcludeIds(Reader& r, const Json& v, const std::string& p,
+                    const std::function<std::string(uint32_t)>& outOfRange, std::vector<uint32_t>& out);
 
 // [A-Za-z0-9_-]{1,64}: a species name (or seedName).
 bool validSpeciesName(const std::string& name);

@@ -1,3 +1,4 @@
+#include "load_parts.h"
 #include "paint.h"
 #include "paint_json.h"
 #include "swath.h"
@@ -141,28 +142,13 @@ private:
     // `darts` < 0: the id range is not known, so ids are not checked against it.
     bool exclude(const Json& v, const std::string& p, int64_t darts, Stroke& s)
     {
-        if (!v.is_array()) {
-            r_.wrongType(v, p, "an array of tree ids");
-            return false;
-        }
-        for (size_t i = 0; i < v.size(); ++i) {
-            uint32_t id = 0;
-            if (!r_.u32(v[i], idx(p, i), id))
-                continue;
-            if (darts >= 0 && (id < s.firstId || int64_t(id) - int64_t(s.firstId) >= darts)) {
-                r_.error(idx(p, i), "tree id " + std::to_string(id) + " is not one of this stroke's ids " +
-                                        (darts > 0 ? std::to_string(s.firstId) + ".." + std::to_string(int64_t(s.firstId) + darts - 1)
-                                                   : std::string("(it throws no darts)")));
-                continue;
-            }
-            if (!s.exclude.empty() && id <= s.exclude.back()) {
-                r_.error(idx(p, i), "ids must be listed in increasing order without repeats, got " + std::to_string(id) +
-                                        " after " + std::to_string(s.exclude.back()));
-                continue;
-            }
-            s.exclude.push_back(id);
-        }
-        return true;
+        return readExcludeIds(r_, v, p, [&](uint32_t id) {
+            if (darts < 0 || (id >= s.firstId && int64_t(id) - int64_t(s.firstId) < darts))
+                return std::string();
+            return "tree id " + std::to_string(id) + " is not one of this stroke's ids " +
+                   (darts > 0 ? std::to_string(s.firstId) + ".." + std::to_string(int64_t(s.firstId) + darts - 1)
+                              : std::string("(it throws no darts)"));
+        }, s.exclude);
     }
 
     Reader& r_;

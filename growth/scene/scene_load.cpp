@@ -7,6 +7,31 @@ namespace scene {
 namespace detail {
 
 // Checks "format" and "version" of a file; false (after reporting) when the rest cannot be read.
+bool readExcludeIds(Reader& r, const Json& v, const std::string& p,
+                    const std::function<std::string(uint32_t)>& outOfRange, std::vector<uint32_t>& out)
+{
+    if (!v.is_array()) {
+        r.wrongType(v, p, "an array of tree ids");
+        return false;
+    }
+    for (size_t i = 0; i < v.size(); ++i) {
+        uint32_t id = 0;
+        if (!r.u32(v[i], idx(p, i), id))
+            continue;
+        if (std::string why = outOfRange(id); !why.empty()) {
+            r.error(idx(p, i), why);
+            continue;
+        }
+        if (!out.empty() && id <= out.back()) {
+            r.error(idx(p, i), "ids must be listed in increasing order without repeats, got " + std::to_string(id) +
+                                   " after " + std::to_string(out.back()));
+            continue;
+        }
+        out.push_back(id);
+    }
+    return true;
+}
+
 bool readHeader(Reader& r, const Json& root, std::string_view format, int newest, int* version)
 {
     if (!root.is_object()) {

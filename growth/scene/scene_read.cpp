@@ -302,28 +302,12 @@ private:
     // `idsOk`: count and firstId were read, so the ids can be checked against them.
     bool readExclude(const Json& v, const std::string& p, bool idsOk, Scatter& s)
     {
-        if (!v.is_array()) {
-            r_.wrongType(v, p, "an array of tree ids");
-            return false;
-        }
-        for (size_t i = 0; i < v.size(); ++i) {
-            uint32_t id = 0;
-            if (!r_.u32(v[i], idx(p, i), id))
-                continue;
-            if (idsOk && (id < s.firstId || uint64_t(id) >= uint64_t(s.firstId) + uint64_t(s.count))) {
-                r_.error(idx(p, i), "tree id " + std::to_string(id) + " is not one of this scatter's ids " +
-                                        std::to_string(s.firstId) + ".." +
-                                        std::to_string(uint64_t(s.firstId) + uint64_t(s.count) - 1));
-                continue;
-            }
-            if (!s.exclude.empty() && id <= s.exclude.back()) {
-                r_.error(idx(p, i), "ids must be listed in increasing order without repeats, got " +
-                                        std::to_string(id) + " after " + std::to_string(s.exclude.back()));
-                continue;
-            }
-            s.exclude.push_back(id);
-        }
-        return true;
+        return readExcludeIds(r_, v, p, [&](uint32_t id) {
+            if (!idsOk || (id >= s.firstId && uint64_t(id) < uint64_t(s.firstId) + uint64_t(s.count)))
+                return std::string();
+            return "tree id " + std::to_string(id) + " is not one of this scatter's ids " + std::to_string(s.firstId) +
+                   ".." + std::to_string(uint64_t(s.firstId) + uint64_t(s.count) - 1);
+        }, s.exclude);
     }
 
     void checkIds()
