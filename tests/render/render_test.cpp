@@ -16,7 +16,9 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <atomic>
 #include <chrono>
+#include <set>
 #include <cstdlib>
 #include <thread>
 #include <filesystem>
@@ -475,6 +477,38 @@ TEST(Render, ASpeciesEditSupersededMidwayLeavesOnlyTheNewestTreesOnScreen)
         broadleaf += t.species == "broadleaf" ? 1 : 0;
     }
     EXPECT_GE(broadleaf, 3);
+}
+
+TEST(Render, AVariantSpeciesEditGrowsEachTemplateOnce)
+{
+    // Broadleaf made a two-variant species, then edited: each of its templates is grown once and every
+    // tree of it draws that one result (no tree gets a mesh of its own), as a fresh build gives it.
+    Fig3View view("tests/scenes/render_forest.json");
+    ASSERT_TRUE(view.ready);
+    LiveForest live(view.grown, view.renderer.get());
+    scene::Species variants = *scene::findSpecies(live.document(), "broadleaf");
+    variants.variants = 2;
+    ASSERT_EQ(live.apply(scene::SetSpecies{variants}), "");
+    settle(live, view);
+    const size_t results = view.grown.results.size();
+    std::atomic<int> grown{0};
+    live.setReadyListener([&](uint32_t, LiveForest::Clock::time_point) { ++grown; });
+    ASSERT_EQ(live.apply(scene::SetSpecies{widened(live.document(), "broadleaf", 1.3)}), "");
+    settle(live, view);
+    EXPECT_LE(grown.load(), 2) << "one tree grown per template";
+    EXPECT_EQ(view.grown.results.size(), results) << "the templates were replaced in place";
+    std::set<size_t> broadleafResults;
+    growth::TreeBuilder builder;
+    growth::TreeResult fresh;
+    for (const scene::ExpandedTree& t : scene::expandScene(live.document()).trees) {
+        const size_t i = *live.indexOf(t.id);
+        builder.build(t.spec, fresh);
+        EXPECT_EQ(growth::hashTree(view.grown.results[view.grown.resultOfTree[i]]), growth::hashTree(fresh)) << t.id;
+        EXPECT_TRUE(growth::sameSpec(view.grown.trees[i].spec, t.spec)) << t.id;
+        if (t.species == "broadleaf")
+            broadleafResults.insert(view.grown.resultOfTree[i]);
+    }
+    EXPECT_LE(broadleafResults.size(), 2u);
 }
 
 } // namespace

@@ -267,22 +267,37 @@ void LiveForest::rescan()
         auto byId = [](const scene::ExpandedTree& t, uint32_t id) { return t.id < id; };
         const uint64_t version = generation << kFrameBits | kFinalFrame;
         std::lock_guard lock(mutex_);
+        std::vector<Job> jobs;
+        std::unordered_map<uint64_t, size_t> templateJob; // a changed variant template: its one job
         for (uint32_t id : ids) {
             auto it = std::lower_bound(expanded.trees.begin(), expanded.trees.end(), id, byId);
             if (it == expanded.trees.end() || it->id != id) {
                 hide(id, version);
                 continue;
             }
-            Job job;
+            auto old = std::lower_bound(expanded_.begin(), expanded_.end(), id, byId);
+            const bool known = old != expanded_.end() && old->id == id;
+            // Trees of one variant template grow one tree: a template that changed is grown once, its
+            // other trees follow its job.
+            const bool variant = known && it->variant >= 0 && old->templateKey == it->templateKey &&
+                                 !growth::sameSpec(old->spec, it->spec);
+            if (auto t = templateJob.find(it->templateKey); variant && t != templateJob.end()) {
+                requested_[id] = std::max(requested_[id], version);
+                jobs[t->second].followers.push_back(*it);
+                continue;
+            }
+            if (variant)
+                templateJob[it->templateKey] = jobs.size();
+            Job& job = jobs.emplace_back();
             job.id = id;
             job.version = version;
             job.tree = *it;
             job.distance = distanceTo(it->position);
-            auto old = std::lower_bound(expanded_.begin(), expanded_.end(), id, byId);
-            if (old != expanded_.end() && old->id == id)
+            if (known)
                 job.shownSpec = old->spec; // e.g. a renamed species: same trees, new label
-            enqueue(std::move(job));
         }
+        for (Job& job : jobs)
+            enqueue(std::move(job));
         expanded_ = std::move(expanded.trees);
     }
 }
@@ -308,7 +323,7 @@ void LiveForest::grow(Job& job)
     if (double delay = jobDelay_.load(); delay > 0)
         std::this_thread::sleep_for(std::chrono::duration<double>(delay));
     const Clock::time_point t0 = Clock::now();
-    Done done{job.id, job.version, {}, false, {}, {}, 0, job.showAt};
+    Done done{job.id, job.version, {}, false, {}, {}, 0, job.showAt, std::move(job.followers)};
     bool ok = true;
     if (job.tree) {
         done.tree = std::move(*job.tree);
@@ -390,6 +405,7 @@ int LiveForest::update(double now, double settleSeconds)
             continue;
         }
         swapIn(d, *i, rebuild);
+        follow(d, *i);
         ++swapped;
         ++swaps_;
         lastSwap_ = now;
@@ -442,6 +458,26 @@ void LiveForest::swapIn(Done& d, size_t i, bool& rebuild)
     grown_.seconds[result] = d.seconds;
     if (renderer_ && !renderer_->updateTreeMesh(uint32_t(result), meshDesc(grown_.results[result]), d.bark))
         rebuild = true;
+}
+
+void LiveForest::follow(Done& d, size_t leader)
+{
+    for (scene::ExpandedTree& f : d.followers) {
+        std::optional<size_t> j = indexOf(f.id);
+        uint64_t& shown = shown_[f.id];
+        if (!j || d.version <= shown)
+            continue;
+        {
+            std::lock_guard lock(mutex_);
+            if (generationOf(requested_[f.id]) > generationOf(d.version))
+                continue; // edited on its own since: its newer job places it
+        }
+        shown = d.version;
+        // Same template, same spec: it draws the leader's result (sharing it again if it held a copy).
+        grown_.resultOfTree[*j] = grown_.resultOfTree[leader];
+        grown_.trees[*j] = std::move(f);
+        hidden_ = true;
+    }
 }
 
 void LiveForest::addMesh(const growth::TreeResult& result, const engine::SimplifiedBark& bark, bool& rebuild)

@@ -110,6 +110,7 @@ private:
         std::shared_ptr<const scene::Scene> document;  // expandTree() from it, unless `tree` is set
         std::optional<scene::ExpandedTree> tree;        // a re-expansion already expanded it
         std::optional<growth::TreeSpec> shownSpec;     // the spec on screen when queued: same spec, no regrowth
+        std::vector<scene::ExpandedTree> followers;    // other trees of its variant template: placed with it
         uint32_t growFrom = UINT32_MAX; // an animation frame: sketch branches from this id part grown
         float growFraction = 1;
         Clock::time_point showAt{};     // not swapped in before this
@@ -124,6 +125,7 @@ private:
         engine::SimplifiedBark bark;
         double seconds;
         Clock::time_point showAt{};
+        std::vector<scene::ExpandedTree> followers; // placed when it is swapped in (follow())
     };
 
     struct Removed {
@@ -151,6 +153,9 @@ private:
     // Frame thread: a finished tree replaces tree i's result; a tree added live joins grown.trees.
     void swapIn(Done& d, size_t i, bool& rebuild);
     bool join(Done& d); // true when the renderer must rebuild its meshes
+    // Trees of the swapped-in tree's template (a species edit of a variant species) take their places
+    // and draw its result.
+    void follow(Done& d, size_t leader);
     void addMesh(const growth::TreeResult& result, const engine::SimplifiedBark& bark, bool& rebuild);
     void upload(double now, bool rebuild);
     // Ground cover: placed again on a worker once regrowth settles after a change that may move it (the
