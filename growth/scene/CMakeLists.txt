@@ -14,6 +14,7 @@ add_library(sylva_scene STATIC
   scene_load.cpp
   scene_save.cpp
   atomic_file.cpp
+  preset_path.cpp
   terrain.cpp
   terrain_field.cpp
   terrain_json.cpp

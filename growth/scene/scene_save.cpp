@@ -3,6 +3,7 @@
 #include "growth_param_json.h"
 #include "json_write.h"
 #include "paint_json.h"
+#include "preset_path.h"
 #include "scene_json.h"
 #include "sketch_json.h"
 #include "terrain_json.h"
@@ -116,7 +117,12 @@ int formatVersion(const Scene& s)
     return 1;
 }
 
-Json toJson(const Scene& s)
+// Where a saved scene's preset paths are read from and written for (SaveOptions::presetFolder).
+struct PresetFolders {
+    std::filesystem::path from, to;
+};
+
+Json toJson(const Scene& s, const std::optional<PresetFolders>& folders = std::nullopt)
 {
     Json o = Json::object();
     o["format"] = "sylva-scene";
@@ -137,7 +143,9 @@ Json toJson(const Scene& s)
     if (!s.species.empty()) {
         Json ss = Json::array();
         for (const Species& sp : s.species)
-            ss.push_back(sp.preset ? Json{{"preset", *sp.preset}} : speciesBody(sp));
+            ss.push_back(!sp.preset  ? speciesBody(sp)
+                         : folders ? Json{{"preset", rebasePresetPath(*sp.preset, folders->from, folders->to)}}
+                                   : Json{{"preset", *sp.preset}});
         o["species"] = std::move(ss);
     }
     if (!s.trees.empty()) {
@@ -277,9 +285,12 @@ std::string serializeSpeciesFile(const Species& species)
 
 WriteResult saveScene(const Scene& scene, const std::filesystem::path& path, const SaveOptions& options)
 {
+    std::optional<PresetFolders> folders;
+    if (options.presetFolder)
+        folders = PresetFolders{*options.presetFolder, path.parent_path()};
     std::string bytes;
     try {
-        bytes = serializeScene(scene);
+        bytes = text(toJson(scene, folders));
     } catch (const std::exception& e) {
         return {false, std::string("cannot serialize the scene: ") + e.what()};
     }

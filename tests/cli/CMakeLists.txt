@@ -14,3 +14,12 @@ set_tests_properties(cli.commands cli.readme_examples cli.device_choice cli.spec
 # The README renders on lavapipe, whose LLVM JIT leaks a few bytes LeakSanitizer cannot attribute (the
 # driver is unloaded by then): Vulkan runs stay out of the sanitizer pass, like the render tests.
 set_tests_properties(cli.readme_examples cli.device_choice PROPERTIES LABELS "vulkan;no-sanitizer")
+# Where every writer puts its file (devices, FIFOs, folders, read-only files, links, stale temporary
+# files, preset paths of a scene saved elsewhere); render's write through a link needs Vulkan.
+add_test(NAME cli.write_destination COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/write_destination_test.sh $<TARGET_FILE:sylva>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.write_destination_render
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/write_destination_test.sh $<TARGET_FILE:sylva> --render
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.write_destination cli.write_destination_render PROPERTIES TIMEOUT 300)
+set_tests_properties(cli.write_destination_render PROPERTIES LABELS "vulkan;no-sanitizer")

@@ -48,11 +48,11 @@ check species-save-folder 2 "$sylva" species scenes/forest.json birch --save "$t
 check species-save-no-folder 2 "$sylva" species scenes/forest.json birch --save "$tmp/missing/birch.json"
 expect species-save-no-folder-says grep -q "folder $tmp/missing does not exist" "$tmp/err"
 expect species-nothing-left-behind test -z "$(find "$tmp" -name '.*.tmp-*')"
-# A folder that cannot be written (not for root, who writes anyway): a failed write, exit 1.
-if [ "$(id -u)" -ne 0 ]; then
-  mkdir "$tmp/locked" && chmod a-w "$tmp/locked"
-  check species-save-unwritable 1 "$sylva" species scenes/forest.json birch --save "$tmp/locked/birch.json"
-fi
+# A folder that cannot be written is refused up front, also for root (its mode says read-only).
+mkdir "$tmp/locked" && chmod a-w "$tmp/locked"
+check species-save-unwritable 2 "$sylva" species scenes/forest.json birch --save "$tmp/locked/birch.json"
+expect species-save-unwritable-says grep -q "folder $tmp/locked is not writable" "$tmp/err"
+chmod u+w "$tmp/locked"
 
 # The species commands through sylva replay (the script of scenes/README.md, Species commands): a
 # derived species, a rename, an undone edit, a delete; every tree reported keeps its hash.

@@ -585,7 +585,7 @@ TEST_F(DefaultForest, ASpeciesSavedAsAPresetLoadsBack)
     EXPECT_EQ(fileText(file), before);
     scene::PresetSaveResult device = scene::saveSpeciesPreset(oak, "/dev/null");
     EXPECT_TRUE(device.refused);
-    EXPECT_EQ(device.error, "cannot write /dev/null: not a regular file");
+    EXPECT_EQ(device.error, "cannot write /dev/null: not a regular file (a character device)");
     EXPECT_TRUE(scene::saveSpeciesPreset(oak, dir / "species").refused) << "a folder";
     EXPECT_TRUE(scene::saveSpeciesPreset(oak, dir / "none/x.json").refused);
 }

@@ -94,6 +94,10 @@ std::optional<int> parseRequest(int argc, char** argv, ReplayRequest& r)
                      r.outPath->c_str());
         return 2;
     }
+    if (std::string problem = r.outPath ? scene::destinationProblem(*r.outPath) : ""; !problem.empty()) {
+        std::fprintf(stderr, "sylva replay: %s\n", problem.c_str());
+        return 2;
+    }
     return std::nullopt;
 }
 
@@ -267,7 +271,9 @@ int runReplay(int argc, char** argv)
     if (!replaySteps(doc, *script.script, r, out))
         return 2;
     if (r.outPath) {
-        scene::WriteResult w = scene::saveScene(doc, *r.outPath);
+        // Presets were read relative to the scene's folder: saved elsewhere, their paths are rewritten.
+        scene::WriteResult w =
+            scene::saveScene(doc, *r.outPath, {.presetFolder = std::filesystem::path(r.scenePath).parent_path()});
         if (!w.ok) {
             std::fprintf(stderr, "sylva replay: cannot write %s: %s\n", r.outPath->c_str(), w.error.c_str());
             return 1;

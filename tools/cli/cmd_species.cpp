@@ -98,6 +98,11 @@ int runSpecies(int argc, char** argv)
         return usageError("species", "--save needs the NAME of the species to save", kSpeciesUsage);
     if (n == 2 && args.flag("json"))
         return usageError("species", "--json lists the species: give no NAME", kSpeciesUsage);
+    // Checked again when saving; told here before the scene is read.
+    if (std::string problem = args.value("save") ? scene::destinationProblem(*args.value("save")) : ""; !problem.empty()) {
+        std::fprintf(stderr, "sylva species: %s\n", problem.c_str());
+        return 2;
+    }
     const std::string& file = args.positional()[0];
     scene::LoadResult loaded = scene::loadScene(file);
     for (const scene::LoadError& e : loaded.errors)

@@ -95,6 +95,10 @@ int runExport(int argc, char** argv)
     if (lod != 0)
         return usageError("--lod " + std::to_string(lod) + ": only level 0 (full detail) exists so far");
     const std::filesystem::path outPath = *output;
+    if (std::string problem = scene::destinationProblem(outPath); !problem.empty()) {
+        std::fprintf(stderr, "sylva export: %s\n", problem.c_str());
+        return 2;
+    }
     const std::string extension = outPath.extension().string();
     GltfFormat format;
     if (extension == ".glb")
@@ -103,10 +107,6 @@ int runExport(int argc, char** argv)
         format = GltfFormat::Text;
     else
         return usageError("OUT must end in .glb or .gltf: " + *output);
-    if (std::string problem = scene::destinationProblem(outPath); !problem.empty()) {
-        std::fprintf(stderr, "sylva export: %s\n", problem.c_str());
-        return 2;
-    }
 
     const std::string& path = args.positional()[0];
     auto t0 = std::chrono::steady_clock::now();

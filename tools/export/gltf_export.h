@@ -113,7 +113,8 @@ glm::vec3 decodeNormal(const int8_t normal[4]);
 ExportInput makeExportInput(const GrownScene& grown, const TerrainMesh* terrain);
 
 // Writes `bytes` to `path` with scene::writeFileAtomic: all of it or nothing, never a partial file.
-// Refuses a destination that exists and is not a regular file (a folder, /dev/full) without touching it.
+// Its destination rules apply: a destination that exists and is not a regular file (a folder, /dev/full)
+// or is read-only is refused without touching it; a symbolic link is written through.
 scene::WriteResult writeExportFile(const std::filesystem::path& path, std::span<const uint8_t> bytes,
                                    const scene::AtomicWriteOptions& options = {});
 

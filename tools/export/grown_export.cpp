@@ -2,8 +2,6 @@
 // tree, one placement per tree), and writing the file atomically, refusing anything but a regular file.
 #include "export/gltf_export.h"
 
-#include <sys/stat.h>
-
 namespace sylva {
 
 ExportInput makeExportInput(const GrownScene& grown, const TerrainMesh* terrain)
@@ -51,9 +49,6 @@ ExportInput makeExportInput(const GrownScene& grown, const TerrainMesh* terrain)
 scene::WriteResult writeExportFile(const std::filesystem::path& path, std::span<const uint8_t> bytes,
                                    const scene::AtomicWriteOptions& options)
 {
-    struct stat st {};
-    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
-        return {false, "cannot write " + path.string() + ": not a regular file"};
     std::string_view view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     return scene::writeFileAtomic(path, view, options);
 }

@@ -70,6 +70,10 @@ int runFit(int argc, char** argv)
     }
     const std::string photo = args.positional()[0];
     const std::optional<std::string> outPath = args.value("o");
+    if (std::string problem = outPath ? scene::destinationProblem(*outPath) : ""; !problem.empty()) {
+        std::fprintf(stderr, "sylva fit: %s\n", problem.c_str());
+        return 2;
+    }
 
     ImageLoadResult loaded = loadImage(photo);
     if (!loaded.image) {

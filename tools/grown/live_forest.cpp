@@ -549,7 +549,9 @@ void LiveForest::placeGroundCover(double now, bool& rebuild)
 
 std::string LiveForest::save(const std::string& path)
 {
-    scene::WriteResult w = scene::saveScene(grown_.scene, path);
+    // Saved into another folder than the scene's (--save), preset paths are rewritten to still resolve.
+    scene::WriteResult w =
+        scene::saveScene(grown_.scene, path, {.presetFolder = std::filesystem::path(grown_.path).parent_path()});
     return w.ok ? std::string() : w.error;
 }
 

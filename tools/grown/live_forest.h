@@ -79,7 +79,8 @@ public:
     // shadows and impostors once edits have settled for `settleSeconds`. Returns the trees swapped in.
     int update(double now, double settleSeconds = 0.5);
 
-    // Saves the document atomically to `path` (the file it was loaded from by default).
+    // Saves the document atomically to `path` (the file it was loaded from by default); saved into another
+    // folder, its preset paths are rewritten relative to that folder.
     std::string save(const std::string& path);
 
     // Jobs queued or running (a re-expansion counts as one), and results not swapped in yet: 0 once

@@ -71,6 +71,10 @@ std::optional<int> parseRequest(int argc, char** argv, RenderRequest& r)
     r.setup.scenePath = args.positional()[0];
     r.output = *output;
     r.json = args.flag("json");
+    if (std::string problem = scene::destinationProblem(r.output); !problem.empty()) {
+        std::fprintf(stderr, "sylva render: %s\n", problem.c_str());
+        return 2;
+    }
     return std::nullopt;
 }
 
@@ -126,7 +130,7 @@ int runRender(int argc, char** argv)
     o.validationErrors = engine::validationErrorCount();
     if (!written.ok) {
         std::fprintf(stderr, "%s: %s\n", r.output.c_str(), written.error.c_str());
-        return 2;
+        return 1; // the destination was checked before rendering: this is a failed write
     }
     printOutcome(r, o);
     if (r.setup.validate && o.validationErrors > 0) {

@@ -11,6 +11,7 @@
 
 #include "engine/vk/vk_check.h"
 #include "engine/window/window.h"
+#include "growth/scene/atomic_file.h"
 #include "growth/scene/scene_load.h"
 
 #include <nlohmann/json.hpp>
@@ -116,6 +117,14 @@ int runView(int argc, char** argv)
     options.showUi = !args.flag("hide-ui");
     if (!checkScene(options.scene, options.camera))
         return 2;
+    // Where the window will write, when given: refused now rather than after an hour of edits.
+    for (const char* flag : {"save", "export", "command-log"})
+        if (std::optional<std::string> out = args.value(flag)) {
+            if (std::string problem = scene::destinationProblem(*out); !problem.empty()) {
+                std::fprintf(stderr, "sylva view: --%s: %s\n", flag, problem.c_str());
+                return 2;
+            }
+        }
 
     windowOptions.title = "Sylva - " + options.scene;
     windowOptions.device.validation = args.flag("validate");

@@ -24,6 +24,13 @@ void ExportJob::start(LiveForest& live, const GrownScene& grown, const std::stri
     total_ = 1;
     finished_ = false;
     thread_ = std::thread([this, &grown] {
+        // Refused before the scene is built into a file (minutes for a large forest).
+        if (std::string problem = scene::destinationProblem(path_); !problem.empty()) {
+            ok_ = false;
+            message_ = "export failed: " + problem;
+            finished_ = true;
+            return;
+        }
         ExportInput input = makeExportInput(grown, nullptr);
         ExportOptions options;
         options.format = path_.ends_with(".gltf") ? GltfFormat::Text : GltfFormat::Binary;
