@@ -75,12 +75,10 @@ if [ -c /dev/full ]; then
   check dev-full 2 "$sylva" export "$paper" -o /dev/full
   expect dev-full-untouched test -c /dev/full
 fi
-if [ "$(id -u)" -ne 0 ]; then
-  mkdir -p "$tmp/ro"
-  chmod a-w "$tmp/ro"
-  check read-only-folder 2 "$sylva" export "$paper" -o "$tmp/ro/x.glb"
-  expect read-only-empty only_entries "$tmp/ro"
-fi
+mkdir -p "$tmp/ro"
+chmod a-w "$tmp/ro"
+check read-only-folder 2 "$sylva" export "$paper" -o "$tmp/ro/x.glb"
+expect read-only-empty only_entries "$tmp/ro"
 # A full disk: a small tmpfs when this machine lets us mount one (root in a privileged container).
 if [ "$(id -u)" -eq 0 ] && mkdir -p "$tmp/small" && mount -t tmpfs -o size=64k tmpfs "$tmp/small" 2>/dev/null; then
   check disk-full 1 "$sylva" export "$forest" -o "$tmp/small/x.glb"

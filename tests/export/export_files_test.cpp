@@ -148,15 +148,16 @@ TEST(WriteExportFile, DevFullIsRefusedNotReplaced)
     EXPECT_EQ(after.st_rdev, before.st_rdev);
 }
 
+// Also for root, who could write there: the folder's mode says read-only.
 TEST(WriteExportFile, AReadOnlyFolderIsAnError)
 {
-    if (::geteuid() == 0)
-        GTEST_SKIP() << "root writes into read-only folders";
     TempDir dir;
     fs::permissions(dir.path(), fs::perms::owner_read | fs::perms::owner_exec);
     scene::WriteResult written = sylva::writeExportFile(dir.path() / "x.glb", std::vector<uint8_t>{1});
     EXPECT_FALSE(written.ok);
-    EXPECT_NE(written.error.find("Permission denied"), std::string::npos) << written.error;
+    EXPECT_EQ(written.error, "cannot write " + (dir.path() / "x.glb").string() + ": folder " + dir.path().string() +
+                                 " is not writable");
+    EXPECT_TRUE(entries(dir.path()).empty());
 }
 
 // The files the Khronos validator CTest checks: $SYLVA_EXPORT_OUT when set (the fixture), else a
