@@ -87,6 +87,8 @@ bool readOnly(const fs::path& path, const struct stat& st)
 // any file, and root writes into a read-only folder. A missing folder is left to the caller.
 std::string targetProblem(const fs::path& path, const Target& t)
 {
+    if (path.empty())
+        return "cannot write an empty path";
     if (!t.problem.empty())
         return "cannot write " + path.string() + ": " + t.problem;
     struct stat st {};

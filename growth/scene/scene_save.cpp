@@ -143,9 +143,9 @@ Json toJson(const Scene& s, const std::optional<PresetFolders>& folders = std::n
     if (!s.species.empty()) {
         Json ss = Json::array();
         for (const Species& sp : s.species)
-            ss.push_back(!sp.preset  ? speciesBody(sp)
-                         : folders ? Json{{"preset", rebasePresetPath(*sp.preset, folders->from, folders->to)}}
-                                   : Json{{"preset", *sp.preset}});
+            ss.push_back(!sp.preset ? speciesBody(sp)
+                                    : Json{{"preset", folders ? rebasePresetPath(*sp.preset, folders->from, folders->to)
+                                                              : *sp.preset}});
         o["species"] = std::move(ss);
     }
     if (!s.trees.empty()) {

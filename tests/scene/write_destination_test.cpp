@@ -170,8 +170,9 @@ TEST(WriteDestination, AReadOnlyFileOrFolderIsRefused)
     fs::permissions(folder, fs::perms::owner_all);
 }
 
-TEST(WriteDestination, AMissingFolderIsToldUpFront)
+TEST(WriteDestination, AMissingFolderOrNoNameIsToldUpFront)
 {
+    expectRefused("", "cannot write an empty path");
     scene_test::TempDir tmp;
     const fs::path path = tmp.path() / "no/such/x.json";
     EXPECT_EQ(scene::destinationProblem(path),
