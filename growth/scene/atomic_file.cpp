@@ -145,7 +145,9 @@ WriteResult writeFileAtomic(const fs::path& path, std::string_view bytes, const 
     if (std::string problem = targetProblem(path, target); !problem.empty())
         return {false, problem};
     const fs::path dir = folderOf(target.path);
-    const std::string prefix = "." + target.path.filename().string() + ".tmp-";
+    std::string prefix = "."; // appended, not "." + name: GCC 12's -Wrestrict misreads that at -O3
+    prefix += target.path.filename().string();
+    prefix += ".tmp-";
     removeStaleTemps(dir, prefix);
     std::string tmpl = (dir / (prefix + "XXXXXX")).string();
     int fd = ::mkstemp(tmpl.data());
