@@ -2,6 +2,7 @@
 #include "renderer_internal.h"
 
 #include "lod.h"
+#include "look_at.h"
 #include "textures/texture_gen.h"
 #include "vk/pipeline.h"
 #include "vk/vk_check.h"
@@ -34,7 +35,7 @@ static_assert(sizeof(LeafCard) == shader::kLeafWords * 4);
 
 glm::mat4 Renderer::viewProjection(const Camera& c, float aspect)
 {
-    glm::mat4 view = glm::lookAt(c.position, c.position + c.forward, c.up);
+    glm::mat4 view = lookAlong(c.position, c.forward, c.up);
     glm::mat4 proj = glm::perspective(c.fovY, aspect, c.nearPlane, c.farPlane);
     proj[1][1] *= -1.0f; // Vulkan's framebuffer y points down
     return proj * view;

@@ -1,5 +1,6 @@
 // Per frame: uploads, culling and level selection, the shadow pass, and the passes into the target.
 #include "renderer_internal.h"
+#include "look_at.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -319,8 +320,7 @@ void Renderer::renderShadowMap(VkCommandBuffer cmd, uint32_t slot)
     glm::vec3 centre = shadowCentre_;
     float radius = std::max(shadowRadius_, 1.0f);
     glm::vec3 sun = lighting_.sunDirection;
-    glm::vec3 up = std::fabs(sun.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
-    glm::mat4 view = glm::lookAt(centre + sun * radius * 2.0f, centre, up);
+    glm::mat4 view = glm::lookAt(centre + sun * radius * 2.0f, centre, viewUp(-sun, glm::vec3(0, 1, 0)));
     glm::mat4 proj = glm::ortho(-radius, radius, -radius, radius, radius * 0.5f, radius * 3.5f);
     lightViewProj_ = proj * view;
 
@@ -357,8 +357,7 @@ shader::FrameUniforms Renderer::frameUniforms(const Camera& camera, float aspect
     u.viewProj = viewProjection(camera, aspect);
     u.inverseViewProj = glm::inverse(u.viewProj);
     u.lightViewProj = lightViewProj_;
-    glm::vec3 right = glm::normalize(glm::cross(camera.forward, camera.up));
-    glm::vec3 up = glm::cross(right, camera.forward);
+    const auto [right, up] = viewAxes(camera.forward, camera.up);
     u.cameraPosition = glm::vec4(camera.position, 0);
     u.cameraRight = glm::vec4(right, float(uint32_t(lighting_.leafMode)));
     u.cameraUp = glm::vec4(up, 0);

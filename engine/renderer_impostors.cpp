@@ -1,5 +1,6 @@
 // Impostors: every tree mesh captured at level 1 into its cell of the atlas, lit by the sun.
 #include "renderer_internal.h"
+#include "look_at.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -58,7 +59,8 @@ void Renderer::captureImpostors()
             float halfWidth = 0.5f * std::max(r.boundsMax.x - r.boundsMin.x, r.boundsMax.z - r.boundsMin.z);
             glm::vec3 centre(0.5f * (r.boundsMin.x + r.boundsMax.x), 0, 0.5f * (r.boundsMin.z + r.boundsMax.z));
             float depthRange = 2.0f * halfWidth + 1.0f;
-            glm::mat4 view = glm::lookAt(centre - glm::vec3(0, 0, depthRange), centre, glm::vec3(0, 1, 0));
+            const glm::vec3 eye = centre - glm::vec3(0, 0, depthRange);
+            glm::mat4 view = glm::lookAt(eye, centre, viewUp(centre - eye, glm::vec3(0, 1, 0)));
             // Bottom and top swapped: Vulkan's framebuffer y points down (off-centre, so flipping
             // proj[1][1] alone would also need the translation flipped).
             glm::mat4 proj = glm::ortho(-halfWidth, halfWidth, r.boundsMax.y, r.boundsMin.y, 0.0f, 2.0f * depthRange);

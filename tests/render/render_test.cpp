@@ -1,6 +1,7 @@
 // Render tests: scenes rendered on lavapipe under the validation layer, compared with golden PNGs.
 // Zero validation errors are required, during the renders and at device teardown.
 #include "image_compare.h"
+#include "vulkan_environment.h"
 #include "grown/live_forest.h"
 #include "grown/render_scene.h"
 #include "grown/volume_edits.h"
@@ -26,30 +27,12 @@
 
 using namespace sylva;
 using sylva::testing::RgbaImage;
+using sylva::testing::VulkanEnvironment;
+using sylva::testing::gVulkan;
 
 namespace {
 
 constexpr uint32_t kWidth = 640, kHeight = 360;
-
-// One validated lavapipe device for the whole binary (instance creation with the layer costs ~0.3 s).
-class VulkanEnvironment : public ::testing::Environment {
-public:
-    void SetUp() override
-    {
-        engine::DeviceOptions options;
-        options.validation = true;
-        options.choice = "lavapipe";
-        device = engine::createDevice(options);
-    }
-    void TearDown() override
-    {
-        engine::destroyDevice(device);
-        EXPECT_EQ(engine::validationErrorCount(), 0u) << "validation errors (leaks are reported at teardown)";
-    }
-    engine::Device device;
-};
-
-VulkanEnvironment* gVulkan = nullptr;
 
 std::string sourcePath(const std::string& relative) { return std::string(SYLVA_SOURCE_DIR) + "/" + relative; }
 

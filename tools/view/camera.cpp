@@ -1,5 +1,7 @@
 #include "view/camera.h"
 
+#include "engine/look_at.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -30,7 +32,7 @@ void FlyCamera::updateForward()
 
 void FlyCamera::fly(glm::vec3 move, float dt)
 {
-    glm::vec3 right = glm::normalize(glm::cross(camera_.forward, glm::vec3(0, 1, 0)));
+    const glm::vec3 right = engine::viewAxes(camera_.forward, glm::vec3(0, 1, 0)).right;
     camera_.position += (camera_.forward * move.z + right * move.x + glm::vec3(0, 1, 0) * move.y) * speed_ * dt;
 }
 

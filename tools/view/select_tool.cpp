@@ -2,6 +2,8 @@
 
 #include "grown/volume_edits.h"
 
+#include "engine/look_at.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -33,7 +35,7 @@ std::vector<glm::vec3> handlePoints(const scene::Volume& v, glm::vec3 viewerRigh
 
 glm::vec3 viewerRightInTree(const scene::ExpandedTree& t, const engine::Camera& camera)
 {
-    return worldDirectionToTree(t, glm::cross(camera.forward, camera.up));
+    return worldDirectionToTree(t, engine::viewAxes(camera.forward, camera.up).right);
 }
 
 // The command that puts handle `handle` of volume `v` (as the drag began) at tree-local `local`.
