@@ -100,6 +100,14 @@ std::vector<std::string> listDevices(VkInstance instance)
 
 namespace {
 
+// No driver (an ICD) behind the Vulkan loader: say so and what to do, rather than name a failed call.
+std::string noDriverMessage(const std::string& reason)
+{
+    return "no Vulkan driver found (" + reason +
+           "): install one (Mesa's lavapipe runs anywhere: Debian mesa-vulkan-drivers), or check "
+           "VK_ICD_FILENAMES / VK_DRIVER_FILES";
+}
+
 void createInstance(const DeviceOptions& options, Device& dev)
 {
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
@@ -130,7 +138,10 @@ void createInstance(const DeviceOptions& options, Device& dev)
     info.ppEnabledLayerNames = layers.data();
     info.enabledExtensionCount = uint32_t(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
-    VK_CHECK(vkCreateInstance(&info, nullptr, &dev.instance));
+    const VkResult created = vkCreateInstance(&info, nullptr, &dev.instance);
+    if (created == VK_ERROR_INCOMPATIBLE_DRIVER)
+        throw VulkanError(noDriverMessage("vkCreateInstance returned VK_ERROR_INCOMPATIBLE_DRIVER"));
+    VK_CHECK(created);
 
     if (options.validation) {
         auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
@@ -150,6 +161,9 @@ VkPhysicalDevice pickPhysicalDevice(VkInstance instance, const std::string& choi
     VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
     std::vector<VkPhysicalDevice> devices(count);
     VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
+    // No device at all is a missing driver, whatever --device asked for (not a choice naming nothing).
+    if (devices.empty())
+        throw VulkanError(noDriverMessage("the Vulkan loader lists no devices"));
 
     const char* missing = "dynamic rendering, synchronization2 and multi-draw indirect";
     if (!choice.empty()) {

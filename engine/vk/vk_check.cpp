@@ -63,8 +63,17 @@ std::string vulkanErrorMessage(VkResult result, const char* call, const char* fi
            std::to_string(line) + ")";
 }
 
+namespace {
+
+const char* const kDeviceLostExplained =
+    "the Vulkan device was lost (the GPU was reset or its driver failed); nothing can be drawn any more";
+
+} // namespace
+
 void throwVulkanError(VkResult result, const char* call, const char* file, int line)
 {
+    if (result == VK_ERROR_DEVICE_LOST)
+        throw DeviceLostError(vulkanErrorMessage(result, call, file, line) + ": " + kDeviceLostExplained);
     throw VulkanError(vulkanErrorMessage(result, call, file, line));
 }
 

@@ -13,6 +13,10 @@
 // - VK_CHECK_TEARDOWN(call), only in destructors: they cannot throw (they may run while a VulkanError
 //   unwinds the stack), so a failure is written to stderr in the same words and teardown goes on.
 //
+// - VK_ERROR_DEVICE_LOST from any of them (a submit, a present, a wait) throws DeviceLostError, a
+//   VulkanError whose message goes on to say that the device was lost (the GPU was reset or its driver
+//   failed: nothing the program can retry). It ends the program the same way, with exit code 1.
+//
 // Bad input is not a VulkanError: a `--device` that names no device throws DeviceChoiceError
 // (device_choice.h).
 #pragma once
@@ -29,12 +33,18 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+class DeviceLostError : public VulkanError {
+public:
+    using VulkanError::VulkanError;
+};
+
 // The enumerant's name, e.g. "VK_ERROR_DEVICE_LOST"; "VkResult(N)" for one this list does not know.
 std::string resultName(VkResult result);
 
 // "CALL failed: RESULT (FILE:LINE)", FILE relative to the repository's root.
 std::string vulkanErrorMessage(VkResult result, const char* call, const char* file, int line);
 
+// Throws DeviceLostError for VK_ERROR_DEVICE_LOST, else VulkanError.
 [[noreturn]] void throwVulkanError(VkResult result, const char* call, const char* file, int line);
 // Writes vulkanErrorMessage to stderr (VK_CHECK_TEARDOWN).
 void reportTeardownError(VkResult result, const char* call, const char* file, int line) noexcept;
