@@ -12,11 +12,16 @@ CliArgs::CliArgs(int argc, char** argv, std::vector<std::string> valued, std::ve
     auto has = [](const std::vector<std::string>& list, const std::string& name) {
         return std::find(list.begin(), list.end(), name) != list.end();
     };
+    auto fail = [this](std::string message) {
+        if (error_.empty())
+            error_ = std::move(message);
+    };
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
-        std::string name;
+        std::string name, dashes = "--";
         if (arg.size() == 2 && arg[0] == '-' && arg[1] != '-' && has(valued_, arg.substr(1))) {
             name = arg.substr(1); // a short option such as -o
+            dashes = "-";
         } else if (arg.size() >= 3 && arg.compare(0, 2, "--") == 0) {
             name = arg.substr(2);
         } else {
@@ -28,18 +33,22 @@ CliArgs::CliArgs(int argc, char** argv, std::vector<std::string> valued, std::ve
             inlineValue = name.substr(eq + 1);
             name = name.substr(0, eq);
         }
+        const std::string spelled = dashes + name; // as the user wrote it, for the messages
         if (has(flags_, name) && !inlineValue) {
             setFlags_.push_back(name);
-        } else if (has(valued_, name)) {
-            if (inlineValue) {
-                values_.emplace_back(name, *inlineValue);
-            } else if (i + 1 < argc) {
-                values_.emplace_back(name, argv[++i]);
-            } else if (error_.empty()) {
-                error_ = "option --" + name + " needs a value";
-            }
-        } else if (error_.empty()) {
-            error_ = "unknown option --" + name;
+        } else if (has(flags_, name)) {
+            fail("option " + spelled + " takes no value");
+        } else if (!has(valued_, name)) {
+            fail("unknown option " + spelled);
+        } else if (!inlineValue && i + 1 >= argc) {
+            fail("option " + spelled + " needs a value");
+        } else {
+            std::string v = inlineValue ? *inlineValue : std::string(argv[++i]);
+            // No option gives an empty value a meaning: refused here, once for every command, so that
+            // `--camera "$UNSET"` cannot quietly fall back to the default camera.
+            if (v.empty())
+                fail("option " + spelled + " needs a value, not an empty one");
+            values_.emplace_back(name, std::move(v));
         }
     }
 }

@@ -56,6 +56,8 @@ std::optional<int> parseRequest(int argc, char** argv, RenderRequest& r)
                  {"validate", "no-shadows", "json", "help"});
     if (args.flag("help"))
         return printHelp(kRenderUsage);
+    if (!args.ok()) // an unknown option or an empty value, before any value is read
+        return usageError("render", args.error(), kRenderUsage);
     r.frames = int(args.integer("frames", 1, 1, 100000));
     std::optional<std::string> output = args.value("o") ? args.value("o") : args.value("output");
     if (std::optional<std::string> dt = args.value("time-step")) {
