@@ -31,11 +31,14 @@ volumes in tree-local metres (x right, y up).
   -o SCENE.json     write a sylva-scene with the tree (volumes in cb/ct/wb/wt form) and a camera that
                     frames it (atomically)
   --volumes N       exactly N stacked volumes, [1, 8] (default: 1 to 3, whichever fits best for its size)
-  --height METRES   the tree's height from trunk base to top, (0, 200] (default 10): the image's scale
+  --height METRES   the tree's height from trunk base to top, [0.01, 200] (default 10): the image's scale
   --json            print {"image", "mask", "metres_per_pixel", "crown_start", "volumes": [{"cb", "ct",
                     "wb", "wt", "rows"}], "fit_error": {"rms_m", "relative", "by_count"}, "file"}
 Exit codes: 0 ok, 2 bad input (a missing or unreadable image, no tree found, a bad option), 1 a failed write.
 )";
+
+// --height's range (the usage above says the same): from a 1 cm seedling to beyond the tallest trees.
+constexpr double kMinHeight = 0.01, kMaxHeight = 200;
 
 bool parseMetres(const std::string& text, double& out)
 {
@@ -63,8 +66,9 @@ int runFit(int argc, char** argv)
     }
     double height = 10;
     if (std::optional<std::string> text = args.value("height")) {
-        if (!parseMetres(*text, height) || !(height > 0 && height <= 200)) {
-            std::fprintf(stderr, "sylva fit: --height must be a number of metres in (0, 200], got '%s'\n", text->c_str());
+        if (!parseMetres(*text, height) || !(height >= kMinHeight && height <= kMaxHeight)) {
+            std::fprintf(stderr, "sylva fit: --height must be a number of metres in [%g, %g], got '%s'\n", kMinHeight,
+                         kMaxHeight, text->c_str());
             return 2;
         }
     }

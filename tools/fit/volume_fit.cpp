@@ -67,6 +67,23 @@ double median(std::vector<double> v)
 
 double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
 
+// Metres written to the scene: to the millimetre, or finer where a volume is under 10 cm high, so that
+// every volume keeps at least 100 steps of its height (to the millimetre, a 5 cm tree's volumes
+// collapsed to cb == ct and the fitted scene did not load).
+struct MetreRounding {
+    double scale = 1000.0;
+
+    explicit MetreRounding(const std::vector<FittedVolume>& volumes)
+    {
+        double shortest = std::numeric_limits<double>::infinity();
+        for (const FittedVolume& v : volumes)
+            shortest = std::min(shortest, v.ct[1] - v.cb[1]);
+        if (shortest < 0.1)
+            scale = std::pow(10.0, 2 - std::floor(std::log10(shortest)));
+    }
+    double operator()(double v) const { return std::round(v * scale) / scale; }
+};
+
 } // namespace
 
 FitResult fitVolumes(const Mask& mask, const FitOptions& options)
@@ -222,6 +239,7 @@ scene::Scene fittedScene(const FitResult& fit)
 {
     scene::Scene doc;
     const double height = fit.volumes.back().ct[1];
+    const MetreRounding metres(fit.volumes);
     double widest = 0;
     for (const FittedVolume& v : fit.volumes)
         widest = std::max({widest, v.wb, v.wt});
@@ -231,8 +249,8 @@ scene::Scene fittedScene(const FitResult& fit)
     const double distance = 0.5 * frame / std::tan(0.5 * fovY * 3.14159265358979 / 180.0);
     doc.terrain.size = {std::max(40.0, std::ceil(4 * widest)), std::max(40.0, std::ceil(2 * distance + 10))};
     doc.cameras.push_back({.name = "front",
-                           .position = {0, round3(0.5 * height), round3(distance)},
-                           .target = {0, round3(0.5 * height), 0},
+                           .position = {0, metres(0.5 * height), metres(distance)},
+                           .target = {0, metres(0.5 * height), 0},
                            .fovY = fovY});
     scene::Tree tree;
     tree.id = 0;
@@ -241,10 +259,10 @@ scene::Scene fittedScene(const FitResult& fit)
         scene::Volume v;
         v.name = "fitted " + std::to_string(k + 1);
         v.parent = int(k) - 1;
-        v.shape = scene::Frustum{.cb = {round3(f.cb[0]), round3(f.cb[1]), round3(f.cb[2])},
-                                 .ct = {round3(f.ct[0]), round3(f.ct[1]), round3(f.ct[2])},
-                                 .wb = round3(f.wb),
-                                 .wt = round3(f.wt)};
+        v.shape = scene::Frustum{.cb = {metres(f.cb[0]), metres(f.cb[1]), metres(f.cb[2])},
+                                 .ct = {metres(f.ct[0]), metres(f.ct[1]), metres(f.ct[2])},
+                                 .wb = metres(f.wb),
+                                 .wt = metres(f.wt)};
         if (k == 0)
             v.params.crownStart = round3(fit.crownStart);
         tree.volumes.push_back(std::move(v));
