@@ -14,3 +14,8 @@ set_tests_properties(cli.commands cli.readme_examples cli.device_choice cli.spec
 # The README renders on lavapipe, whose LLVM JIT leaks a few bytes LeakSanitizer cannot attribute (the
 # driver is unloaded by then): Vulkan runs stay out of the sanitizer pass, like the render tests.
 set_tests_properties(cli.readme_examples cli.device_choice PROPERTIES LABELS "vulkan;no-sanitizer")
+# Empty option values, fit's --height range, no Vulkan driver (render, bench render, and view under Xvfb,
+# whose X and GLFW libraries keep LeakSanitizer out).
+add_test(NAME cli.flags COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flags_test.sh $<TARGET_FILE:sylva>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.flags PROPERTIES TIMEOUT 300 LABELS "no-sanitizer")
