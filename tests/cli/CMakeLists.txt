@@ -23,3 +23,8 @@ add_test(NAME cli.write_destination_render
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.write_destination cli.write_destination_render PROPERTIES TIMEOUT 300)
 set_tests_properties(cli.write_destination_render PROPERTIES LABELS "vulkan;no-sanitizer")
+# Empty option values, fit's --height range, no Vulkan driver (render, bench render, and view under Xvfb,
+# whose X and GLFW libraries keep LeakSanitizer out).
+add_test(NAME cli.flags COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flags_test.sh $<TARGET_FILE:sylva>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.flags PROPERTIES TIMEOUT 300 LABELS "no-sanitizer")
