@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <new>
+#include <stdexcept>
 #include <string>
 
 namespace {
@@ -82,8 +84,18 @@ int main(int argc, char** argv)
     } catch (const engine::VulkanError& e) {
         std::fprintf(stderr, "sylva: Vulkan error: %s\n", e.what());
         return 1;
+    } catch (const std::bad_alloc&) {
+        // The loaders report running out of memory on a file themselves (exit 2); this is the rest.
+        std::fprintf(stderr, "sylva: out of memory\n");
+        return 1;
+    } catch (const std::length_error& e) {
+        std::fprintf(stderr, "sylva: out of memory: a size past what this machine can hold (%s)\n", e.what());
+        return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "sylva: internal error: %s\n", e.what());
+        return 1;
+    } catch (...) {
+        std::fprintf(stderr, "sylva: internal error: an unknown exception\n");
         return 1;
     }
 }

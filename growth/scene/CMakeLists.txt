@@ -3,6 +3,7 @@
 add_library(sylva_scene STATIC
   scene.cpp
   json_strict.cpp
+  bounded_read.cpp
   growth_param_table.cpp
   growth_param_json.cpp
   species_read.cpp

@@ -14,8 +14,10 @@
 #include "understory_json.h"
 
 #include <filesystem>
+#include <new>
 #include <set>
 #include <span>
+#include <stdexcept>
 
 namespace scene {
 namespace {
@@ -296,14 +298,13 @@ private:
             return false;
         }
         const std::filesystem::path path = (std::filesystem::path(r_.file()).parent_path() / preset).lexically_normal();
-        std::string error;
-        std::optional<std::string> text = detail::readFile(path.string(), error);
-        if (!text) {
-            r_.error(p, "preset " + path.string() + ": " + error);
+        InputRead read = readInput(path, InputKind::Preset);
+        if (!read.bytes) {
+            r_.error(p, "preset " + path.string() + ": " + read.error);
             return false;
         }
-        SpeciesLoadResult loaded = parseSpeciesFile(*text, path.string());
-        errors_.insert(errors_.end(), loaded.errors.begin(), loaded.errors.end());
+        SpeciesLoadResult loaded = parseSpeciesFile(*read.bytes, path.string());
+        addErrors(errors_, loaded.errors);
         if (!loaded.species)
             return false;
         s = std::move(*loaded.species);
@@ -685,6 +686,13 @@ ScriptLoadResult parseScript(std::string_view text, const std::string& fileName,
         ScriptReader(fileName, result.errors, context).read(*parsed.root, script);
         if (result.errors.empty())
             result.script = std::move(script);
+    } catch (const TooManyErrors&) { // the errors so far are the result
+    } catch (const std::bad_alloc&) {
+        result.script.reset();
+        result.errors.push_back({fileName, "", "out of memory while loading"});
+    } catch (const std::length_error& e) {
+        result.script.reset();
+        result.errors.push_back({fileName, "", std::string("too large to load: ") + e.what()});
     } catch (const std::exception& e) {
         result.errors.push_back({fileName, "", std::string("internal error while loading: ") + e.what()});
     }
@@ -694,7 +702,7 @@ ScriptLoadResult parseScript(std::string_view text, const std::string& fileName,
 ScriptLoadResult loadScript(const std::filesystem::path& path, const Scene& context)
 {
     return detail::parseFile<ScriptLoadResult>(
-        path, [&](std::string_view text, const std::string& fileName) { return parseScript(text, fileName, context); });
+        path, InputKind::Script, [&](std::string_view text, const std::string& fileName) { return parseScript(text, fileName, context); });
 }
 
 std::string serializeScript(const Script& script)

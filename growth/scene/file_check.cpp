@@ -3,6 +3,8 @@
 #include "paint.h"
 #include "scene_load.h"
 
+#include <new>
+#include <stdexcept>
 #include <unordered_set>
 
 namespace scene {
@@ -32,29 +34,24 @@ size_t paintedTrees(const Scene& scene, const std::vector<ExpandedTree>& trees)
 
 using detail::Json;
 
-FileCheck checkFile(const std::filesystem::path& path)
+namespace {
+
+FileCheck checkText(const std::string& text, const std::string& file)
 {
     FileCheck check;
-    const std::string file = path.string();
-    std::string error;
-    std::optional<std::string> text = detail::readFile(file, error);
-    if (!text) {
-        check.errors.push_back({file, "", error});
-        return check;
-    }
-    detail::StrictParse parsed;
-    try {
-        parsed = detail::parseStrict(*text, file);
-    } catch (const std::exception& e) {
-        check.errors.push_back({file, "", std::string("internal error while loading: ") + e.what()});
-        return check;
-    }
+    detail::StrictParse parsed = detail::parseStrict(text, file);
     if (!parsed.root) {
         check.errors = std::move(parsed.errors);
         return check;
     }
     const Json& root = *parsed.root;
     if (root.is_object() && root.contains("format") && root["format"] == "sylva-species") {
+        // Read with a scene's cap (the format was not known yet): a scene refers to it with a preset's.
+        if (const InputLimit& preset = inputLimit(InputKind::Preset); text.size() > preset.maxBytes) {
+            check.errors.push_back({file, "", "too large: " + std::to_string(text.size()) + " bytes (" + preset.name +
+                                                  " is at most " + capText(preset.maxBytes) + ")"});
+            return check;
+        }
         SpeciesLoadResult r = detail::speciesFromRoot(root, file, std::move(parsed.errors));
         check.errors = std::move(r.errors);
         if (r.species)
@@ -76,6 +73,25 @@ FileCheck checkFile(const std::filesystem::path& path)
                         (painted > 0 ? ", " + std::to_string(painted) + " painted)" : ")");
     }
     return check;
+}
+
+} // namespace
+
+FileCheck checkFile(const std::filesystem::path& path)
+{
+    const std::string file = path.string();
+    InputRead read = readInput(path, InputKind::Scene);
+    if (!read.bytes)
+        return {{{file, "", read.error}}, {}};
+    try {
+        return checkText(*read.bytes, file);
+    } catch (const std::bad_alloc&) {
+        return {{{file, "", "out of memory while checking"}}, {}};
+    } catch (const std::length_error& e) {
+        return {{{file, "", std::string("too large to check: ") + e.what()}}, {}};
+    } catch (const std::exception& e) {
+        return {{{file, "", std::string("internal error while loading: ") + e.what()}}, {}};
+    }
 }
 
 } // namespace scene

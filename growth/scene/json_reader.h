@@ -36,7 +36,7 @@ public:
     const std::string& file() const { return file_; }
     size_t errorCount() const { return errors_.size(); }
 
-    void error(const std::string& ptr, std::string reason) { errors_.push_back({file_, ptr, std::move(reason)}); }
+    void error(const std::string& ptr, std::string reason) { addError(errors_, {file_, ptr, std::move(reason)}); }
 
     void wrongType(const Json& j, const std::string& ptr, const char* expected)
     {

@@ -2,6 +2,9 @@
 
 #include "load_parts.h"
 
+#include <new>
+#include <stdexcept>
+
 namespace scene {
 
 namespace detail {
@@ -83,6 +86,14 @@ Result parseWith(std::string_view text, const std::string& fileName, FromRoot fr
             return r;
         }
         return fromRoot(*parsed.root, fileName, std::move(parsed.errors));
+    } catch (const std::bad_alloc&) {
+        Result r;
+        r.errors.push_back({fileName, "", "out of memory while loading"});
+        return r;
+    } catch (const std::length_error& e) {
+        Result r;
+        r.errors.push_back({fileName, "", std::string("too large to load: ") + e.what()});
+        return r;
     } catch (const std::exception& e) {
         Result r;
         r.errors.push_back({fileName, "", std::string("internal error while loading: ") + e.what()});
@@ -99,7 +110,7 @@ LoadResult parseScene(std::string_view text, std::string fileName)
 
 LoadResult loadScene(const std::filesystem::path& path)
 {
-    return detail::parseFile<LoadResult>(path, parseScene);
+    return detail::parseFile<LoadResult>(path, InputKind::Scene, parseScene);
 }
 
 SpeciesLoadResult parseSpeciesFile(std::string_view text, std::string fileName)
@@ -109,7 +120,7 @@ SpeciesLoadResult parseSpeciesFile(std::string_view text, std::string fileName)
 
 SpeciesLoadResult loadSpeciesFile(const std::filesystem::path& path)
 {
-    return detail::parseFile<SpeciesLoadResult>(path, parseSpeciesFile);
+    return detail::parseFile<SpeciesLoadResult>(path, InputKind::Preset, parseSpeciesFile);
 }
 
 } // namespace scene

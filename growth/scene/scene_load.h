@@ -22,9 +22,10 @@ struct LoadResult {
     std::vector<LoadError> errors; // in file order where that is known
 };
 
-// Reads and parses a `sylva-scene` file. A file that cannot be read gives one error
-// "cannot open: <strerror>" (a folder: "cannot open: Is a directory"). Presets resolve relative to
-// the file's folder.
+// Reads and parses a `sylva-scene` file through the bounded reader (bounded_read.h). A file that
+// cannot be read gives one error: "cannot open: <strerror>", "not a regular file (a directory)", "too
+// large: ...". Presets resolve relative to the file's folder. Running out of memory is an error
+// ("out of memory while loading"), not an exception.
 LoadResult loadScene(const std::filesystem::path& path);
 
 // Parses scene text; `fileName` names the text in errors and locates presets (relative to its folder).

@@ -146,15 +146,14 @@ private:
     bool readPreset(const std::string& preset, const std::string& ptr, Species& s)
     {
         std::filesystem::path path = (baseDir_ / preset).lexically_normal();
-        std::string error;
-        std::optional<std::string> text = readFile(path.string(), error);
-        if (!text) {
-            r_.error(ptr, "preset " + path.string() + ": " + error);
+        InputRead read = readInput(path, InputKind::Preset);
+        if (!read.bytes) {
+            r_.error(ptr, "preset " + path.string() + ": " + read.error);
             return false;
         }
         size_t before = errors_.size();
-        StrictParse parsed = parseStrict(*text, path.string());
-        errors_.insert(errors_.end(), parsed.errors.begin(), parsed.errors.end());
+        StrictParse parsed = parseStrict(*read.bytes, path.string());
+        addErrors(errors_, parsed.errors);
         if (!parsed.root)
             return false;
         Reader pr(path.string(), errors_);
@@ -359,7 +358,10 @@ LoadResult sceneFromRoot(const Json& root, const std::string& fileName, std::vec
 {
     LoadResult result;
     SceneReader reader(fileName, errors);
-    reader.read(root);
+    try {
+        reader.read(root);
+    } catch (const TooManyErrors&) { // the errors so far are the result
+    }
     if (errors.empty())
         result.scene = std::move(reader.scene());
     result.errors = std::move(errors);

@@ -84,10 +84,13 @@ SpeciesLoadResult speciesFromRoot(const Json& root, const std::string& fileName,
     SpeciesLoadResult result;
     Reader r(fileName, errors);
     Species s;
-    if (readHeader(r, root, "sylva-species")) {
-        r.object(root, "", {"format", "version", "species"});
-        r.field(root, "", "species", true,
-                [&](const Json& v, const std::string& p) { return readSpeciesBody(r, v, p, kMaxBudget, s); });
+    try {
+        if (readHeader(r, root, "sylva-species")) {
+            r.object(root, "", {"format", "version", "species"});
+            r.field(root, "", "species", true,
+                    [&](const Json& v, const std::string& p) { return readSpeciesBody(r, v, p, kMaxBudget, s); });
+        }
+    } catch (const TooManyErrors&) { // the errors so far are the result
     }
     if (errors.empty())
         result.species = std::move(s);

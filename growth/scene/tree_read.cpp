@@ -1,3 +1,4 @@
+#include "expand.h"
 #include "growth_param_json.h"
 #include "growth_param_table.h"
 #include "load_parts.h"
@@ -220,6 +221,21 @@ void TreeReader::checkVolumeGraph(const std::vector<Volume>& vs, const std::vect
     }
 }
 
+void TreeReader::checkGrowable(const std::vector<Volume>& vs, const std::string& ptr)
+{
+    // validateSpec() names no volume: grow the list one volume at a time and the first refusal is
+    // that volume's (at most kMaxTreeVolumes of them, so the repeats cost nothing).
+    const std::vector<growth::Volume> grown = toGrowthVolumes(vs);
+    growth::TreeSpec spec;
+    for (size_t i = 0; i < grown.size(); ++i) {
+        spec.volumes.push_back(grown[i]);
+        if (const char* problem = growth::validateSpec(spec)) {
+            r_.error(idx(ptr, i), std::string("the grower cannot take this volume: ") + problem);
+            return;
+        }
+    }
+}
+
 bool TreeReader::readTree(const Json& j, const std::string& ptr, Tree& t, bool& idOk)
 {
     if (!r_.object(j, ptr, {"id", "position", "seed", "rotation", "scale", "species", "volumes", "sketch", "age"}))
@@ -254,9 +270,12 @@ bool TreeReader::readTree(const Json& j, const std::string& ptr, Tree& t, bool& 
             return false;
         t.volumes.resize(v.size());
         std::vector<bool> ok(v.size());
+        const size_t errorsBefore = r_.errorCount();
         for (size_t i = 0; i < v.size(); ++i)
             ok[i] = readVolume(v[i], idx(p, i), t.volumes[i]);
         checkVolumeGraph(t.volumes, ok, p);
+        if (r_.errorCount() == errorsBefore)
+            checkGrowable(t.volumes, p);
         return true;
     });
     r_.field(j, ptr, "sketch", false, [&](const Json& v, const std::string& p) {
@@ -315,6 +334,7 @@ TreeCheck checkTree(const Scene& scene, const Tree& tree, const std::string& fil
             t.sketch = tree.sketch;
             check.tree = std::move(t);
         }
+    } catch (const TooManyErrors&) { // the errors so far are the result
     } catch (const std::exception& e) {
         check.errors.push_back({fileName, pointer, std::string("internal error while checking: ") + e.what()});
     }

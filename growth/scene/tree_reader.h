@@ -36,6 +36,10 @@ public:
     // Kinds, parents and attach points of one tree's volumes; `ptr` is the volumes array's pointer.
     void checkVolumeGraph(const std::vector<Volume>& vs, const std::vector<bool>& readOk, const std::string& ptr);
 
+    // Volumes that pass every check above as the grower takes them (single precision, stacked ones
+    // aligned): the first it refuses is reported at its own pointer, not only the tree's at expansion.
+    void checkGrowable(const std::vector<Volume>& vs, const std::string& ptr);
+
     // The growth-parameter keys present in obj (an explicit volume's: fixed tropisms); obj's other keys
     // are the caller's to check.
     void readParams(const Json& obj, const std::string& ptr, GrowthParams& g);

@@ -9,6 +9,9 @@ add_test(NAME cli.species COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/species_cli_t
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.ecosystem_tutorial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ecosystem_tutorial_test.sh $<TARGET_FILE:sylva>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.input_limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/input_limits_test.sh $<TARGET_FILE:sylva>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.input_limits PROPERTIES TIMEOUT 300)
 set_tests_properties(cli.commands cli.readme_examples cli.device_choice cli.species cli.ecosystem_tutorial
                      PROPERTIES TIMEOUT 300)
 # The README renders on lavapipe, whose LLVM JIT leaks a few bytes LeakSanitizer cannot attribute (the

@@ -77,11 +77,13 @@ expect species-replayed-seed-name jq -e '.species[0] | .name == "oak" and .seedN
 "$sylva" grow "$tmp/scene/edited.json" --json | jq -c '[.trees[] | [.id, .hash]]' >"$tmp/h3"
 expect species-replayed-grows-the-same cmp -s "$tmp/h1" "$tmp/h3"
 # Deriving from a tree with an independent volume: the note says what was left out.
-check species-derive-note 0 "$sylva" replay scenes/paper/fig4_independent.json <(echo '{"format": "sylva-script",
-  "version": 1, "commands": [{"op": "deriveSpecies", "tree": 0, "name": "fig4"}]}')
+# (Scripts are files: the reader takes regular files only, not a pipe from <(...).)
+echo '{"format": "sylva-script", "version": 1, "commands": [{"op": "deriveSpecies", "tree": 0, "name": "fig4"}]}' \
+  >"$tmp/derive.json"
+check species-derive-note 0 "$sylva" replay scenes/paper/fig4_independent.json "$tmp/derive.json"
 expect species-derive-note-says grep -q '/commands/0: note: left out 2 volumes off the stacked chain' "$tmp/err"
-check species-replay-refused 2 "$sylva" replay scenes/forest.json <(echo '{"format": "sylva-script", "version": 1,
-  "commands": [{"op": "deleteSpecies", "name": "birch"}]}')
+echo '{"format": "sylva-script", "version": 1, "commands": [{"op": "deleteSpecies", "name": "birch"}]}' >"$tmp/delete.json"
+check species-replay-refused 2 "$sylva" replay scenes/forest.json "$tmp/delete.json"
 expect species-replay-refused-says grep -q '/commands/0/name: species "birch" is still used by scatter 0 and tree 2' "$tmp/err"
 
 finish "species cli"

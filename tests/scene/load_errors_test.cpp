@@ -85,12 +85,12 @@ TEST(LoadErrors, MissingFileSaysCannotOpen)
     EXPECT_EQ(r.errors[0].pointer, "");
 }
 
-TEST(LoadErrors, DirectorySaysCannotOpen)
+TEST(LoadErrors, DirectoryIsNotARegularFile)
 {
     scene::LoadResult r = scene::loadScene(scene_test::badFixture(""));
     EXPECT_FALSE(r.scene);
     ASSERT_EQ(r.errors.size(), 1u);
-    EXPECT_EQ(r.errors[0].reason, "cannot open: Is a directory");
+    EXPECT_EQ(r.errors[0].reason, "not a regular file (a directory)");
 }
 
 TEST(LoadErrors, EmptyFileIsAnError)

@@ -3,6 +3,8 @@
 // histograms, IEEE SMC 1979).
 #include "fit/silhouette.h"
 
+#include "growth/scene/bounded_read.h"
+
 #include <stb_image.h>
 
 #include <algorithm>
@@ -155,13 +157,28 @@ size_t Mask::area() const { return size_t(std::count(on.begin(), on.end(), uint8
 ImageLoadResult loadImage(const std::string& path)
 {
     ImageLoadResult out;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) {
-        out.error = std::filesystem::exists(path, ec) ? "not a regular file" : "no such file";
+    scene::InputRead read = scene::readInput(path, scene::InputKind::Image);
+    if (!read.bytes) {
+        out.error = read.error;
         return out;
     }
+    // The image cap keeps the size within an int.
+    const auto* bytes = reinterpret_cast<const stbi_uc*>(read.bytes->data());
+    const int size = int(read.bytes->size());
     int w = 0, h = 0, channels = 0;
-    stbi_uc* pixels = stbi_load(path.c_str(), &w, &h, &channels, 4);
+    // The header first: a few hundred bytes may declare gigabytes of pixels.
+    if (!stbi_info_from_memory(bytes, size, &w, &h, &channels)) {
+        const char* reason = stbi_failure_reason();
+        out.error = std::string("cannot read the image: ") + (reason ? reason : "unknown format");
+        return out;
+    }
+    if (w > kMaxImageSide || h > kMaxImageSide || int64_t(w) * int64_t(h) > kMaxImagePixels) {
+        out.error = "the image is " + std::to_string(w) + " x " + std::to_string(h) + " pixels: at most " +
+                    std::to_string(kMaxImageSide) + " on a side and " + std::to_string(kMaxImagePixels) +
+                    " pixels in all";
+        return out;
+    }
+    stbi_uc* pixels = stbi_load_from_memory(bytes, size, &w, &h, &channels, 4);
     if (!pixels) {
         const char* reason = stbi_failure_reason();
         out.error = std::string("cannot read the image: ") + (reason ? reason : "unknown format");

@@ -28,7 +28,13 @@ struct ImageLoadResult {
     std::string error;     // when !image: why (missing file, not an image, ...)
 };
 
-// PNG, JPEG and the other formats stb_image reads.
+// The largest image loadImage() decodes, checked from its header before decoding: 64 megapixels (an
+// 8192 x 8192 photo; 256 MiB of pixels) and 16384 on a side.
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr int64_t kMaxImagePixels = int64_t(64) << 20;
+
+// PNG, JPEG and the other formats stb_image reads, through the bounded reader (a regular file of at
+// most 128 MiB, growth/scene/bounded_read.h).
 ImageLoadResult loadImage(const std::string& path);
 
 enum class MaskSource : uint8_t { Alpha, Background };
