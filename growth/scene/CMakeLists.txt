@@ -12,6 +12,7 @@ add_library(sylva_scene STATIC
   scene_read.cpp
   file_check.cpp
   scene_load.cpp
+  work_estimate.cpp
   scene_save.cpp
   atomic_file.cpp
   terrain.cpp

@@ -2,6 +2,7 @@
 #include "load_parts.h"
 #include "paint.h"
 #include "scene_load.h"
+#include "work_estimate.h"
 
 #include <unordered_set>
 
@@ -66,6 +67,12 @@ FileCheck checkFile(const std::filesystem::path& path)
     check.errors = std::move(r.errors);
     if (!r.scene)
         return check;
+    // The estimate first: a scene too big to grow is refused before expansion allocates its trees.
+    const WorkEstimate work = estimateWork(*r.scene);
+    check.errors = checkWork(work, WorkUse::Stream, file);
+    if (!check.errors.empty())
+        return check;
+    check.estimate = describeWork(work);
     ExpandResult e = expandScene(*r.scene, file);
     check.errors = std::move(e.errors);
     if (check.errors.empty()) {

@@ -51,10 +51,12 @@ struct TreeCheck {
 TreeCheck checkTree(const Scene& scene, const Tree& tree, const std::string& fileName, const std::string& pointer);
 
 // What `sylva validate` does for one file: loads it as a scene or a species preset (by its "format"),
-// expands a scene (expand.h) to catch what only expansion finds, and summarises it in one line.
+// checks a scene's work estimate against the budget (work_estimate.h; `sylva grow`'s limits), expands it
+// (expand.h) to catch what only expansion finds, and summarises it in one line.
 struct FileCheck {
     std::vector<LoadError> errors;
     std::string summary; // "scene: 4 species, 2 trees, 1 scatter, 302 trees in all" or "species preset: oak"
+    std::string estimate; // a scene's work estimate (work_estimate.h, describeWork); empty for a preset
 };
 FileCheck checkFile(const std::filesystem::path& path);
 

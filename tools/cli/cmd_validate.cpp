@@ -12,10 +12,11 @@ namespace {
 const char* kValidateUsage = R"(usage: sylva validate [--verbose] FILE...
 
 Checks each sylva-scene or sylva-species file (scenes/README.md describes the format): syntax, keys,
-types, ranges, references, and whether every scattered tree can be placed. Prints one line per
-problem, "FILE: /json/pointer: reason", and nothing for a good file.
+types, ranges, references, whether every scattered tree can be placed, and whether the work the
+scene implies (trees, branches, bytes) is within the budget scenes/README.md states ("Limits"). Prints
+one line per problem, "FILE: /json/pointer: reason", and nothing for a good file.
 
-  --verbose     also print one summary line per good file
+  --verbose     also print one summary line per good file, and for a scene a line with its estimate
   --help        print this help
 
 Exit codes: 0 every file is good, 2 a file has problems (or bad usage).
@@ -42,8 +43,11 @@ int runValidate(int argc, char** argv)
             std::printf("%s\n", scene::formatError(e).c_str());
         if (!check.errors.empty())
             allGood = false;
-        else if (args.flag("verbose"))
+        else if (args.flag("verbose")) {
             std::printf("%s: ok: %s\n", file.c_str(), check.summary.c_str());
+            if (!check.estimate.empty())
+                std::printf("%s: %s\n", file.c_str(), check.estimate.c_str());
+        }
     }
     return allGood ? 0 : 2;
 }
