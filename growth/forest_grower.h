@@ -30,6 +30,12 @@ public:
     // reused). seconds, if given, receives each tree's build time. Every spec must validate.
     void grow(std::span<const TreeSpec> specs, std::vector<TreeResult>& results, const ForestOptions& options,
               std::vector<double>* seconds = nullptr);
+
+    // Builds every spec as grow() does but keeps no result: each(i, result, seconds) is called on the
+    // worker that built specs[i], with that worker's one result buffer (reused for its next tree), so
+    // memory holds one tree per worker whatever the count. Calls for different i may run concurrently.
+    void growEach(std::span<const TreeSpec> specs, const ForestOptions& options,
+                  const std::function<void(size_t, const TreeResult&, double)>& each);
 };
 
 } // namespace growth

@@ -14,3 +14,8 @@ set_tests_properties(cli.commands cli.readme_examples cli.device_choice cli.spec
 # The README renders on lavapipe, whose LLVM JIT leaks a few bytes LeakSanitizer cannot attribute (the
 # driver is unloaded by then): Vulkan runs stay out of the sanitizer pass, like the render tests.
 set_tests_properties(cli.readme_examples cli.device_choice PROPERTIES LABELS "vulkan;no-sanitizer")
+# The work budget: too-big scenes refused before expansion, validate's estimate, grow's streaming (its
+# memory cap is on address space, which the sanitizers reserve in bulk: no sanitizer pass).
+add_test(NAME cli.work_limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/work_limits_test.sh $<TARGET_FILE:sylva>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.work_limits PROPERTIES TIMEOUT 120 LABELS "no-sanitizer")

@@ -8,6 +8,7 @@ add_executable(growth_tests
   leaves_test.cpp
   determinism_test.cpp
   seed_branch_test.cpp
+  stream_test.cpp
 )
 target_link_libraries(growth_tests PRIVATE sylva_growth TBB::tbb GTest::gtest_main)
 # growth's own FP contract, so tests that recompute geometry agree with the library bit for bit.

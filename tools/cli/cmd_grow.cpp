@@ -6,8 +6,6 @@
 
 #include "grown/grown_scene.h"
 
-#include "growth/tree_hash.h"
-
 #include <cstdio>
 
 namespace sylva {
@@ -52,6 +50,7 @@ int runGrow(int argc, char** argv)
     options.threads = threads;
     options.steps = steps;
     options.onlyTree = treeId;
+    options.keepResults = false; // each tree is summarized and its mesh dropped: memory holds one per thread
     if (!growScene(path, options, grown, errors)) {
         for (const std::string& e : errors)
             std::fprintf(stderr, "%s\n", e.c_str());
@@ -59,18 +58,13 @@ int runGrow(int argc, char** argv)
     }
     const std::vector<scene::ExpandedTree>& trees = grown.trees;
     // Statistics and hashes per grown result: trees sharing a template share them.
-    std::vector<growth::TreeStats> stats(grown.results.size());
-    std::vector<uint64_t> hashes(grown.results.size());
-    for (size_t r = 0; r < grown.results.size(); ++r) {
-        stats[r] = growth::statsOf(grown.results[r]);
-        hashes[r] = growth::hashTree(grown.results[r]);
-    }
     std::vector<TreeReport> reports(trees.size());
     for (size_t i = 0; i < trees.size(); ++i) {
+        const ResultSummary& summary = grown.summaries[grown.resultOfTree[i]];
         reports[i].id = trees[i].id;
         reports[i].species = trees[i].species;
-        reports[i].stats = stats[grown.resultOfTree[i]];
-        reports[i].hash = hashes[grown.resultOfTree[i]];
+        reports[i].stats = summary.stats;
+        reports[i].hash = summary.hash;
         reports[i].milliseconds = 1000.0 * grown.seconds[grown.resultOfTree[i]];
         reports[i].variant = trees[i].variant;
     }

@@ -4,6 +4,8 @@
 
 #include "growth/forest_grower.h"
 #include "growth/scene/scene_load.h"
+#include "growth/scene/work_estimate.h"
+#include "growth/tree_hash.h"
 
 #include <tbb/info.h>
 
@@ -18,6 +20,15 @@ bool growScene(const std::string& path, const GrowSceneOptions& options, GrownSc
     scene::LoadResult loaded = scene::loadScene(path);
     if (!loaded.scene) {
         for (const scene::LoadError& e : loaded.errors)
+            errors.push_back(scene::formatError(e));
+        return false;
+    }
+    const scene::WorkUse use = options.onlyTree >= 0 ? scene::WorkUse::GrowOne
+                               : options.keepResults ? scene::WorkUse::Hold
+                                                     : scene::WorkUse::Stream;
+    if (std::vector<scene::LoadError> tooBig = scene::checkWork(scene::estimateWork(*loaded.scene), use, path);
+        !tooBig.empty()) {
+        for (const scene::LoadError& e : tooBig)
             errors.push_back(scene::formatError(e));
         return false;
     }
@@ -60,7 +71,16 @@ bool growScene(const std::string& path, const GrowSceneOptions& options, GrownSc
                 options.onProgress(p.done, p.total);
         };
     auto t0 = std::chrono::steady_clock::now();
-    growth::ForestGrower().grow(specs, out.results, forest, &out.seconds);
+    if (options.keepResults) {
+        growth::ForestGrower().grow(specs, out.results, forest, &out.seconds);
+    } else {
+        out.summaries.resize(specs.size());
+        out.seconds.resize(specs.size());
+        growth::ForestGrower().growEach(specs, forest, [&](size_t i, const growth::TreeResult& r, double seconds) {
+            out.summaries[i] = {growth::statsOf(r), growth::hashTree(r)};
+            out.seconds[i] = seconds;
+        });
+    }
     out.growSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     bar.finish();
     out.threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();

@@ -12,11 +12,18 @@
 
 namespace sylva {
 
+// What `sylva grow` reports of one grown result, when the result itself is not kept.
+struct ResultSummary {
+    growth::TreeStats stats;
+    uint64_t hash = 0; // growth::hashTree
+};
+
 struct GrownScene {
     std::string path;
     scene::Scene scene;
     std::vector<scene::ExpandedTree> trees;    // sorted by id
-    std::vector<growth::TreeResult> results;   // one per distinct template
+    std::vector<growth::TreeResult> results;   // one per distinct template (empty unless keepResults)
+    std::vector<ResultSummary> summaries;      // one per distinct template (empty if keepResults)
     std::vector<double> seconds;               // build time of each result
     std::vector<size_t> resultOfTree;          // trees[i] is drawn with results[resultOfTree[i]]
     double growSeconds = 0;                    // wall time of the whole parallel growth
@@ -28,6 +35,10 @@ struct GrowSceneOptions {
     int steps = -1;          // stop growth after this many steps (negative: full growth)
     int64_t onlyTree = -1;   // grow only the tree with this id
     bool progress = true;    // a progress bar on stderr when it is a terminal
+    // Keep every grown result (render, view, export); false: summarize each and drop its mesh, so memory
+    // holds one tree per thread (sylva grow). The scene's work estimate is checked against the budget
+    // for that use before anything is expanded (growth/scene/work_estimate.h).
+    bool keepResults = true;
     // Called after each grown tree from a worker thread (never concurrently with itself).
     std::function<void(size_t done, size_t total)> onProgress;
 };
