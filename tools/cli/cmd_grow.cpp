@@ -22,7 +22,9 @@ leaves, vertices, triangles, a 64-bit hash of the result and the milliseconds it
   --json        print one JSON object: {"trees": [{"id", "branches", "internodes", "leaves",
                 "vertices", "triangles", "hash", ...}], "seconds": ...}
   --summary     print the totals line only
-Trees that share a species variant are grown once and reported with that template's figures.
+Trees that share a species variant are grown once and reported with that template's figures. Each
+tree's mesh is dropped once it is counted, so memory holds one tree per thread whatever the count; a
+scene beyond the work budget (scenes/README.md, "Limits") is refused before anything grows.
 )";
 
 } // namespace
