@@ -2,6 +2,7 @@
 #include "load_parts.h"
 #include "paint.h"
 #include "scene_load.h"
+#include "work_estimate.h"
 
 #include <new>
 #include <stdexcept>
@@ -63,6 +64,12 @@ FileCheck checkText(const std::string& text, const std::string& file)
     check.errors = std::move(r.errors);
     if (!r.scene)
         return check;
+    // The estimate first: a scene too big to grow is refused before expansion allocates its trees.
+    const WorkEstimate work = estimateWork(*r.scene);
+    check.errors = checkWork(work, WorkUse::Stream, file);
+    if (!check.errors.empty())
+        return check;
+    check.estimate = describeWork(work);
     ExpandResult e = expandScene(*r.scene, file);
     check.errors = std::move(e.errors);
     if (check.errors.empty()) {

@@ -31,3 +31,8 @@ set_tests_properties(cli.write_destination_render PROPERTIES LABELS "vulkan;no-s
 add_test(NAME cli.flags COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flags_test.sh $<TARGET_FILE:sylva>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.flags PROPERTIES TIMEOUT 300 LABELS "no-sanitizer")
+# The work budget: too-big scenes refused before expansion, validate's estimate, grow's streaming (its
+# memory cap is on address space, which the sanitizers reserve in bulk: no sanitizer pass).
+add_test(NAME cli.work_limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/work_limits_test.sh $<TARGET_FILE:sylva>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.work_limits PROPERTIES TIMEOUT 120 LABELS "no-sanitizer")

@@ -12,6 +12,7 @@ add_executable(scene_tests
   paint_test.cpp
   write_destination_test.cpp
   bounded_read_test.cpp
+  work_estimate_test.cpp
 )
 target_link_libraries(scene_tests PRIVATE sylva_scene GTest::gtest_main)
 # The tests find the shipped scenes and the bad fixtures through the source folder.

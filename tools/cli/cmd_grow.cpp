@@ -6,8 +6,6 @@
 
 #include "grown/grown_scene.h"
 
-#include "growth/tree_hash.h"
-
 #include <cstdio>
 
 namespace sylva {
@@ -24,7 +22,9 @@ leaves, vertices, triangles, a 64-bit hash of the result and the milliseconds it
   --json        print one JSON object: {"trees": [{"id", "branches", "internodes", "leaves",
                 "vertices", "triangles", "hash", ...}], "seconds": ...}
   --summary     print the totals line only
-Trees that share a species variant are grown once and reported with that template's figures.
+Trees that share a species variant are grown once and reported with that template's figures. Each
+tree's mesh is dropped once it is counted, so memory holds one tree per thread whatever the count; a
+scene beyond the work budget (scenes/README.md, "Limits") is refused before anything grows.
 )";
 
 } // namespace
@@ -52,6 +52,7 @@ int runGrow(int argc, char** argv)
     options.threads = threads;
     options.steps = steps;
     options.onlyTree = treeId;
+    options.keepResults = false; // each tree is summarized and its mesh dropped: memory holds one per thread
     if (!growScene(path, options, grown, errors)) {
         for (const std::string& e : errors)
             std::fprintf(stderr, "%s\n", e.c_str());
@@ -59,18 +60,13 @@ int runGrow(int argc, char** argv)
     }
     const std::vector<scene::ExpandedTree>& trees = grown.trees;
     // Statistics and hashes per grown result: trees sharing a template share them.
-    std::vector<growth::TreeStats> stats(grown.results.size());
-    std::vector<uint64_t> hashes(grown.results.size());
-    for (size_t r = 0; r < grown.results.size(); ++r) {
-        stats[r] = growth::statsOf(grown.results[r]);
-        hashes[r] = growth::hashTree(grown.results[r]);
-    }
     std::vector<TreeReport> reports(trees.size());
     for (size_t i = 0; i < trees.size(); ++i) {
+        const ResultSummary& summary = grown.summaries[grown.resultOfTree[i]];
         reports[i].id = trees[i].id;
         reports[i].species = trees[i].species;
-        reports[i].stats = stats[grown.resultOfTree[i]];
-        reports[i].hash = hashes[grown.resultOfTree[i]];
+        reports[i].stats = summary.stats;
+        reports[i].hash = summary.hash;
         reports[i].milliseconds = 1000.0 * grown.seconds[grown.resultOfTree[i]];
         reports[i].variant = trees[i].variant;
     }
