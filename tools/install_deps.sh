@@ -11,6 +11,9 @@ packages=(
   libglfw3-dev glslang-tools glslang-dev libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   libtinygltf-dev libimgui-dev
   xvfb xauth xdotool x11-apps x11-utils imagemagick jq
+  # The fuzz build (docs/fuzzing.md): clang with libFuzzer and the sanitizer runtimes (libclang-rt-14-dev,
+  # only recommended by clang-14, so named here), and llvm-symbolizer (llvm-14) for readable reports.
+  clang-14 libclang-rt-14-dev llvm-14
 )
 
 missing=()
