@@ -46,8 +46,9 @@ case "$target" in
     edit_seeds 0 scenes/scripts/fig3_edits.json
     edit_seeds 1 scenes/scripts/fig4_edits.json
     edit_seeds 2 scenes/scripts/ecosystem_build.json
+    # large_tree.json (29 steps on a benchmark-sized tree) alone takes 10 s under the sanitizers.
     for s in scenes/scripts/sketch/*.json; do
-      [ "$(jq -r .format "$s")" = sylva-script ] && edit_seeds 3 "$s"
+      [ "$(jq -r .format "$s")" = sylva-script ] && [ "${s##*/}" != large_tree.json ] && edit_seeds 3 "$s"
     done
     edit_seeds 4 scenes/scripts/resize_and_branch.json
     for s in scenes/scripts/fig3_edits.json scenes/scripts/fig4_edits.json scenes/scripts/resize_and_branch.json \
