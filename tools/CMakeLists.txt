@@ -56,6 +56,11 @@ add_library(sylva_app STATIC
   view/reference_photo.cpp
   view/export_job.cpp
   view/grow_progress.cpp
+  view/status_toast.cpp
+  view/recovery_slot.cpp
+  view/autosave.cpp
+  view/window_recovery.cpp
+  view/recovery_prompt.cpp
   view/view_app.cpp
   view/cmd_view.cpp
 )

@@ -35,6 +35,9 @@ add_library(sylva_scene STATIC
   paint_read.cpp
   paint_save.cpp
   brush_commands.cpp
+  # the window's recovery file (sylva view's autosave)
+  recovery_file.cpp
+  unsaved_edits.cpp
 )
 target_link_libraries(sylva_scene
   PUBLIC sylva_growth

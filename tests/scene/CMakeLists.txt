@@ -10,6 +10,7 @@ add_executable(scene_tests
   understory_test.cpp
   seed_name_test.cpp
   paint_test.cpp
+  recovery_file_test.cpp
 )
 target_link_libraries(scene_tests PRIVATE sylva_scene GTest::gtest_main)
 # The tests find the shipped scenes and the bad fixtures through the source folder.

@@ -3,7 +3,8 @@
 # Outside Xvfb:
 #   window_test_setup SYLVA TOOL...  skips the test (exit 77) unless every TOOL is installed; sets
 #                                    $sylva (absolute) and $tmp (removed on exit) and exports what the
-#                                    shell under Xvfb needs
+#                                    shell under Xvfb needs, and XDG_STATE_HOME=$tmp/state (where the
+#                                    windows autosave)
 #   in_xvfb SCRIPT                   runs SCRIPT under Xvfb with this file sourced and $tmp set
 #   expect NAME CMD...               runs a check quietly; report NAME prints the tally and fails if any did
 #   expect_clean_exit                the view exited with 0 and reported no validation errors
@@ -26,6 +27,8 @@ window_test_setup() {
   done
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp"' EXIT
+  # The windows' recovery files (sylva view's autosave) go under $tmp, not the user's home.
+  export XDG_STATE_HOME=$tmp/state
   export SYLVA_TEST_TMP=$tmp SYLVA_BIN=$sylva SYLVA_HARNESS="${BASH_SOURCE[0]}"
 }
 

@@ -79,11 +79,11 @@ double LiveForest::distanceTo(const glm::dvec3& p) const { return glm::length(p 
 std::string LiveForest::apply(const scene::Command& command, bool replaceLast)
 {
     if (frozen_)
-        return "exporting: edits wait until the export is written";
+        return refuse("exporting: edits wait until the export is written");
     if (replaceLast && lastReplaceable_ && canUndo()) {
         scene::HistoryStep undone = history_.undo(grown_.scene);
         if (!undone.ok)
-            return undone.error.reason;
+            return refuse(undone.error.reason);
         notify(scene::ScriptStep::Kind::Undo);
         lastReplaceable_ = false;
         changed(undone.touched, undone.wholeScene);
@@ -94,7 +94,7 @@ std::string LiveForest::apply(const scene::Command& command, bool replaceLast)
     const std::optional<uint32_t> growFrom = growsIn ? sketchNextId(sketchEdit->tree) : std::nullopt;
     scene::ApplyResult r = history_.apply(grown_.scene, command);
     if (!r.ok)
-        return r.error.reason;
+        return refuse(r.error.reason, r.error.pointer);
     lastReplaceable_ = true;
     notify(scene::ScriptStep::Kind::Apply, &command);
     if (growFrom && indexOf(sketchEdit->tree))
@@ -111,14 +111,21 @@ std::string LiveForest::redo() { return step(false); }
 std::string LiveForest::step(bool back)
 {
     if (frozen_)
-        return "exporting: edits wait until the export is written";
+        return refuse("exporting: edits wait until the export is written");
     scene::HistoryStep s = back ? history_.undo(grown_.scene) : history_.redo(grown_.scene);
     lastReplaceable_ = false;
     if (!s.ok)
-        return s.error.reason;
+        return refuse(s.error.reason);
     notify(back ? scene::ScriptStep::Kind::Undo : scene::ScriptStep::Kind::Redo);
     changed(s.touched, s.wholeScene);
     return {};
+}
+
+std::string LiveForest::refuse(std::string message, const std::string& pointer)
+{
+    if (refused_)
+        refused_(pointer.empty() ? message : pointer + ": " + message);
+    return message;
 }
 
 void LiveForest::notify(scene::ScriptStep::Kind kind, const scene::Command* command)

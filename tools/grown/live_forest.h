@@ -67,6 +67,10 @@ public:
     // the same document: the window's --command-log.
     using StepListener = std::function<void(const scene::ScriptStep&)>;
     void setListener(StepListener listener) { listener_ = std::move(listener); }
+    // Called with the message of every change refused (by the document, the history or a running
+    // export; "/wb: must be in [0, 200], got 214.5"), so the window shows it whichever tool asked.
+    using RefusedListener = std::function<void(const std::string&)>;
+    void setRefusedListener(RefusedListener listener) { refused_ = std::move(listener); }
     bool canUndo() const { return history_.undoCount() > 0; }
     bool canRedo() const { return history_.redoCount() > 0; }
 
@@ -168,6 +172,9 @@ private:
     scene::EditHistory history_;
     bool lastReplaceable_ = false;
     StepListener listener_;
+    RefusedListener refused_;
+    // Tells refused_ (with the JSON pointer of what was refused, if any) and returns `message`.
+    std::string refuse(std::string message, const std::string& pointer = {});
     ReadyListener ready_;
     void notify(scene::ScriptStep::Kind kind, const scene::Command* command = nullptr);
 

@@ -6,6 +6,7 @@
 #include "view/grow_progress.h"
 #include "view/key_bindings.h"
 #include "view/view_app.h"
+#include "view/window_recovery.h"
 
 #include "grown/render_scene.h"
 
@@ -18,6 +19,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 namespace sylva {
 
@@ -25,7 +27,7 @@ namespace {
 
 const char* kViewUsage = R"(usage: sylva view [SCENE] [--device D] [--validate] [--hide-ui] [--camera NAME]
                   [--width W] [--height H] [--screenshot-dir DIR] [--save PATH] [--export PATH]
-                  [--reference PHOTO] [--command-log FILE]
+                  [--reference PHOTO] [--command-log FILE] [--recover yes|no]
 
 Opens SCENE (default scenes/forest.json) in a window and flies through it.
   --device D          lavapipe, a 0-based device index (digits only), or a name substring (any case)
@@ -37,14 +39,20 @@ Opens SCENE (default scenes/forest.json) in a window and flies through it.
   --command-log FILE  write every edit the window made, with its undos and redos, as a sylva-script
                       to FILE (atomically, on exit and on Ctrl+S): `sylva replay SCENE FILE` gives
                       the document the window saved
+  --recover yes|no    what to do with the unsaved edits of a window on SCENE that crashed or was
+                      killed (autosaved to $XDG_STATE_HOME/sylva, default ~/.local/state/sylva):
+                      yes replays them on open as if made in the window (undo works), no discards
+                      them; without it the window asks. yes exits 2 when they cannot be restored
+                      (the file is damaged, or the scene changed and an edit no longer applies)
 
 Keys and mouse (F1 or ? in the window shows the same list):
 )";
 
 void printUsage(std::FILE* to) { std::fprintf(to, "%s%s", kViewUsage, keyBindingsText().c_str()); }
 
-// Bad input is reported before a window opens: the scene's problems, an unknown camera.
-bool checkScene(const std::string& path, const std::string& camera)
+// Bad input is reported before a window opens: the scene's problems, an unknown camera. `document` gets
+// the scene as loaded.
+bool checkScene(const std::string& path, const std::string& camera, scene::Scene& document)
 {
     scene::FileCheck check = scene::checkFile(path);
     for (const scene::LoadError& e : check.errors)
@@ -57,7 +65,40 @@ bool checkScene(const std::string& path, const std::string& camera)
                              [&](const scene::Camera& c) { return c.name == camera; });
     if (!known)
         std::fprintf(stderr, "%s: no camera named '%s'\n", path.c_str(), camera.c_str());
+    if (loaded.scene)
+        document = std::move(*loaded.scene);
     return known;
+}
+
+std::optional<RecoverMode> recoverMode(const std::optional<std::string>& value)
+{
+    if (!value)
+        return RecoverMode::Ask;
+    if (*value == "yes" || *value == "no")
+        return *value == "yes" ? RecoverMode::Yes : RecoverMode::No;
+    std::fprintf(stderr, "sylva view: --recover: expected yes or no, got '%s'\n", value->c_str());
+    return std::nullopt;
+}
+
+// --recover yes and no act before the window opens; false when yes cannot (exit 2).
+bool settleRecovery(WindowRecovery& recovery, RecoverMode mode)
+{
+    const std::optional<FoundRecovery>& found = recovery.found();
+    if (!found) {
+        if (mode == RecoverMode::Yes)
+            std::fprintf(stderr, "sylva view: --recover yes: no unsaved edits to restore\n");
+        return true;
+    }
+    const std::string file = found->file.string();
+    if (mode == RecoverMode::Yes && !found->problem.empty()) {
+        std::fprintf(stderr, "%s: cannot restore: %s (--recover no discards it)\n", file.c_str(), found->problem.c_str());
+        return false;
+    }
+    if (mode == RecoverMode::No) {
+        recovery.discardFound();
+        std::fprintf(stderr, "discarded the recovery file %s\n", file.c_str());
+    }
+    return true;
 }
 
 void printReport(const ViewReport& r, uint32_t validationErrors)
@@ -79,6 +120,10 @@ void printReport(const ViewReport& r, uint32_t validationErrors)
     out["last_drawn"] = lastDrawn; // world end points of the last drawn volume: bottom line, top line
     out["sketch_edits"] = r.tools.sketchEdits;
     out["command_log_steps"] = r.logged;
+    out["recovered"] = r.recovered;
+    out["refused_edits"] = r.refused;
+    out["last_refused"] = orNull(r.lastRefused);
+    out["recovery_file"] = orNull(r.recoveryFile);
     out["saved"] = orNull(r.saved);
     out["exported"] = orNull(r.exported);
     out["validation_errors"] = validationErrors;
@@ -90,7 +135,8 @@ void printReport(const ViewReport& r, uint32_t validationErrors)
 int runView(int argc, char** argv)
 {
     CliArgs args(argc, argv,
-                 {"device", "camera", "width", "height", "screenshot-dir", "save", "export", "reference", "command-log"},
+                 {"device", "camera", "width", "height", "screenshot-dir", "save", "export", "reference", "command-log",
+                  "recover"},
                  {"validate", "hide-ui", "help"});
     if (args.flag("help")) {
         printUsage(stdout);
@@ -114,7 +160,16 @@ int runView(int argc, char** argv)
     options.reference = args.value("reference").value_or("");
     options.commandLog = args.value("command-log").value_or("");
     options.showUi = !args.flag("hide-ui");
-    if (!checkScene(options.scene, options.camera))
+    std::optional<RecoverMode> recover = recoverMode(args.value("recover"));
+    if (!recover)
+        return 2;
+    options.recover = *recover;
+    scene::Scene document;
+    if (!checkScene(options.scene, options.camera, document))
+        return 2;
+    // Claimed before the window opens and held until it closes: the slot's lock is this window's.
+    WindowRecovery recovery(options.scene, document);
+    if (!settleRecovery(recovery, options.recover))
         return 2;
 
     windowOptions.title = "Sylva - " + options.scene;
@@ -136,7 +191,7 @@ int runView(int argc, char** argv)
             return 2;
         }
         uploadScene(grown, renderer);
-        ViewApp app(window, renderer, grown, options);
+        ViewApp app(window, renderer, grown, options, recovery);
         app.run();
         report = app.report();
     }

@@ -109,8 +109,7 @@ bool paramSlider(const scene::GrowthParam& row, const char* label, scene::Growth
                       row.member(g));
 }
 
-void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, const std::string& savePath,
-                   EditUiState& ui)
+void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, EditUiState& ui)
 {
     const uint32_t id = grown.trees[treeIndex].id;
     std::optional<scene::Tree> tree = documentTree(live.document(), id);
@@ -183,10 +182,8 @@ void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, 
         ui.status = live.redo();
     ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::Button("save (Ctrl+S)")) {
-        std::string error = live.save(savePath);
-        ui.status = error.empty() ? "saved " + savePath : error;
-    }
+    if (ImGui::Button("save (Ctrl+S)"))
+        ui.saveRequest = true; // the window saves, as Ctrl+S does (its autosave and command log follow)
     ImGui::TextDisabled("[ ] top width, , . bottom width, Tab next volume");
     if (!ui.status.empty())
         ImGui::TextWrapped("%s", ui.status.c_str());

@@ -16,6 +16,7 @@ struct EditUiState {
     std::string status;        // the last message (an error, "saved ...")
     int toolRequest = 0;       // set by the panels' tool buttons: 1 draw a stacked volume, 2 an independent one,
                                // 3 the sketch tool (the scene panel)
+    bool saveRequest = false;  // set by the panel's save button: the window saves as Ctrl+S does
 };
 
 // Applies `command`; a change from the widget group already being dragged replaces the previous one
@@ -27,8 +28,7 @@ void applyFromWidget(LiveForest& live, const scene::Command& command, EditUiStat
 bool paramSlider(const scene::GrowthParam& row, const char* label, scene::GrowthParams& g, bool ranges = false);
 
 // Draws the panel for tree `treeIndex` (into grown.trees) and applies what the user changes.
-void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, const std::string& savePath,
-                   EditUiState& ui);
+void drawEditPanel(LiveForest& live, const GrownScene& grown, size_t treeIndex, EditUiState& ui);
 
 // Keyboard edits of the selected volume: [ and ] narrow and widen its top by 10%, , and . its bottom,
 // Tab selects the next volume. Returns true when something was applied.

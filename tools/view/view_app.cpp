@@ -2,6 +2,7 @@
 
 #include "view/key_bindings.h"
 #include "view/overlays.h"
+#include "view/recovery_prompt.h"
 #include "view/scene_panel.h"
 #include "grown/render_scene.h"
 
@@ -14,18 +15,30 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <utility>
 
 namespace sylva {
 
-ViewApp::ViewApp(engine::Window& window, engine::Renderer& renderer, GrownScene& grown, const ViewOptions& options)
+ViewApp::ViewApp(engine::Window& window, engine::Renderer& renderer, GrownScene& grown, const ViewOptions& options,
+                 WindowRecovery& recovery)
     : window_(window), renderer_(renderer), grown_(grown), options_(options), live_(grown, &renderer),
       camera_(sceneCamera(grown, options.camera).value_or(engine::Camera{})), lighting_(sceneLighting(grown)),
-      showUi_(options.showUi), reference_(renderer)
+      recovery_(recovery), showUi_(options.showUi), reference_(renderer)
 {
-    if (!options.commandLog.empty()) {
+    if (!options.commandLog.empty())
         log_.emplace();
-        live_.setListener([this](const scene::ScriptStep& step) { log_->record(step); });
+    live_.setListener([this](const scene::ScriptStep& step) {
+        if (log_)
+            log_->record(step);
+        recovery_.record(step);
+    });
+    live_.setRefusedListener([this](const std::string& message) { refused(message); });
+    if (!recovery_.notice().empty()) {
+        std::fprintf(stderr, "%s\n", recovery_.notice().c_str());
+        toast_.show(recovery_.notice(), glfwGetTime(), 10);
     }
+    if (recovery_.found() && options.recover == RecoverMode::Yes)
+        restore();
     if (!options.reference.empty()) {
         reference_.load(options.reference);
         reference_.place(grown_, selected_, camera_.camera());
@@ -39,6 +52,9 @@ void ViewApp::run()
     while (!window_.shouldClose())
         frame();
     writeCommandLog();
+    const std::string kept = recovery_.finish();
+    if (!kept.empty())
+        std::fprintf(stderr, "%s\n", kept.c_str());
 }
 
 ViewReport ViewApp::report() const
@@ -55,6 +71,10 @@ ViewReport ViewApp::report() const
     r.saved = saved_;
     r.exported = exportJob_.exported();
     r.logged = log_ ? log_->script().steps.size() : 0;
+    r.recovered = recovered_;
+    r.refused = refused_;
+    r.lastRefused = lastRefused_;
+    r.recoveryFile = recovery_.autosaving() ? recovery_.file().string() : "";
     return r;
 }
 
@@ -70,20 +90,33 @@ void ViewApp::frame()
     frameMs_ = 0.9 * frameMs_ + 0.1 * 1000.0 * dt;
     lastTime_ = now;
 
-    handleKeys(dt);
-    handlePointer();
+    // While the window asks about a crashed window's edits, nothing else takes the keys or the pointer.
+    // Esc still quits (the file is kept for the next window).
+    const bool asking = askingRecovery();
+    if (!asking) {
+        handleKeys(dt);
+        handlePointer();
+    } else {
+        keys_.sample(window_.handle());
+        if (keys_.pressed(GLFW_KEY_ESCAPE))
+            quit();
+    }
     finishJobs();
     drawOverlays(frame.slot);
     window_.beginUi();
     if (showUi_)
         drawUi();
+    if (asking)
+        drawRecoveryQuestion();
     stats_ = renderer_.record(frame.cmd, frame.target, camera_.camera(), frame.slot);
     std::vector<uint8_t> pixels;
     const bool shot = screenshotRequested_;
     screenshotRequested_ = false;
-    window_.endFrame(frame, showUi_, shot ? &pixels : nullptr);
+    window_.endFrame(frame, showUi_ || asking, shot ? &pixels : nullptr);
     if (shot)
         saveScreenshot(pixels);
+    recovery_.flush();
+    tellAutosaveErrors();
     ++frames_;
 }
 
@@ -108,6 +141,8 @@ void ViewApp::handleKeys(float dt)
                    : editUi_.toolRequest == 2 ? Tool::DrawIndependent
                                               : Tool::Sketch);
     editUi_.toolRequest = 0;
+    if (std::exchange(editUi_.saveRequest, false))
+        save();
 }
 
 ToolContext ViewApp::toolContext()
@@ -211,8 +246,9 @@ void ViewApp::drawUi()
     } else if (activeTool_ == Tool::Ecosystem) {
         drawEcosystemPanel();
     } else if (selected_) {
-        drawEditPanel(live_, grown_, *selected_, options_.savePath, editUi_);
+        drawEditPanel(live_, grown_, *selected_, editUi_);
     }
+    toast_.draw(glfwGetTime());
 }
 
 void ViewApp::drawEcosystemPanel()
@@ -282,11 +318,68 @@ void ViewApp::save()
 {
     std::string error = live_.save(options_.savePath);
     editUi_.status = error.empty() ? "saved " + options_.savePath : error;
-    if (error.empty())
+    if (error.empty()) {
         saved_ = options_.savePath;
-    else
+        recovery_.saved(options_.savePath);
+    } else {
         std::fprintf(stderr, "save failed: %s\n", error.c_str());
+    }
     writeCommandLog();
+}
+
+void ViewApp::drawRecoveryQuestion()
+{
+    const RecoveryAnswer answer = drawRecoveryPrompt(*recovery_.found());
+    if (answer == RecoveryAnswer::Restore) {
+        restore();
+    } else if (answer == RecoveryAnswer::Discard) {
+        std::fprintf(stderr, "discarded the recovery file %s\n", recovery_.found()->file.string().c_str());
+        recovery_.discardFound();
+    }
+}
+
+// Each step goes through the live forest as the window's own edits do: it regrows, it is logged and
+// autosaved, and undo and redo work on it.
+void ViewApp::restore()
+{
+    const std::string file = recovery_.found()->file.string();
+    std::optional<scene::Script> script = recovery_.takeFound();
+    if (!script)
+        return;
+    size_t applied = 0;
+    for (const scene::ScriptStep& step : script->steps) {
+        const std::string error = step.kind == scene::ScriptStep::Kind::Apply  ? live_.apply(step.command)
+                                  : step.kind == scene::ScriptStep::Kind::Undo ? live_.undo()
+                                                                              : live_.redo();
+        if (!error.empty())
+            break;
+        ++applied;
+    }
+    recovered_ += applied;
+    const std::string message = "restored " + std::to_string(applied) + " of " + std::to_string(script->steps.size()) +
+                                " recovered steps from " + file;
+    std::fprintf(stderr, "%s\n", message.c_str());
+    toast_.show(message, glfwGetTime());
+}
+
+void ViewApp::refused(const std::string& message)
+{
+    ++refused_;
+    lastRefused_ = message;
+    std::fprintf(stderr, "edit refused: %s\n", message.c_str());
+    toast_.show("edit refused: " + message, glfwGetTime());
+}
+
+void ViewApp::tellAutosaveErrors()
+{
+    std::string error = recovery_.lastError();
+    if (error == autosaveError_)
+        return;
+    autosaveError_ = error;
+    if (error.empty())
+        return;
+    std::fprintf(stderr, "%s\n", error.c_str());
+    toast_.show(error, glfwGetTime(), 8);
 }
 
 void ViewApp::growSuggestions()

@@ -2,7 +2,9 @@
 // the live forest, the interaction tools, panels, background jobs) and runs the frame loop. Keys reach
 // it through the key table (view/key_bindings.h) as the actions below; the pointer goes to the active
 // InteractionTool. With --command-log, every step the live forest reports (LiveForest::setListener) goes
-// into a CommandLog (view/interaction_tool.h), written as a sylva-script on exit and on Ctrl+S.
+// into a CommandLog (view/interaction_tool.h), written as a sylva-script on exit and on Ctrl+S; every
+// step also goes to the window's autosave (view/window_recovery.h), and a refused change is shown for a
+// few seconds at the bottom of the view and printed to stderr ("edit refused: ...").
 #pragma once
 
 #include "view/camera.h"
@@ -15,7 +17,9 @@
 #include "view/select_tool.h"
 #include "view/sketch_tool.h"
 #include "view/species_panel.h"
+#include "view/status_toast.h"
 #include "view/volume_tool.h"
+#include "view/window_recovery.h"
 
 #include "grown/live_forest.h"
 
@@ -38,6 +42,7 @@ struct ViewOptions {
     std::string reference;      // a reference photo to load, empty for none
     std::string commandLog;     // where the command log is written (on exit and Ctrl+S), empty for none
     bool showUi = true;
+    RecoverMode recover = RecoverMode::Ask; // what to do with a crashed window's edits (--recover)
 };
 
 // What the session did, printed as JSON on exit (tests read it).
@@ -50,6 +55,10 @@ struct ViewReport {
     ToolReport tools;
     std::string saved, exported; // empty when nothing was
     size_t logged = 0;           // steps in the command log
+    size_t recovered = 0;        // steps of a crashed window's edits replayed
+    int refused = 0;             // changes the document (or the history) refused
+    std::string lastRefused;     // the last one's message
+    std::string recoveryFile;    // where this window autosaved, empty without autosave
 };
 
 class ViewApp {
@@ -57,7 +66,9 @@ public:
     enum class Tool { Select, DrawStacked, DrawIndependent, Sketch, Ecosystem };
 
     // `grown` is the grown scene, which the renderer already shows (uploadScene).
-    ViewApp(engine::Window& window, engine::Renderer& renderer, GrownScene& grown, const ViewOptions& options);
+    // `recovery` is the scene's autosave slot, claimed before the window opened.
+    ViewApp(engine::Window& window, engine::Renderer& renderer, GrownScene& grown, const ViewOptions& options,
+            WindowRecovery& recovery);
 
     // Runs frames until the window closes.
     void run();
@@ -96,6 +107,12 @@ private:
     InteractionTool& tool(Tool which);
     ToolContext toolContext();
     void writeCommandLog();
+    // A crashed window's edits: the question, and replaying them as if made here.
+    bool askingRecovery() const { return recovery_.found() && options_.recover == RecoverMode::Ask; }
+    void drawRecoveryQuestion();
+    void restore();
+    void refused(const std::string& message);
+    void tellAutosaveErrors();
 
     engine::Window& window_;
     engine::Renderer& renderer_;
@@ -116,6 +133,11 @@ private:
     Tool activeTool_ = Tool::Select;
     ToolReport toolReport_;
     std::optional<CommandLog> log_; // with --command-log
+    WindowRecovery& recovery_;
+    StatusToast toast_;
+    size_t recovered_ = 0;
+    int refused_ = 0;
+    std::string lastRefused_, autosaveError_;
 
     Keyboard keys_;
     glm::vec3 move_{0};
