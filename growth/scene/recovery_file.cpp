@@ -45,11 +45,12 @@ void readHeader(detail::Reader& r, const Json& root, RecoveryFile& out)
                            std::to_string(kRecoveryVersion) + ")");
         return true;
     });
-    r.field(root, "", "scene", true, [&](const Json& v, const std::string& p) { return r.string(v, p, out.scene); });
-    r.field(root, "", "sceneBytes", true, [&](const Json& v, const std::string& p) { return r.u64(v, p, out.sceneBytes); });
-    r.field(root, "", "sceneHash", true, [&](const Json& v, const std::string& p) { return readHex64(r, v, p, out.sceneHash); });
-    r.field(root, "", "written", true, [&](const Json& v, const std::string& p) { return r.string(v, p, out.written); });
-    r.field(root, "", "edits", true, [&](const Json& v, const std::string& p) { return r.u64(v, p, out.edits); });
+    using P = const std::string&;
+    r.field(root, "", "scene", true, [&](const Json& v, P p) { return r.string(v, p, out.scene); });
+    r.field(root, "", "sceneBytes", true, [&](const Json& v, P p) { return r.u64(v, p, out.sceneBytes); });
+    r.field(root, "", "sceneHash", true, [&](const Json& v, P p) { return readHex64(r, v, p, out.sceneHash); });
+    r.field(root, "", "written", true, [&](const Json& v, P p) { return r.string(v, p, out.written); });
+    r.field(root, "", "edits", true, [&](const Json& v, P p) { return r.u64(v, p, out.edits); });
 }
 
 // The script is an ordinary sylva-script: parsed by the script reader, its pointers under /script.
@@ -101,7 +102,8 @@ RecoveryLoadResult parseRecovery(std::string_view text, const std::string& fileN
             return result;
         detail::Reader r(fileName, result.errors);
         RecoveryFile recovery;
-        if (r.object(*parsed.root, "", {"format", "version", "scene", "sceneBytes", "sceneHash", "written", "edits", "script"})) {
+        if (r.object(*parsed.root, "",
+                     {"format", "version", "scene", "sceneBytes", "sceneHash", "written", "edits", "script"})) {
             readHeader(r, *parsed.root, recovery);
             readScript(*parsed.root, fileName, context, result.errors, recovery);
         }

@@ -95,10 +95,14 @@ TEST(RecoveryFile, IsReadStrictly)
         t.replace(t.find(from), from.size(), to);
         return t;
     };
-    EXPECT_EQ(firstError(replaced("sylva-recovery", "sylva-scene")), "/format: expected \"sylva-recovery\", got \"sylva-scene\"");
-    EXPECT_EQ(firstError(replaced("\"version\": 1", "\"version\": 2")), "/version: unsupported version 2 (this Sylva reads 1)");
-    EXPECT_EQ(firstError(replaced("0123456789abcdef", "0123")), "/sceneHash: expected 16 lower-case hex digits, got \"0123\"");
-    EXPECT_EQ(firstError(replaced("\"edits\": 1", "\"edits\": -1")), "/edits: must be a non-negative integer, got -1");
+    EXPECT_EQ(firstError(replaced("sylva-recovery", "sylva-scene")),
+              "/format: expected \"sylva-recovery\", got \"sylva-scene\"");
+    EXPECT_EQ(firstError(replaced("\"version\": 1", "\"version\": 2")),
+              "/version: unsupported version 2 (this Sylva reads 1)");
+    EXPECT_EQ(firstError(replaced("0123456789abcdef", "0123")),
+              "/sceneHash: expected 16 lower-case hex digits, got \"0123\"");
+    EXPECT_EQ(firstError(replaced("\"edits\": 1", "\"edits\": -1")),
+              "/edits: must be a non-negative integer, got -1");
     EXPECT_EQ(firstError(replaced("\"edits\"", "\"extra\": 0, \"edits\"")), "/extra: unknown key \"extra\"");
     EXPECT_EQ(firstError(replaced("\"setTreeSeed\"", "\"growTaller\"")).substr(0, 20), "/script/commands/0/o");
     EXPECT_EQ(firstError(replaced(" \"written\"", " \"when\"")), "/when: unknown key \"when\"");
@@ -155,7 +159,8 @@ TEST(UnsavedEdits, ASaveOfTheSceneIsTheNewBase)
     EXPECT_EQ(edits.editsAboveBase(), 0u);
     step(seed(3));
     ASSERT_TRUE(edits.script());
-    EXPECT_EQ(edits.script()->steps, (std::vector<ScriptStep>{{ScriptStep::Kind::Apply, scene::SetTreeSeed{1, 3}, "/commands/0"}}));
+    const std::vector<ScriptStep> after = {{ScriptStep::Kind::Apply, scene::SetTreeSeed{1, 3}, "/commands/0"}};
+    EXPECT_EQ(edits.script()->steps, after);
     scene::Scene replayed = saved;
     scene::EditHistory rebuilt;
     play(replayed, rebuilt, edits.script()->steps);

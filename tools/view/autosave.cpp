@@ -4,7 +4,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 
 namespace sylva {
@@ -57,6 +59,12 @@ size_t Autosaver::written() const
     return written_;
 }
 
+double Autosaver::longestMs() const
+{
+    std::lock_guard lock(mutex_);
+    return longestMs_;
+}
+
 // Stops only once nothing is pending: the last request always reaches the disk.
 void Autosaver::run()
 {
@@ -69,6 +77,7 @@ void Autosaver::run()
         pending_.reset();
         busy_ = true;
         lock.unlock();
+        const auto start = std::chrono::steady_clock::now();
         std::string error;
         if (request) {
             scene::WriteResult w = scene::writeFileAtomic(file_, *request);
@@ -76,7 +85,9 @@ void Autosaver::run()
         } else if (::unlink(file_.c_str()) != 0 && errno != ENOENT) {
             error = "autosave " + file_.string() + ": cannot remove: " + std::strerror(errno);
         }
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         lock.lock();
+        longestMs_ = std::max(longestMs_, ms);
         busy_ = false;
         error_ = std::move(error);
         ++written_;

@@ -26,8 +26,9 @@ public:
     void flush();
     // The last failure ("autosave PATH: ..."), empty when the last request succeeded.
     std::string lastError() const;
-    // Requests carried out (a replaced one is not).
+    // Requests carried out (a replaced one is not), and the longest one took, in milliseconds.
     size_t written() const;
+    double longestMs() const;
 
 private:
     void run();
@@ -40,6 +41,7 @@ private:
     bool busy_ = false, stop_ = false;
     std::string error_;
     size_t written_ = 0;
+    double longestMs_ = 0;
     std::thread thread_;
 };
 

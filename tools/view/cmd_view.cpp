@@ -91,7 +91,8 @@ bool settleRecovery(WindowRecovery& recovery, RecoverMode mode)
     }
     const std::string file = found->file.string();
     if (mode == RecoverMode::Yes && !found->problem.empty()) {
-        std::fprintf(stderr, "%s: cannot restore: %s (--recover no discards it)\n", file.c_str(), found->problem.c_str());
+        std::fprintf(stderr, "%s: cannot restore: %s (--recover no discards it)\n", file.c_str(),
+                     found->problem.c_str());
         return false;
     }
     if (mode == RecoverMode::No) {
@@ -124,6 +125,9 @@ void printReport(const ViewReport& r, uint32_t validationErrors)
     out["refused_edits"] = r.refused;
     out["last_refused"] = orNull(r.lastRefused);
     out["recovery_file"] = orNull(r.recoveryFile);
+    out["autosave"] = {{"writes", r.autosave.writes},
+                       {"longest_serialize_ms", r.autosave.serializeMs},
+                       {"longest_write_ms", r.autosave.writeMs}};
     out["saved"] = orNull(r.saved);
     out["exported"] = orNull(r.exported);
     out["validation_errors"] = validationErrors;

@@ -75,6 +75,7 @@ ViewReport ViewApp::report() const
     r.refused = refused_;
     r.lastRefused = lastRefused_;
     r.recoveryFile = recovery_.autosaving() ? recovery_.file().string() : "";
+    r.autosave = recovery_.cost();
     return r;
 }
 

@@ -59,6 +59,7 @@ struct ViewReport {
     int refused = 0;             // changes the document (or the history) refused
     std::string lastRefused;     // the last one's message
     std::string recoveryFile;    // where this window autosaved, empty without autosave
+    WindowRecovery::Cost autosave;
 };
 
 class ViewApp {

@@ -2,6 +2,7 @@
 
 #include "growth/scene/edit_history.h"
 
+#include <algorithm>
 #include <chrono>
 #include <system_error>
 
@@ -79,7 +80,8 @@ void WindowRecovery::readFound(const scene::Scene& document)
         if (f.sceneChanged)
             f.problem = firstRefused(document, loaded.recovery->script);
         if (!f.problem.empty())
-            f.problem = "the scene file changed since it was written (" + loaded.recovery->written + ") and " + f.problem;
+            f.problem = "the scene file changed since it was written (" + loaded.recovery->written + ") and " +
+                        f.problem;
         f.recovery = std::move(loaded.recovery);
     }
     found_ = std::move(f);
@@ -139,9 +141,15 @@ void WindowRecovery::flush()
     scene::RecoveryFile r{slot_.scene().string(), base_.bytes, base_.hash, scene::utcNow(), edits_.editsAboveBase(),
                           std::move(*script)};
     std::string bytes = scene::serializeRecovery(r);
-    serializeMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
+    serializeMs_ = std::max(serializeMs_, took.count());
     saver_->write(std::move(bytes));
     onDisk_ = true;
+}
+
+WindowRecovery::Cost WindowRecovery::cost() const
+{
+    return saver_ ? Cost{saver_->written(), serializeMs_, saver_->longestMs()} : Cost{};
 }
 
 std::string WindowRecovery::finish()

@@ -60,9 +60,15 @@ public:
     // On exit: removes the file when nothing is unsaved; returns what stderr should say, if anything.
     std::string finish();
 
-    // Autosave failures (empty while it works) and the cost of the last serialization.
+    // Autosave failures (empty while it works).
     std::string lastError() const { return saver_ ? saver_->lastError() : std::string(); }
-    double lastSerializeMs() const { return serializeMs_; }
+    // What autosaving cost: files written (or removed), the longest serialization on the frame
+    // thread and the longest write on the autosave thread, in milliseconds.
+    struct Cost {
+        size_t writes = 0;
+        double serializeMs = 0, writeMs = 0;
+    };
+    Cost cost() const;
 
 private:
     void readFound(const scene::Scene& document);
@@ -75,7 +81,7 @@ private:
     scene::FileStamp base_;  // the scene file the edits start from
     bool dirty_ = false;     // edits changed since the last write
     bool onDisk_ = false;    // this window wrote a recovery file that is still there
-    double serializeMs_ = 0;
+    double serializeMs_ = 0; // the longest
 };
 
 } // namespace sylva
