@@ -12,10 +12,12 @@
 #      undo and redo work on them, the saved document equals the control's byte for byte, and the clean
 #      exit after the save removes the file;
 #   6. `--recover no` discards B's file; nothing is left;
-#   7. an edit the document refuses (a bottom width over 200 m) is reported by the window.
+#   7. an edit the document refuses (a bottom width over 200 m) is reported by the window;
+#   8. window E makes the edits and is killed; window F, opened without --recover, asks (a modal that
+#      keys do not get past), and its Restore button replays the edits: F saves the control's document.
 set -uo pipefail
 . "$(dirname "$0")/harness.sh"
-window_test_setup "$1" xdotool jq cmp
+window_test_setup "$1" xdotool import jq cmp
 cp scenes/paper/fig3_two_line.json "$tmp/scene.json"
 # One volume 195 m wide at the bottom: widening it by 10% (.) goes past the 200 m the format allows.
 cat >"$tmp/wide.json" <<'JSON'
@@ -49,6 +51,8 @@ edits() {
   sleep 1
 }
 recovery_files() { ls "$tmp/state/sylva/" 2>/dev/null | grep '\.recovery\.json$'; }
+# The modal's Restore button, centred in the 640x360 view (found on a screenshot).
+export RESTORE="162 197"
 in_xvfb "$(declare -f open_view chord edits recovery_files)"'
   open_view control "$tmp/scene.json" --save "$tmp/expected.json" --command-log "$tmp/control_log.json"
   edits; chord s; sleep 0.5
@@ -63,6 +67,7 @@ in_xvfb "$(declare -f open_view chord edits recovery_files)"'
   open_view b "$tmp/scene.json" --save "$tmp/never.json"
   xdotool mousemove 330 120 sleep 0.3 click 1 sleep 0.5 key comma sleep 1.5
   recovery_files >"$tmp/after_b.txt"
+  cp "$tmp/state/sylva/$(head -1 "$tmp/after_a.txt")" "$tmp/a_after_b.json"
   kill -9 "$A_PID"; wait "$A_PID" 2>/dev/null; sleep 0.5
   quit_view; cp "$tmp/rc" "$tmp/b.rc"
 
@@ -84,6 +89,17 @@ in_xvfb "$(declare -f open_view chord edits recovery_files)"'
   open_view refused "$tmp/wide.json"
   xdotool mousemove 320 250 sleep 0.3 click 1 sleep 0.5 key period sleep 1
   quit_view; cp "$tmp/rc" "$tmp/refused.rc"
+
+  open_view e "$tmp/scene.json" --save "$tmp/never.json"; E_PID=$VIEW_PID
+  edits
+  kill -9 "$E_PID"; wait "$E_PID" 2>/dev/null
+  open_view f "$tmp/scene.json" --save "$tmp/asked.json"
+  shot asked
+  xdotool key bracketright sleep 0.5
+  xdotool mousemove $RESTORE sleep 0.3 click 1 sleep 1.5
+  chord s; sleep 0.5
+  quit_view; cp "$tmp/rc" "$tmp/f.rc"
+  recovery_files >"$tmp/after_f.txt"
 '
 expect control-exit test "$(cat "$tmp/control.rc" 2>/dev/null)" = 0
 expect control-saved jq -e '.saved | type == "string"' "$tmp/control.json"
@@ -94,8 +110,7 @@ expect a-file-holds-four-edits jq -e '.format == "sylva-recovery" and .edits == 
   "$tmp/a_recovery.json"
 expect b-says-it-has-its-own-file grep -q "another window has this scene open: this one autosaves to .*-2.recovery.json" "$tmp/b.log"
 expect b-wrote-its-own-file test "$(wc -l <"$tmp/after_b.txt")" = 2
-a_file="$tmp/state/sylva/$(head -1 "$tmp/after_a.txt")"
-expect b-left-a-file-alone cmp "$a_file" "$tmp/a_recovery.json"
+expect b-left-a-file-alone cmp "$tmp/a_after_b.json" "$tmp/a_recovery.json"
 expect b-exit test "$(cat "$tmp/b.rc" 2>/dev/null)" = 0
 expect b-kept-its-unsaved-edit grep -q "unsaved edits kept in .*-2.recovery.json" "$tmp/b.log"
 expect changed-scene-exits-2 test "$(cat "$tmp/changed.rc")" = 2
@@ -114,10 +129,16 @@ expect d-exit test "$(cat "$tmp/d.rc" 2>/dev/null)" = 0
 expect d-discarded grep -q "discarded the recovery file" "$tmp/d.log"
 expect nothing-left test ! -s "$tmp/after_d.txt"
 expect refused-exit test "$(cat "$tmp/refused.rc" 2>/dev/null)" = 0
-expect refused-in-the-log grep -q "edit refused: /wb: must be in \[0, 200\], got 214.5" "$tmp/refused.log"
+expect refused-in-the-log grep -q "edit refused: tree 0 would be invalid: /trees/0/volumes/0/wb: must be in \[0, 200\], got 214.5" \
+  "$tmp/refused.log"
 expect refused-in-the-report jq -e '.refused_edits == 1 and (.last_refused | test("must be in \\[0, 200\\]"))' "$tmp/refused.json"
+expect f-exit test "$(cat "$tmp/f.rc" 2>/dev/null)" = 0
+expect f-restored-from-the-modal jq -e '.recovered == 4' "$tmp/f.json"
+expect modal-kept-keys-from-the-tools-and-restore-replayed cmp "$tmp/asked.json" "$tmp/expected.json"
+expect f-left-nothing test ! -s "$tmp/after_f.txt"
 if [ "$failures" -ne 0 ]; then
-  for n in control a b c d refused changed; do
+  keep_screenshots sylva-recovery-test
+  for n in control a b c d refused changed e f; do
     echo "== $n: $(cat "$tmp/$n.json" 2>/dev/null)"; sed 's/^/  | /' "$tmp/$n.log" 2>/dev/null | tail -8
   done
   for f in after_control after_a after_b after_c after_d; do echo "$f: $(cat "$tmp/$f.txt" 2>/dev/null | tr '\n' ' ')"; done

@@ -68,7 +68,8 @@ public:
     using StepListener = std::function<void(const scene::ScriptStep&)>;
     void setListener(StepListener listener) { listener_ = std::move(listener); }
     // Called with the message of every change refused (by the document, the history or a running
-    // export; "/wb: must be in [0, 200], got 214.5"), so the window shows it whichever tool asked.
+    // export; "tree 0 would be invalid: /trees/0/volumes/0/wb: must be in [0, 200], got 214.5"), so the window
+    // shows it whichever tool asked.
     using RefusedListener = std::function<void(const std::string&)>;
     void setRefusedListener(RefusedListener listener) { refused_ = std::move(listener); }
     bool canUndo() const { return history_.undoCount() > 0; }
