@@ -13,3 +13,8 @@ sylva_window_test(view_volume_handles handles_test.sh)
 sylva_window_test(view_sketch sketch_test.sh)
 sylva_window_test(view_sketch_volume sketch_volume_test.sh)
 sylva_window_test(view_ecosystem ecosystem_test.sh)
+# The soak test: two minutes of scripted edits, saves and exports with the resident memory sampled
+# (SOAK_SECONDS=1800 bash tests/window/soak_test.sh build/release/tools/sylva is the half-hour run,
+# docs/build.md). Labelled soak so that `ctest -LE soak` leaves it out.
+sylva_window_test(view_soak soak_test.sh)
+set_tests_properties(window.view_soak PROPERTIES LABELS "vulkan;no-sanitizer;soak" TIMEOUT 420)
