@@ -16,6 +16,9 @@
 #   quit_view                        presses Esc, waits up to 20 s for the process and writes its exit
 #                                    code to rc
 #   shot NAME                        saves the 640x360 view at the screen's corner as $tmp/NAME.png
+#   polyline_moves STEP PAUSE X0 Y0 X1 Y1 ...
+#                                    the xdotool moves along the polyline, in steps of at most STEP
+#                                    pixels, PAUSE seconds each (for a drag: between its press and release)
 
 window_test_setup() {
   sylva=$(readlink -f "$1")
@@ -56,6 +59,18 @@ quit_view() {
 }
 
 shot() { import -window root -crop 640x360+0+0 "$SYLVA_TEST_TMP/$1.png"; }
+
+polyline_moves() {
+  local step=$1 pause=$2
+  shift 2
+  echo "$@" | awk -v step="$step" -v pause="$pause" '{
+    for (k = 3; k < NF; k += 2) {
+      x0 = $(k - 2); y0 = $(k - 1); x1 = $k; y1 = $(k + 1)
+      n = int(sqrt((x1 - x0)^2 + (y1 - y0)^2) / step) + 1
+      for (i = 1; i <= n; ++i)
+        printf " mousemove %d %d sleep %s", x0 + (x1 - x0) * i / n + 0.5, y0 + (y1 - y0) * i / n + 0.5, pause
+    } }'
+}
 
 passes=0
 failures=0

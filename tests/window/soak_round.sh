@@ -25,13 +25,7 @@ drag() {
   local button=$1 step=$2
   shift 2
   local moves
-  moves=$(echo "$@" | awk -v step="$step" '{
-    for (k = 3; k < NF; k += 2) {
-      x0 = $(k - 2); y0 = $(k - 1); x1 = $k; y1 = $(k + 1)
-      n = int(sqrt((x1 - x0)^2 + (y1 - y0)^2) / step) + 1
-      for (i = 1; i <= n; ++i)
-        printf " mousemove %d %d sleep 0.05", x0 + (x1 - x0) * i / n + 0.5, y0 + (y1 - y0) * i / n + 0.5
-    } }')
+  moves=$(polyline_moves "$step" 0.05 "$@")
   xdotool mousemove $1 $2 sleep $PAUSE mousedown $button sleep 0.3 $moves sleep 0.3 mouseup $button sleep $PAUSE
 }
 # Around a press and a release: a frame that saw the pointer move and the button go down at once
