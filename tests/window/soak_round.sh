@@ -1,6 +1,7 @@
 # Sourced by soak_test.sh under Xvfb, after start_view: soak_session runs rounds of edits for
-# $SOAK_SECONDS while a background sampler writes "SECONDS RSS_KIB" lines to $tmp/rss.txt; it writes
-# the rounds run to $tmp/rounds and the exports asked for to $tmp/exports.
+# $SOAK_SECONDS (those that start in the first $SOAK_WARMUP seconds edit the species three times)
+# while a background sampler writes "SECONDS RSS_KIB" lines to $tmp/rss.txt; it writes the rounds run
+# to $tmp/rounds and the exports asked for to $tmp/exports.
 #
 # Window pixels (1024x768, UI shown), found on screenshots of render_forest.json:
 START_TREE="575 380"   # a birch from the scene camera; F frames it, and then it is at the centre
@@ -128,16 +129,21 @@ soak_session() {
   sampler=$!
   click $START_TREE
   xdotool key f sleep 0.5
-  while [ $(($(date +%s) - start)) -lt "$SOAK_SECONDS" ]; do
+  # Rounds while one more fits (as long as the last took).
+  local began last=0
+  while [ $(($(date +%s) - start + last)) -le "$SOAK_SECONDS" ] || [ "$r" -eq 0 ]; do
+    began=$(date +%s)
     fly_and_frame
     volume_edits $r
     species_edit $r
+    if [ $(($(date +%s) - start)) -lt "$SOAK_WARMUP" ]; then species_edit $((r + 1)); species_edit $r; fi
     sketch_and_undo
     click $CENTRE
     if [ $((r % 3)) -eq 0 ]; then export_forest; exports=$((exports + 1)); fi
     chord s
     r=$((r + 1))
     echo "$r" >"$tmp/rounds"
+    last=$(($(date +%s) - began))
   done
   export_forest
   exports=$((exports + 1))

@@ -6,7 +6,7 @@
 # a tree, reshape and drag its volumes, undo and redo, edit a species in the ecosystem panel, sketch
 # a tree and lasso its predictions then undo it all, save, export) for SOAK_SECONDS (default 120;
 # docs/testing.md has the half-hour run), sampling the view's resident memory (VmRSS) every
-# SOAK_SAMPLE seconds (default 15, or 60 for runs of 10 minutes and more). Then it checks:
+# SOAK_SAMPLE seconds (default 10, or 60 for runs of 10 minutes and more). Then it checks:
 #   - after the warm-up (SOAK_WARMUP seconds: 40% of a short run, the first 5 minutes of a long one)
 #     the peak of the later half of the samples is at most 5% (SOAK_GROWTH_PERCENT) above the peak
 #     of the earlier half;
@@ -23,8 +23,9 @@ here=$(cd "$(dirname "$0")" && pwd)
 window_test_setup "$1" xdotool jq awk cmp
 export SOAK_SECONDS=${SOAK_SECONDS:-120}
 long=$((SOAK_SECONDS >= 600))
-export SOAK_SAMPLE=${SOAK_SAMPLE:-$((long ? 60 : 15))}
-warmup=${SOAK_WARMUP:-$((long ? 300 : SOAK_SECONDS * 2 / 5))}
+export SOAK_SAMPLE=${SOAK_SAMPLE:-$((long ? 60 : 10))}
+export SOAK_WARMUP=${SOAK_WARMUP:-$((long ? 300 : SOAK_SECONDS * 2 / 5))}
+warmup=$SOAK_WARMUP
 growth=${SOAK_GROWTH_PERCENT:-5}
 export SOAK_ROUND="$here/soak_round.sh"
 # The scene beside its species presets, so that the saved copies in $tmp load too.
@@ -39,9 +40,11 @@ in_xvfb '
   quit_view
 '
 expect_clean_exit
-# The memory. The renderer's mesh arenas keep headroom for regrown trees and are compacted when it
-# runs out (docs/renderer.md), so resident memory is a sawtooth; what must not grow is its top: the
-# peak of the later half of the samples after the warm-up is within growth% of the earlier half's.
+# The memory. The renderer's mesh arenas keep headroom for regrown trees, touched only as it fills, and
+# are compacted into new ones when it runs out (docs/renderer.md): resident memory is a sawtooth, and
+# what must not rise is its top. The peak of the later half of the samples after the warm-up may be at
+# most growth% above the earlier half's. (The warm-up's rounds edit the species three times, so that
+# the headroom first fills early.)
 echo "RSS (seconds, KiB):"
 awk '{ printf "  %5d s  %7d KiB\n", $1, $2 }' "$tmp/rss.txt"
 awk -v w="$warmup" '$1 >= w' "$tmp/rss.txt" >"$tmp/rss.after"
