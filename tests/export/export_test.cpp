@@ -241,6 +241,36 @@ TEST(BuildGltf, ABadTemplateReferenceIsAnError)
     EXPECT_NE(result.error.find("tree 4"), std::string::npos) << result.error;
 }
 
+// The window's live forest keeps a deleted tree's entry with scale 0, and a sketched tree without
+// branches grows an empty result: neither may become a node (a deleted tree in the file, or an empty
+// node, which the Khronos validator reports as NODE_EMPTY).
+TEST(BuildGltf, DeletedAndEmptyTreesGetNoNode)
+{
+    auto grown = growScene(smallForest());
+    const uint32_t deleted = grown->trees[0].id;
+    grown->trees[0].scale = 0;
+    sylva::ExportInput input = sylva::makeExportInput(*grown, nullptr);
+    ASSERT_EQ(input.trees.size(), grown->trees.size() - 1);
+    for (const sylva::ExportPlacement& p : input.trees)
+        EXPECT_NE(p.id, deleted);
+    growth::TreeResult empty;
+    input.templates.push_back({&empty, "empty", "", {0.3f, 0.2f, 0.1f}});
+    input.trees.push_back({.id = 999, .species = "", .templateIndex = input.templates.size() - 1});
+    sylva::ExportOptions options;
+    options.instancing = false;
+    sylva::ExportResult result = sylva::buildGltf(input, options);
+    ASSERT_TRUE(result.ok) << result.error;
+    EXPECT_EQ(result.stats.trees, grown->trees.size() - 1);
+    tinygltf::Model model;
+    ASSERT_TRUE(loadModel(result.bytes, sylva::GltfFormat::Binary, model));
+    for (const tinygltf::Node& node : model.nodes) {
+        EXPECT_TRUE(node.mesh >= 0 || !node.children.empty()) << node.name << " is empty";
+        const std::string deletedName = "tree " + std::to_string(deleted);
+        EXPECT_TRUE(node.name != deletedName && node.name.rfind(deletedName + " ", 0) != 0) << node.name;
+        EXPECT_NE(node.name, "tree 999");
+    }
+}
+
 TEST(BuildGltf, ReportsProgressToTheEnd)
 {
     auto grown = growScene(smallForest());

@@ -380,6 +380,10 @@ ExportResult buildGltf(const ExportInput& input, const ExportOptions& options)
     std::vector<bool> grouped(input.templates.size(), false);
     for (const ExportPlacement& tree : input.trees) {
         const size_t k = tree.templateIndex;
+        if (meshes[k].bark < 0 && meshes[k].leaves < 0) {
+            progress(1); // nothing to draw (a sketched tree without branches): a node would be empty
+            continue;
+        }
         forest.stats.trees++;
         forest.stats.sceneTriangles += meshes[k].triangles;
         if (options.instancing && users[k].size() > 1) {

@@ -90,8 +90,9 @@ struct ExportResult {
     ExportStats stats;
 };
 
-// Builds the file in memory. Fails (ok false, bytes empty) when there are no trees, a template has a
-// null tree, an index is out of range, or a GLB would exceed 4 GiB. Thread-safe for separate inputs.
+// Builds the file in memory; a tree whose template has no mesh gets no node (it would be an empty one).
+// Fails (ok false, bytes empty) when there are no trees, a template has a null tree, an index is out of
+// range, or a GLB would exceed 4 GiB. Thread-safe for separate inputs.
 ExportResult buildGltf(const ExportInput& input, const ExportOptions& options);
 
 // A leaf card's four corners in tree-local metres, counter-clockwise seen from +Z (stalk-left,
@@ -108,8 +109,9 @@ inline constexpr float kLeafCardUv[4][2] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
 glm::vec3 decodeNormal(const int8_t normal[4]);
 
 // The export input for a grown scene: one template per grown result (named after its species
-// variant, or after its tree when it has one tree), every tree placed; names, species and bark colours
-// from grown.scene. The pointers refer into `grown` and `terrain` (may be null), which must outlive it.
+// variant, or after its tree when it has one tree), every tree placed but those deleted in the window
+// (scale 0); names, species and bark colours from grown.scene. The pointers refer into `grown` and
+// `terrain` (may be null), which must outlive it.
 ExportInput makeExportInput(const GrownScene& grown, const TerrainMesh* terrain);
 
 // Writes `bytes` to `path` with scene::writeFileAtomic: all of it or nothing, never a partial file.

@@ -1,5 +1,6 @@
 // The program's side of export: the grown scene as the glTF writer's input (one template per grown
-// tree, one placement per tree), and writing the file atomically, refusing anything but a regular file.
+// tree, one placement per tree still in the scene), and writing the file atomically, refusing anything
+// but a regular file.
 #include "export/gltf_export.h"
 
 #include <sys/stat.h>
@@ -36,6 +37,8 @@ ExportInput makeExportInput(const GrownScene& grown, const TerrainMesh* terrain)
     }
     for (size_t i = 0; i < grown.trees.size(); ++i) {
         const scene::ExpandedTree& tree = grown.trees[i];
+        if (tree.scale <= 0)
+            continue; // deleted in the window: LiveForest keeps its entry and hides it by its scale
         ExportPlacement p;
         p.id = tree.id;
         p.species = tree.species;
