@@ -44,6 +44,20 @@ log_net_since() {
 }
 log_length() { jq '.commands | length' "$tmp/log.json" 2>/dev/null || echo 0; }
 
+# Ctrl+S, again if the command log (written by every save) did not change within 3 s: a chord lost
+# under load would leave a stale log, and the sketch's undo count with it.
+save() {
+  local before try
+  before=$(stat -c %y "$tmp/log.json" 2>/dev/null)
+  for try in 1 2 3; do
+    chord s
+    for _ in $(seq 1 15); do
+      [ "$(stat -c %y "$tmp/log.json" 2>/dev/null)" != "$before" ] && return 0
+      sleep 0.2
+    done
+  done
+}
+
 # Flies out and back (W/S, A/D, E/Q, a right drag and its reverse: the view's yaw and pitch come back
 # exactly, the position about), then frames the selected birch (F), which puts the camera back where it
 # was, and clicks it to keep it selected.
@@ -82,17 +96,17 @@ species_edit() {
 # then undo every step the sketch added (the log, written on Ctrl+S, says how many), so that the
 # document does not grow from round to round.
 sketch_and_undo() {
-  chord s
+  save
   local before
   before=$(log_length)
   xdotool key k sleep 0.5
   click $PLANT
   drag 1 5 $TRUNK_L
   drag 1 5 $TRUNK_R
-  xdotool mousemove $TRUNK_CLICK sleep 0.5 key g sleep 1.5   # predict (a double click, but no frame can miss it)
-  drag 1 30 $LASSO
+  xdotool mousemove $TRUNK_CLICK sleep 0.5 key g sleep 2.5   # predict (a double click, but no frame can miss it)
+  drag 1 15 $LASSO
   xdotool key k sleep 0.3
-  chord s
+  save
   local n i
   n=$(log_net_since "$before")
   for i in $(seq 1 "$n"); do chord z; done
@@ -140,7 +154,7 @@ soak_session() {
     sketch_and_undo
     click $CENTRE
     if [ $((r % 3)) -eq 0 ]; then export_forest; exports=$((exports + 1)); fi
-    chord s
+    save
     r=$((r + 1))
     echo "$r" >"$tmp/rounds"
     last=$(($(date +%s) - began))
