@@ -23,7 +23,7 @@ Autosaver::~Autosaver()
     thread_.join();
 }
 
-void Autosaver::write(std::string bytes)
+void Autosaver::write(std::function<std::string()> bytes)
 {
     {
         std::lock_guard lock(mutex_);
@@ -36,7 +36,7 @@ void Autosaver::remove()
 {
     {
         std::lock_guard lock(mutex_);
-        pending_.emplace(std::nullopt);
+        pending_.emplace(nullptr);
     }
     wake_.notify_one();
 }
@@ -73,14 +73,14 @@ void Autosaver::run()
         wake_.wait(lock, [&] { return pending_ || stop_; });
         if (!pending_)
             return;
-        std::optional<std::string> request = std::move(*pending_);
+        std::function<std::string()> request = std::move(*pending_);
         pending_.reset();
         busy_ = true;
         lock.unlock();
         const auto start = std::chrono::steady_clock::now();
         std::string error;
         if (request) {
-            scene::WriteResult w = scene::writeFileAtomic(file_, *request);
+            scene::WriteResult w = scene::writeFileAtomic(file_, request());
             error = w.ok ? "" : "autosave " + file_.string() + ": " + w.error;
         } else if (::unlink(file_.c_str()) != 0 && errno != ENOENT) {
             error = "autosave " + file_.string() + ": cannot remove: " + std::strerror(errno);

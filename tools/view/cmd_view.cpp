@@ -126,7 +126,7 @@ void printReport(const ViewReport& r, uint32_t validationErrors)
     out["last_refused"] = orNull(r.lastRefused);
     out["recovery_file"] = orNull(r.recoveryFile);
     out["autosave"] = {{"writes", r.autosave.writes},
-                       {"longest_serialize_ms", r.autosave.serializeMs},
+                       {"longest_frame_ms", r.autosave.frameMs},
                        {"longest_write_ms", r.autosave.writeMs}};
     out["saved"] = orNull(r.saved);
     out["exported"] = orNull(r.exported);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <system_error>
 
 namespace sylva {
@@ -138,18 +139,18 @@ void WindowRecovery::flush()
         return;
     }
     const auto start = std::chrono::steady_clock::now();
-    scene::RecoveryFile r{slot_.scene().string(), base_.bytes, base_.hash, scene::utcNow(), edits_.editsAboveBase(),
-                          std::move(*script)};
-    std::string bytes = scene::serializeRecovery(r);
+    auto r = std::make_shared<scene::RecoveryFile>(scene::RecoveryFile{slot_.scene().string(), base_.bytes, base_.hash,
+                                                                       scene::utcNow(), edits_.editsAboveBase(),
+                                                                       std::move(*script)});
+    saver_->write([r] { return scene::serializeRecovery(*r); });
     const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
-    serializeMs_ = std::max(serializeMs_, took.count());
-    saver_->write(std::move(bytes));
+    frameMs_ = std::max(frameMs_, took.count());
     onDisk_ = true;
 }
 
 WindowRecovery::Cost WindowRecovery::cost() const
 {
-    return saver_ ? Cost{saver_->written(), serializeMs_, saver_->longestMs()} : Cost{};
+    return saver_ ? Cost{saver_->written(), frameMs_, saver_->longestMs()} : Cost{};
 }
 
 std::string WindowRecovery::finish()

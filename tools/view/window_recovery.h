@@ -1,6 +1,6 @@
 // The window's autosave and recovery (README, "Recovery"): every committed edit the live forest reports
 // goes into UnsavedEdits, and once a frame, when anything changed, the edits not yet in the scene file
-// are handed to the autosave thread as a recovery file (growth/scene/recovery_file.h) in this window's
+// (a copy of their commands) are handed to the autosave thread, which writes them as a recovery file (growth/scene/recovery_file.h) in this window's
 // slot (view/recovery_slot.h). A save of the scene file itself makes it the new base; a save elsewhere
 // leaves the base, but a clean exit after it removes the file as one with nothing unsaved does. An exit
 // with unsaved edits keeps the file: the next window on the scene offers them.
@@ -62,11 +62,11 @@ public:
 
     // Autosave failures (empty while it works).
     std::string lastError() const { return saver_ ? saver_->lastError() : std::string(); }
-    // What autosaving cost: files written (or removed), the longest serialization on the frame
-    // thread and the longest write on the autosave thread, in milliseconds.
+    // What autosaving cost: files written (or removed), the longest the frame thread spent handing the
+    // edits over, and the longest serialization and write on the autosave thread, in milliseconds.
     struct Cost {
         size_t writes = 0;
-        double serializeMs = 0, writeMs = 0;
+        double frameMs = 0, writeMs = 0;
     };
     Cost cost() const;
 
@@ -81,7 +81,7 @@ private:
     scene::FileStamp base_;  // the scene file the edits start from
     bool dirty_ = false;     // edits changed since the last write
     bool onDisk_ = false;    // this window wrote a recovery file that is still there
-    double serializeMs_ = 0; // the longest
+    double frameMs_ = 0;   // the longest flush() that wrote
 };
 
 } // namespace sylva
