@@ -12,6 +12,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <iterator>
 #include <vector>
 
@@ -51,6 +53,14 @@ std::string describe(const scene::ScriptStep& step)
                                                                               : "redo");
 }
 
+// With SYLVA_FUZZ_VERBOSE set (reproducing a finding), each step's outcome goes to stderr.
+void report(const std::string& what, bool ok, const std::string& why = {})
+{
+    static const bool verbose = std::getenv("SYLVA_FUZZ_VERBOSE") != nullptr;
+    if (verbose)
+        std::fprintf(stderr, "%s: %s%s%s\n", what.c_str(), ok ? "applied" : "refused", why.empty() ? "" : ": ", why.c_str());
+}
+
 // Replays the steps through an EditHistory, keeping the Documents it must give back on undo and redo.
 void replay(const Start& start, const scene::Script& script)
 {
@@ -62,19 +72,26 @@ void replay(const Start& start, const scene::Script& script)
         const std::string what = describe(step);
         if (step.kind == scene::ScriptStep::Kind::Apply) {
             scene::ApplyResult r = history.apply(doc, step.command, {.file = "fuzz", .pointer = step.pointer});
+            report(what, r.ok, r.ok ? "" : r.error.reason);
             if (r.ok) {
                 fuzz::checkSavesBack(doc, start.file, what.c_str());
                 done.push_back(doc);
                 undone.clear();
             }
         } else if (step.kind == scene::ScriptStep::Kind::Undo) {
-            if (history.undo(doc).ok) {
+            bool ok = history.undo(doc).ok;
+            report(what, ok);
+            if (ok) {
                 undone.push_back(std::move(done.back()));
                 done.pop_back();
             }
-        } else if (history.redo(doc).ok) {
-            done.push_back(std::move(undone.back()));
-            undone.pop_back();
+        } else {
+            bool ok = history.redo(doc).ok;
+            report(what, ok);
+            if (ok) {
+                done.push_back(std::move(undone.back()));
+                undone.pop_back();
+            }
         }
         if (!(doc == done.back()))
             fuzz::fail("the Document is not what " + what + " should leave", scene::serializeScene(doc));
@@ -101,6 +118,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         return -1;
     scene::ScriptLoadResult r = scene::parseScript(text, (folder / "fuzz_script.json").string(), start.doc);
     fuzz::checkErrors(r.errors);
+    for (const scene::LoadError& e : r.errors)
+        report(e.pointer, false, e.reason);
     if (!r.script || r.script->steps.size() > kMaxSteps)
         return 0;
     replay(start, *r.script);
