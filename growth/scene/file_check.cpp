@@ -87,17 +87,22 @@ FileCheck checkText(const std::string& text, const std::string& file)
 FileCheck checkFile(const std::filesystem::path& path)
 {
     const std::string file = path.string();
+    const auto failed = [&](std::string reason) {
+        FileCheck check;
+        check.errors.push_back({file, "", std::move(reason)});
+        return check;
+    };
     InputRead read = readInput(path, InputKind::Scene);
     if (!read.bytes)
-        return {{{file, "", read.error}}, {}};
+        return failed(read.error);
     try {
         return checkText(*read.bytes, file);
     } catch (const std::bad_alloc&) {
-        return {{{file, "", "out of memory while checking"}}, {}};
+        return failed("out of memory while checking");
     } catch (const std::length_error& e) {
-        return {{{file, "", std::string("too large to check: ") + e.what()}}, {}};
+        return failed(std::string("too large to check: ") + e.what());
     } catch (const std::exception& e) {
-        return {{{file, "", std::string("internal error while loading: ") + e.what()}}, {}};
+        return failed(std::string("internal error while loading: ") + e.what());
     }
 }
 

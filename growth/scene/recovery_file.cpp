@@ -85,11 +85,10 @@ uint64_t contentHash(std::string_view bytes)
 
 std::optional<FileStamp> stampFile(const std::filesystem::path& path)
 {
-    std::string error;
-    std::optional<std::string> text = detail::readFile(path.string(), error);
-    if (!text)
+    InputRead read = readInput(path, InputKind::Scene);
+    if (!read.bytes)
         return std::nullopt;
-    return FileStamp{text->size(), contentHash(*text)};
+    return FileStamp{read.bytes->size(), contentHash(*read.bytes)};
 }
 
 RecoveryLoadResult parseRecovery(std::string_view text, const std::string& fileName, const Scene& context)
@@ -117,7 +116,7 @@ RecoveryLoadResult parseRecovery(std::string_view text, const std::string& fileN
 
 RecoveryLoadResult loadRecovery(const std::filesystem::path& path, const Scene& context)
 {
-    return detail::parseFile<RecoveryLoadResult>(path, [&](std::string_view text, const std::string& fileName) {
+    return detail::parseFile<RecoveryLoadResult>(path, InputKind::Script, [&](std::string_view text, const std::string& fileName) {
         return parseRecovery(text, fileName, context);
     });
 }
