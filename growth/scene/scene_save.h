@@ -28,7 +28,7 @@ struct SaveOptions {
     // scene saved into another folder, those paths are rewritten relative to the folder of `path` (as
     // named: through a symbolic link, the link's folder), so the saved file finds the same presets.
     // Unset: written as they are (a Document built in memory, or one saved beside where it was read).
-    std::optional<std::filesystem::path> presetFolder;
+    std::optional<std::filesystem::path> presetFolder = std::nullopt;
 };
 
 // serializeScene() written with writeFileAtomic() (its destination rules: symbolic links written
