@@ -25,11 +25,14 @@ if(SYLVA_WERROR)
 endif()
 # GLM settings must agree across every translation unit, so they are set once here.
 add_compile_definitions(GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
-if(SYLVA_SANITIZE)
+if(SYLVA_SANITIZE OR SYLVA_FUZZ)
   # -O1 with line tables only: about half the compile time of RelWithDebInfo's -O2 -g, and the sanitizers'
-  # stack traces still name file and line. The sanitizer build is the longest step of the test command.
+  # stack traces still name file and line. The sanitizer and fuzz builds are the longest steps of the
+  # test command.
   set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
   set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
+endif()
+if(SYLVA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
