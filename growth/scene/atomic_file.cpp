@@ -1,4 +1,5 @@
 #include "atomic_file.h"
+#include "file_kind.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -56,21 +57,6 @@ Target follow(const fs::path& path)
     return {path, "too many levels of symbolic links"};
 }
 
-std::string kindOf(mode_t mode)
-{
-    if (S_ISDIR(mode))
-        return "a folder";
-    if (S_ISCHR(mode))
-        return "a character device";
-    if (S_ISBLK(mode))
-        return "a block device";
-    if (S_ISFIFO(mode))
-        return "a FIFO";
-    if (S_ISSOCK(mode))
-        return "a socket";
-    return "of an unknown kind";
-}
-
 std::string cannotWrite(const fs::path& path, const Target& t)
 {
     return "cannot write " + path.string() + (t.path != path ? " (a link to " + t.path.string() + ")" : "") + ": ";
@@ -94,7 +80,7 @@ std::string targetProblem(const fs::path& path, const Target& t)
     struct stat st {};
     if (::stat(t.path.c_str(), &st) == 0) {
         if (!S_ISREG(st.st_mode))
-            return cannotWrite(path, t) + "not a regular file (" + kindOf(st.st_mode) + ")";
+            return cannotWrite(path, t) + "not a regular file (" + fileKind(st.st_mode) + ")";
         if ((st.st_mode & 0222) == 0)
             return cannotWrite(path, t) + "the file is read-only";
         if (::access(t.path.c_str(), W_OK) != 0)

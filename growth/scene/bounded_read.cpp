@@ -1,4 +1,5 @@
 #include "bounded_read.h"
+#include "file_kind.h"
 
 #include <cerrno>
 #include <cstring>
@@ -21,23 +22,7 @@ constexpr InputLimit kLimits[] = {
     {InputKind::Image, "an image", 128 * kMiB},
 };
 
-// What a file that is not a regular one is, for the message.
-const char* fileType(mode_t mode)
-{
-    if (S_ISDIR(mode))
-        return "a directory";
-    if (S_ISCHR(mode))
-        return "a character device";
-    if (S_ISBLK(mode))
-        return "a block device";
-    if (S_ISFIFO(mode))
-        return "a FIFO";
-    if (S_ISSOCK(mode))
-        return "a socket";
-    return "not a file";
-}
-
-std::string notRegular(mode_t mode) { return std::string("not a regular file (") + fileType(mode) + ")"; }
+std::string notRegular(mode_t mode) { return std::string("not a regular file (") + fileKind(mode) + ")"; }
 
 std::string tooLarge(const std::string& size, const InputLimit& limit)
 {

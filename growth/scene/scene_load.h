@@ -23,7 +23,7 @@ struct LoadResult {
 };
 
 // Reads and parses a `sylva-scene` file through the bounded reader (bounded_read.h). A file that
-// cannot be read gives one error: "cannot open: <strerror>", "not a regular file (a directory)", "too
+// cannot be read gives one error: "cannot open: <strerror>", "not a regular file (a folder)", "too
 // large: ...". Presets resolve relative to the file's folder. Running out of memory is an error
 // ("out of memory while loading"), not an exception.
 LoadResult loadScene(const std::filesystem::path& path);

@@ -19,7 +19,7 @@ mkfifo "$tmp/fifo"
 check validate-fifo 2 timeout 20 "$sylva" validate "$tmp/fifo"
 expect validate-fifo-says says out "$tmp/fifo: not a regular file (a FIFO)"
 check validate-folder 2 "$sylva" validate "$tmp"
-expect validate-folder-says says out "$tmp: not a regular file (a directory)"
+expect validate-folder-says says out "$tmp: not a regular file (a folder)"
 check grow-dev-zero 2 timeout 20 "$sylva" grow /dev/zero --json
 expect grow-dev-zero-says says err "/dev/zero: not a regular file (a character device)"
 check grow-fifo 2 timeout 20 "$sylva" grow "$tmp/fifo"
@@ -80,7 +80,7 @@ expect fit-huge-png-says says err \
 check fit-dev-zero 2 timeout 20 "$sylva" fit /dev/zero
 expect fit-dev-zero-says says err "/dev/zero: not a regular file (a character device)"
 check fit-folder 2 "$sylva" fit "$tmp"
-expect fit-folder-says says err "$tmp: not a regular file (a directory)"
+expect fit-folder-says says err "$tmp: not a regular file (a folder)"
 
 # Messages: a syntax error between members names no pointer (no "/:"), only where it is.
 printf '{' >"$tmp/open.json"

@@ -66,7 +66,7 @@ TEST_F(BoundedRead, RefusesDevicesWithoutReading)
 
 TEST_F(BoundedRead, RefusesADirectory)
 {
-    EXPECT_EQ(scene::readInput(dir_, scene::InputKind::Script).error, "not a regular file (a directory)");
+    EXPECT_EQ(scene::readInput(dir_, scene::InputKind::Script).error, "not a regular file (a folder)");
 }
 
 TEST_F(BoundedRead, RefusesAFifoWithoutWaitingForAWriter)

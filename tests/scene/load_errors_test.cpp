@@ -90,7 +90,7 @@ TEST(LoadErrors, DirectoryIsNotARegularFile)
     scene::LoadResult r = scene::loadScene(scene_test::badFixture(""));
     EXPECT_FALSE(r.scene);
     ASSERT_EQ(r.errors.size(), 1u);
-    EXPECT_EQ(r.errors[0].reason, "not a regular file (a directory)");
+    EXPECT_EQ(r.errors[0].reason, "not a regular file (a folder)");
 }
 
 TEST(LoadErrors, EmptyFileIsAnError)

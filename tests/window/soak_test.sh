@@ -8,8 +8,8 @@
 # docs/testing.md has the half-hour run), sampling the view's resident memory (VmRSS) every
 # SOAK_SAMPLE seconds (default 10, or 60 for runs of 10 minutes and more). Then it checks:
 #   - after the warm-up (SOAK_WARMUP seconds: 40% of a short run, the first 5 minutes of a long one)
-#     the peak of the later half of the samples is at most 5% (SOAK_GROWTH_PERCENT) above the peak
-#     of the earlier half;
+#     memory grows by at most 5% (SOAK_GROWTH_PERCENT): in a short run the peak of the later half of
+#     the samples against the earlier half's, in a long one the least-squares line through them;
 #   - the view exits 0 on Esc with no validation error;
 #   - replaying the command log on the scene gives the last Ctrl+S save byte for byte, and the log
 #     holds the edits of every round;
@@ -42,9 +42,12 @@ in_xvfb '
 expect_clean_exit
 # The memory. The renderer's mesh arenas keep headroom for regrown trees, touched only as it fills, and
 # are compacted into new ones when it runs out (docs/renderer.md): resident memory is a sawtooth, and
-# what must not rise is its top. The peak of the later half of the samples after the warm-up may be at
-# most growth% above the earlier half's. (The warm-up's rounds edit the species three times, so that
-# the headroom first fills early.)
+# what must not rise is its top. A short run spans about one tooth: the peak of the later half of the
+# samples after the warm-up may be at most growth% above the earlier half's. (The warm-up's rounds edit
+# the species three times, so that the headroom first fills early.) A long run spans many teeth, whose
+# peaks differ by more than 5% from compaction to compaction while the floor stays put: there the
+# least-squares line through the samples after the warm-up may rise by at most growth% from the
+# warm-up's end to the last sample.
 echo "RSS (seconds, KiB):"
 awk '{ printf "  %5d s  %7d KiB\n", $1, $2 }' "$tmp/rss.txt"
 awk -v w="$warmup" '$1 >= w' "$tmp/rss.txt" >"$tmp/rss.after"
@@ -53,10 +56,21 @@ half=$(((samples + 1) / 2))
 early=$(head -n "$half" "$tmp/rss.after" | awk '$2 > m { m = $2 } END { print m + 0 }')
 late=$(tail -n +"$((half + 1))" "$tmp/rss.after" | awk '$2 > m { m = $2 } END { print m + 0 }')
 expect rss-sampled-after-warm-up test "$samples" -ge 4
+if [ "$long" = 1 ]; then
+  # The fitted line's value at the warm-up's end and at the last sample.
+  read -r early late < <(awk '{ n++; sx += $1; sy += $2; sxx += $1 * $1; sxy += $1 * $2; last = $1 }
+    NR == 1 { first = $1 }
+    END { b = (n * sxy - sx * sy) / (n * sxx - sx * sx); a = (sy - b * sx) / n
+          printf "%d %d\n", a + b * first, a + b * last }' "$tmp/rss.after")
+fi
 expect "rss-grows-at-most-${growth}%-after-${warmup}s" awk -v a="$early" -v b="$late" -v g="$growth" \
   'BEGIN { exit !(a > 0 && b <= a * (1 + g / 100)) }'
-echo "after the warm-up (${warmup} s): peak $early KiB in the first $half samples, $late KiB in the" \
+if [ "$long" = 1 ]; then
+  echo -n "after the warm-up (${warmup} s): trend line from $early KiB to $late KiB ("
+  awk -v a="$early" -v b="$late" 'BEGIN { if (a > 0) printf "%+.1f%%)\n", 100 * (b - a) / a }'
+else echo "after the warm-up (${warmup} s): peak $early KiB in the first $half samples, $late KiB in the" \
   "$((samples - half)) after ($(awk -v a="$early" -v b="$late" 'BEGIN { if (a > 0) printf "%+.1f%%", 100 * (b - a) / a }'))"
+fi
 # The edits: every round's in the log, and the log replayed gives the last save.
 rounds=$(cat "$tmp/rounds" 2>/dev/null || echo 0)
 expect rounds-ran test "$rounds" -ge 2
