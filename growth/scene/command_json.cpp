@@ -2,6 +2,7 @@
 
 #include "growth_param_json.h"
 #include "json_reader.h"
+#include "load_failure.h"
 #include "load_parts.h"
 #include "overloaded.h"
 #include "paint_json.h"
@@ -686,15 +687,9 @@ ScriptLoadResult parseScript(std::string_view text, const std::string& fileName,
         ScriptReader(fileName, result.errors, context).read(*parsed.root, script);
         if (result.errors.empty())
             result.script = std::move(script);
-    } catch (const TooManyErrors&) { // the errors so far are the result
-    } catch (const std::bad_alloc&) {
-        result.script.reset();
-        result.errors.push_back({fileName, "", "out of memory while loading"});
-    } catch (const std::length_error& e) {
-        result.script.reset();
-        result.errors.push_back({fileName, "", std::string("too large to load: ") + e.what()});
     } catch (const std::exception& e) {
-        result.errors.push_back({fileName, "", std::string("internal error while loading: ") + e.what()});
+        result.script.reset();
+        detail::addLoadFailure(result.errors, fileName, e);
     }
     return result;
 }

@@ -2,6 +2,7 @@
 
 #include "json_reader.h"
 #include "json_write.h"
+#include "load_failure.h"
 
 #include <cinttypes>
 #include <cstdio>
@@ -109,7 +110,8 @@ RecoveryLoadResult parseRecovery(std::string_view text, const std::string& fileN
         if (result.errors.empty())
             result.recovery = std::move(recovery);
     } catch (const std::exception& e) {
-        result.errors.push_back({fileName, "", std::string("internal error while loading: ") + e.what()});
+        result.recovery.reset();
+        detail::addLoadFailure(result.errors, fileName, e);
     }
     return result;
 }

@@ -1,4 +1,5 @@
 #include "scene_load.h"
+#include "load_failure.h"
 
 #include "load_parts.h"
 
@@ -86,17 +87,9 @@ Result parseWith(std::string_view text, const std::string& fileName, FromRoot fr
             return r;
         }
         return fromRoot(*parsed.root, fileName, std::move(parsed.errors));
-    } catch (const std::bad_alloc&) {
+    } catch (const std::exception& e) { // the readers catch TooManyErrors themselves
         Result r;
-        r.errors.push_back({fileName, "", "out of memory while loading"});
-        return r;
-    } catch (const std::length_error& e) {
-        Result r;
-        r.errors.push_back({fileName, "", std::string("too large to load: ") + e.what()});
-        return r;
-    } catch (const std::exception& e) {
-        Result r;
-        r.errors.push_back({fileName, "", std::string("internal error while loading: ") + e.what()});
+        detail::addLoadFailure(r.errors, fileName, e);
         return r;
     }
 }
