@@ -8,18 +8,7 @@
 
 namespace {
 
-scene::Scene sampleScene(uint64_t seed)
-{
-    scene::Scene s;
-    s.seed = seed;
-    scene::Tree t;
-    t.id = 1;
-    scene::Volume v;
-    v.shape = scene::Frustum{{0, 0, 0}, {0, 6, 0}, 4, 2};
-    t.volumes.push_back(v);
-    s.trees.push_back(t);
-    return s;
-}
+scene::Scene sampleScene(uint64_t seed) { return scene_test::oneTreeScene(seed); }
 
 size_t filesIn(const std::filesystem::path& dir)
 {

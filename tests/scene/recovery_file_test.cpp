@@ -15,18 +15,7 @@ namespace {
 
 using scene::ScriptStep;
 
-scene::Scene sampleScene()
-{
-    scene::Scene s;
-    s.seed = 3;
-    scene::Tree t;
-    t.id = 1;
-    scene::Volume v;
-    v.shape = scene::Frustum{{0, 0, 0}, {0, 6, 0}, 4, 2};
-    t.volumes.push_back(v);
-    s.trees.push_back(t);
-    return s;
-}
+scene::Scene sampleScene() { return scene_test::oneTreeScene(3); }
 
 ScriptStep seed(uint64_t value) { return {ScriptStep::Kind::Apply, scene::SetTreeSeed{1, value}, {}}; }
 ScriptStep undo() { return {ScriptStep::Kind::Undo, {}, {}}; }

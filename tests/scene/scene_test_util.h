@@ -1,5 +1,7 @@
-// Helpers shared by the scene tests: a fresh temporary folder and whole-file reads.
+// Helpers shared by the scene tests: a fresh temporary folder, whole-file reads and a one-tree scene.
 #pragma once
+
+#include "growth/scene/scene.h"
 
 #include <gtest/gtest.h>
 
@@ -52,6 +54,20 @@ inline void writeBytes(const std::filesystem::path& p, const std::string& bytes)
 {
     std::ofstream out(p, std::ios::binary);
     out << bytes;
+}
+
+// One tree (id 1) of one frustum volume, 6 m tall; `seed` tells documents apart.
+inline scene::Scene oneTreeScene(uint64_t seed)
+{
+    scene::Scene s;
+    s.seed = seed;
+    scene::Tree t;
+    t.id = 1;
+    scene::Volume v;
+    v.shape = scene::Frustum{{0, 0, 0}, {0, 6, 0}, 4, 2};
+    t.volumes.push_back(v);
+    s.trees.push_back(t);
+    return s;
 }
 
 } // namespace scene_test
