@@ -2,6 +2,7 @@
 # nlohmann-json stays private and inside the reading and writing files (json_strict.cpp, the loader's *_read.cpp, scene_save.cpp, ...).
 add_library(sylva_scene STATIC
   scene.cpp
+  look.cpp
   json_strict.cpp
   bounded_read.cpp
   growth_param_table.cpp
@@ -26,6 +27,7 @@ add_library(sylva_scene STATIC
   expand.cpp
   edit_command.cpp
   terrain_commands.cpp
+  look_commands.cpp
   species_commands.cpp
   species_preset.cpp
   understory_commands.cpp

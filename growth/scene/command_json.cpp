@@ -453,6 +453,16 @@ private:
         return ok;
     }
 
+    // The scene's season (scenes/README.md, "Looks and seasons"): no "season" unsets it (summer).
+    bool setSeason(const Json& j, const std::string& ptr, Command& out)
+    {
+        r_.object(j, ptr, {"op", "season"});
+        SetSeason c;
+        bool ok = r_.optNumber(j, ptr, "season", {kSeasonMin, kSeasonMax}, c.season);
+        out = c;
+        return ok;
+    }
+
     bool terrainStroke(const Json& j, const std::string& ptr, Command& out)
     {
         r_.object(j, ptr, {"op", "edit"});
@@ -531,6 +541,7 @@ std::span<const ScriptReader::CommandReader> ScriptReader::commandReaders()
         {"setUnderstoryLayer", &ScriptReader::setUnderstoryLayer},
         {"deleteUnderstoryLayer", &ScriptReader::deleteUnderstoryLayer},
         {"understoryStroke", &ScriptReader::understoryStroke},
+        {"setSeason", &ScriptReader::setSeason},
     };
     return readers;
 }
@@ -634,6 +645,10 @@ Out commandJson(const Command& command)
                    [&](const DeleteTree& c) { o["tree"] = c.tree; },
                    [&](const SketchEdit& c) { sketchInto(o, c); },
                    [&](const SetTerrain& c) { setTerrainInto(o, c); },
+                   [&](const SetSeason& c) {
+                       if (c.season)
+                           o["season"] = *c.season;
+                   },
                    [&](const TerrainStroke& c) { o["edit"] = detail::terrainEditJson(c.edit); },
                    [&](const AddSpecies& c) {
                        if (c.species.preset)

@@ -7,6 +7,7 @@
 #include "scene_load.h"
 #include "species_commands.h"
 #include "terrain.h"
+#include "look_commands.h"
 #include "terrain_commands.h"
 #include "understory_commands.h"
 
@@ -132,6 +133,7 @@ public:
                                     [&](const SetUnderstoryLayer& c) { return done(detail::setUnderstoryLayer(scene_, c, result_.revert)); },
                                     [&](const DeleteUnderstoryLayer& c) { return done(detail::deleteUnderstoryLayer(scene_, c, result_.revert)); },
                                     [&](const UnderstoryStroke& c) { return done(detail::understoryStroke(scene_, c, result_.revert)); },
+                                    [&](const SetSeason& c) { return done(detail::setSeason(scene_, c, result_.revert)); },
                                 },
                                 command);
         if (!result_.ok)
@@ -378,6 +380,7 @@ const char* commandName(const Command& command)
                           [](const SetUnderstoryLayer&) { return "setUnderstoryLayer"; },
                           [](const DeleteUnderstoryLayer&) { return "deleteUnderstoryLayer"; },
                           [](const UnderstoryStroke&) { return "understoryStroke"; },
+                          [](const SetSeason&) { return "setSeason"; },
                       },
                       command);
 }
@@ -395,6 +398,7 @@ std::optional<uint32_t> commandTree(const Command& command)
                           [](const SetUnderstoryLayer&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const DeleteUnderstoryLayer&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const UnderstoryStroke&) -> std::optional<uint32_t> { return std::nullopt; },
+                          [](const SetSeason&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const BrushStroke&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const auto& c) -> std::optional<uint32_t> {
                               if constexpr (isSpeciesCommand<std::decay_t<decltype(c)>>)

@@ -202,6 +202,13 @@ struct UnderstoryStroke {
     bool operator==(const UnderstoryStroke&) const = default;
 };
 
+// Sets the scene's season (scenes/README.md, "Looks and seasons"; look_commands.cpp): a number in
+// [0, 3], or unset (summer, the field removed). Scene-wide, and no tree changes: looks are render-side.
+struct SetSeason {
+    std::optional<double> season;
+    bool operator==(const SetSeason&) const = default;
+};
+
 // A camera given in world metres as tree `tree` sees it (tree-local: the inverse of the placement the
 // renderer applies: base on the terrain, rotation about +Y, uniform scale). What SketchEdit does with
 // its camera; the window uses it to preview what a stroke will do.
@@ -214,7 +221,7 @@ const char* sketchOpName(SketchOp op);
 using Command = std::variant<SetVolume, MoveVolume, SetVolumeParams, AddVolume, DeleteVolume, SetTreeSeed, AddTree,
                              DeleteTree, SketchEdit, SetTerrain, TerrainStroke, AddSpecies, SetSpecies, RenameSpecies,
                              DeleteSpecies, DeriveSpecies, BrushStroke, PlaceTree, SetUnderstoryLayer,
-                             DeleteUnderstoryLayer, UnderstoryStroke>;
+                             DeleteUnderstoryLayer, UnderstoryStroke, SetSeason>;
 
 // The command's name in scripts ("setVolume", ...).
 const char* commandName(const Command& command);

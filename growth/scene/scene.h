@@ -8,6 +8,7 @@
 #pragma once
 
 #include "growth/sketch/sketch_tree.h"
+#include "look.h"
 #include "understory_layer.h"
 
 #include <array>
@@ -151,6 +152,7 @@ struct Species {
     // The name its random choices are keyed by (its variants' template seeds, its place in a scatter's
     // draw): set by a rename to the old name, so no tree changes. Unset: its name. Unique in the scene.
     std::optional<std::string> seedName;
+    std::optional<SpeciesLook> look;     // its bark and leaf as drawn (look.h); none: broadleaf. Never growth
     bool operator==(const Species&) const = default;
 };
 
@@ -264,6 +266,7 @@ struct Scene {
     std::vector<Scatter> scatter;
     std::vector<UnderstoryLayer> understory; // ground cover (understory_layer.h); empty: none
     std::vector<Stroke> paint; // brush strokes, applied in order
+    std::optional<double> season; // look.h: [0, 3], 0 spring .. 3 winter; none: summer (1). Never growth
     bool operator==(const Scene&) const = default;
 };
 

@@ -27,11 +27,12 @@ public:
         if (!readHeader(r_, root, "sylva-scene", kSceneFormatVersion, &version_))
             return;
         r_.object(root, "", {"format", "version", "seed", "branchBudget", "light", "terrain", "cameras", "species",
-                             "trees", "scatter", "understory", "paint"});
+                             "trees", "scatter", "understory", "paint", "season"});
         r_.field(root, "", "seed", false, [&](const Json& v, const std::string& p) { return r_.u64(v, p, scene_.seed); });
         r_.field(root, "", "branchBudget", false,
                  [&](const Json& v, const std::string& p) { return r_.integer(v, p, 1, kMaxBudget, scene_.branchBudget); });
         r_.field(root, "", "light", false, [&](const Json& v, const std::string& p) { return readLight(v, p); });
+        r_.optNumber(root, "", "season", {kSeasonMin, kSeasonMax}, scene_.season);
         r_.field(root, "", "terrain", false,
                  [&](const Json& v, const std::string& p) { return detail::readTerrain(r_, v, p, scene_.terrain); });
         readArray(root, "cameras", [&](const Json& v, const std::string& p) { readCamera(v, p); });

@@ -53,6 +53,8 @@ Json speciesBody(const Species& s)
         o["placement"] = detail::placementJson(*s.placement);
     if (s.age)
         o["age"] = minMaxJson(*s.age);
+    if (s.look)
+        o["look"] = std::string(speciesLookName(*s.look));
     return o;
 }
 
@@ -134,6 +136,8 @@ Json toJson(const Scene& s, const std::optional<PresetFolders>& folders = std::n
         o["light"] = Json{{"direction", vecJson(s.light.direction)}};
     if (s.terrain != Terrain{})
         o["terrain"] = detail::terrainJson(s.terrain);
+    if (s.season)
+        o["season"] = *s.season;
     if (!s.cameras.empty()) {
         Json cs = Json::array();
         for (const Camera& c : s.cameras)

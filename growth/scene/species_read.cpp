@@ -39,7 +39,7 @@ bool readTemplate(Reader& r, const Json& j, const std::string& ptr, int budget, 
 
 bool readSpeciesBody(Reader& r, const Json& j, const std::string& ptr, int budget, Species& s)
 {
-    if (!r.object(j, ptr, {"name", "seedName", "variants", "stackCount", "volumes", "bark", "placement", "age"}))
+    if (!r.object(j, ptr, {"name", "seedName", "variants", "stackCount", "volumes", "bark", "placement", "age", "look"}))
         return false;
     auto name = [&](const Json& v, const std::string& p, std::string& out) {
         if (!r.string(v, p, out))
@@ -75,6 +75,16 @@ bool readSpeciesBody(Reader& r, const Json& j, const std::string& ptr, int budge
     });
     r.optional(j, ptr, "placement", s.placement, [&](const Json& v, const std::string& p, Placement& x) { return readPlacement(r, v, p, x); });
     r.optional(j, ptr, "age", s.age, [&](const Json& v, const std::string& p, Range& x) { return r.range(v, p, kAge, x); });
+    r.optional(j, ptr, "look", s.look, [&](const Json& v, const std::string& p, SpeciesLook& x) {
+        std::string lookName;
+        if (!r.string(v, p, lookName))
+            return false;
+        std::optional<SpeciesLook> look = speciesLookFromName(lookName);
+        if (!look)
+            r.error(p, "expected \"broadleaf\", \"birch\", \"conifer\" or \"poplar\", got \"" + lookName.substr(0, 64) + "\"");
+        x = look.value_or(SpeciesLook::Broadleaf);
+        return look.has_value();
+    });
     return true;
 }
 

@@ -1,5 +1,6 @@
 add_executable(scene_tests
   load_errors_test.cpp
+  look_test.cpp
   robustness_test.cpp
   round_trip_test.cpp
   volume_form_test.cpp
