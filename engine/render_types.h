@@ -2,6 +2,8 @@
 // the terrain, overlay lines, the camera and the light. Nothing here knows how trees are grown.
 #pragma once
 
+#include "tree_look.h"
+
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -42,6 +44,7 @@ struct TreeMeshDesc {
     std::span<const LeafCard> leaves;
     std::span<const float> leafBlade;  // empty: the procedural blade; else kLeafBladeStations half-widths
     glm::vec3 boundsMin{0}, boundsMax{0}; // tree-local
+    TreeLook look = TreeLook::Broadleaf;  // its bark and leaf, autumn colour, evergreen (tree_look.h)
 };
 
 struct TreeInstanceDesc {

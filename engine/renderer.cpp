@@ -23,11 +23,11 @@ namespace engine {
 using namespace detail;
 
 // The std140/std430 layouts the shaders expect (shaders/interop.h).
-static_assert(sizeof(shader::FrameUniforms) == 3 * 64 + 9 * 16);
+static_assert(sizeof(shader::FrameUniforms) == 3 * 64 + 10 * 16);
 static_assert(offsetof(shader::FrameUniforms, cameraPosition) == 192);
 static_assert(offsetof(shader::FrameUniforms, atlasParams) == 192 + 8 * 16);
 static_assert(sizeof(shader::TreeInstance) == 64);
-static_assert(sizeof(shader::MeshInfo) == 96);
+static_assert(sizeof(shader::MeshInfo) == 128);
 static_assert(shader::kLeafBladeStations == kLeafBladeStations);
 static_assert(sizeof(shader::DrawConstants) == 80 && offsetof(shader::DrawConstants, captureViewProj) == 16);
 static_assert(sizeof(LeafCard) == shader::kLeafWords * 4);
@@ -87,15 +87,24 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
     sets_.resize(setCount);
     VK_CHECK(vkAllocateDescriptorSets(dev, &alloc, sets_.data()));
 
-    // The bark texture, generated once (no asset files). Leaves need none: shaders/leaf_blade.glsl
-    // draws the blade.
-    for (auto [image, pixels] : {std::pair{&barkTexture_, makeBarkTexture(256)}}) {
-        uint32_t mips = uint32_t(std::floor(std::log2(double(std::max(pixels.width, pixels.height))))) + 1;
-        *image = createImage(device_, {uint32_t(pixels.width), uint32_t(pixels.height), VK_FORMAT_R8G8B8A8_SRGB,
-                                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
-                                           VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                                       mips});
-        uploadTexture(device_, *image, pixels.rgba.data());
+    // The barks, generated once (no asset files): one array layer per look, its relief height in alpha
+    // (what bark.frag.glsl bumps from). Leaves need none: shaders/leaf_blade.glsl draws the blade.
+    {
+        constexpr int kBarkSize = 256;
+        std::vector<uint8_t> layers;
+        for (uint32_t look = 0; look < kBarkLookCount; ++look) {
+            Image bark = makeBarkTexture(kBarkSize, TreeLook(look));
+            std::vector<float> height = makeBarkHeight(kBarkSize, TreeLook(look));
+            for (size_t i = 0; i < height.size(); ++i)
+                bark.rgba[i * 4 + 3] = uint8_t(std::lround(std::clamp(height[i], 0.0f, 1.0f) * 255.0f));
+            layers.insert(layers.end(), bark.rgba.begin(), bark.rgba.end());
+        }
+        uint32_t mips = uint32_t(std::floor(std::log2(double(kBarkSize)))) + 1;
+        barkTexture_ = createImage(device_, {uint32_t(kBarkSize), uint32_t(kBarkSize), VK_FORMAT_R8G8B8A8_SRGB,
+                                             VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                                 VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                             mips, kBarkLookCount});
+        uploadTexture(device_, barkTexture_, layers.data());
     }
     VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sampler.magFilter = VK_FILTER_LINEAR;
@@ -286,6 +295,7 @@ Renderer::MeshRange Renderer::placeMesh(const TreeMeshDesc& d, const SimplifiedB
     r.boundsMax = d.boundsMax;
     r.impostorCell = -1;
     r.hasLeafBlade = d.leafBlade.size() == kLeafBladeStations;
+    r.look = d.look;
     for (size_t i = 0; i < kLeafBladeStations; ++i)
         r.leafBlade[i] = r.hasLeafBlade ? std::clamp(d.leafBlade[i], 0.0f, 0.37f) : 0.0f;
     return r;
@@ -298,6 +308,9 @@ shader::MeshInfo Renderer::meshInfo(const MeshRange& r)
     info.boundsMax = glm::vec4(r.boundsMax, r.hasLeafBlade ? 1.0f : 0.0f);
     for (size_t i = 0; i < kLeafBladeStations; ++i)
         info.leafBlade[i / 4][int(i % 4)] = r.leafBlade[i];
+    const LookTraits& traits = lookTraits(r.look);
+    info.look = glm::vec4(float(uint32_t(r.look)), traits.evergreen ? 1.0f : 0.0f, 0, 0);
+    info.autumn = glm::vec4(traits.autumn, 0);
     return info;
 }
 
@@ -450,6 +463,7 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
         meshes_.push_back(placeMesh(d, simplified[m], v, 0, l, indices));
         if (m >= treeMeshCount_) {
             meshes_.back().groundCover = true;
+            meshes_.back().look = TreeLook::GroundCover;
             meshes_.back().castsShadows = coverMeshes_[m - treeMeshCount_].castsShadows;
         }
         if (!d.vertices.empty())
@@ -728,6 +742,17 @@ void Renderer::setLighting(const Lighting& lighting)
         if (!meshes_.empty())
             captureImpostors(); // impostors carry the sun's lighting
     }
+}
+
+void Renderer::setSeason(float season)
+{
+    const SeasonState next = seasonState(season);
+    if (next.value == season_.value)
+        return;
+    season_ = next;
+    shadowDirty_ = true;
+    if (!meshes_.empty())
+        captureImpostors(); // impostors carry the leaves' colours and shedding
 }
 
 void Renderer::setLines(uint32_t slot, std::span<const LineVertex> vertices)

@@ -119,6 +119,11 @@ public:
     bool updateGroundCover(std::span<const GroundCoverMeshDesc> meshes, std::span<const TreeInstanceDesc> instances);
     void setTerrain(const TerrainDesc& terrain);
     void setLighting(const Lighting& lighting);
+    // The season (engine/tree_look.h: 0 spring, 1 summer, the default, 2 autumn, 3 winter; between them a
+    // blend): leaf colours and shedding, dormant ground. A change recaptures the impostors and the
+    // shadow map (shed leaves cast none).
+    void setSeason(float season);
+    const SeasonState& season() const { return season_; }
     // Overlay lines for frame slot `slot` (pairs of vertices; drawn on top of the scene, depth-tested).
     void setLines(uint32_t slot, std::span<const LineVertex> vertices);
     void setOverlaysVisible(bool visible) { overlaysVisible_ = visible; }
@@ -153,6 +158,7 @@ private:
         glm::vec3 boundsMin, boundsMax;
         int32_t impostorCell;                  // -1: no impostor (level 1 instead)
         bool hasLeafBlade;                     // the leaves have a drawn blade (TreeMeshDesc::leafBlade)
+        TreeLook look = TreeLook::Broadleaf;   // TreeMeshDesc::look; GroundCover for the ground cover's
         bool groundCover = false, castsShadows = true;
         float leafBlade[kLeafBladeStations];
     };
@@ -307,6 +313,7 @@ private:
     bool overlaysVisible_ = true;
 
     Lighting lighting_;
+    SeasonState season_ = seasonState(1.0f);
     glm::vec3 sceneMin_{-1}, sceneMax_{1};
     glm::mat4 lightViewProj_{1};
     bool shadowDirty_ = true;

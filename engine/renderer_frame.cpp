@@ -100,7 +100,7 @@ void Renderer::buildShadowDraws(uint32_t slot)
         const MeshRange& r = meshes_[mesh];
         if (r.indexCount[kReducedBark] > 0)
             bark.push_back({r.indexCount[kReducedBark], count, r.firstIndex[kReducedBark], r.vertexOffset, first});
-        if (r.leafCount[1] > 0)
+        if (r.leafCount[1] > 0 && !leafless(r.look, season_))
             leaves.push_back(leafCommand(r, r.leafCount[1], count, first));
     }
     SlotBuffers& sb = slots_[slot];
@@ -207,7 +207,7 @@ void Renderer::emitDraws(std::span<const Drawn> drawn, float k)
             // drawn much smaller than kMinLeafPixels: level 0 draws all to a quarter of them, level 1
             // a quarter to a sixteenth. The group's largest leaves on screen decide for all of it.
             uint32_t leaves = 0;
-            if (level < 2 && r.leafCount[0] > 0) {
+            if (level < 2 && r.leafCount[0] > 0 && !leafless(r.look, season_)) { // bare in winter: none
                 float cover = (leafPixels / kMinLeafPixels) * (leafPixels / kMinLeafPixels);
                 float fraction = level == 0 ? std::clamp(cover, 1.0f / kLod1LeafDivisor, 1.0f)
                                             : std::clamp(cover, kMinLeafFraction, 1.0f / kLod1LeafDivisor);
@@ -367,6 +367,7 @@ shader::FrameUniforms Renderer::frameUniforms(const Camera& camera, float aspect
     u.skyZenith = glm::vec4(lighting_.skyZenith, 0);
     u.shadowParams = glm::vec4(1.0f / float(shadowMap_.width), 0.0005f, 0, 0);
     u.atlasParams = glm::vec4(float(atlasPerRow_), float(atlasRows_), float(cellHeight_), float(viewportHeight));
+    u.season = glm::vec4(season_.fresh, season_.autumn, season_.dropped, season_.winter);
     return u;
 }
 

@@ -26,6 +26,7 @@ void Renderer::captureImpostors()
     u.sunColor = glm::vec4(lighting_.sunColor, 0);
     u.skyHorizon = glm::vec4(lighting_.skyHorizon, 0);
     u.skyZenith = glm::vec4(lighting_.skyZenith, 0);
+    u.season = glm::vec4(season_.fresh, season_.autumn, season_.dropped, season_.winter);
     std::memcpy(captureUniforms_.mapped, &u, sizeof(u));
     const uint32_t captureSet = 2 * options_.framesInFlight;
     writeDescriptors(captureSet, captureUniforms_, captureInstance_);

@@ -1,7 +1,7 @@
 # Shaders: every name.stage.glsl compiled to SPIR-V at build time by glslangValidator, written as a C
 # header (name_stage.spv.h, an array kSpirv_name_stage) into the build folder and embedded in the engine,
 # so sylva runs from any folder. Depfiles track the #included files: interop.h and the .glsl files
-# without a stage in their names (common, sky, leaf_card, leaf_blade, bark_varyings).
+# without a stage in their names (common, sky, leaf_card, leaf_blade, bark_varyings, material, season, ground).
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 set(SYLVA_SHADER_SOURCES

@@ -2,7 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
 
-layout(set = 0, binding = kBindingBarkTexture) uniform sampler2D barkTexture;
+layout(set = 0, binding = kBindingBarkTexture) uniform sampler2DArray barkTexture;
 
 #define BARK_VARYING in
 #include "bark_varyings.glsl"
@@ -12,11 +12,13 @@ layout(location = 0) out vec4 outColor;
 void main()
 {
     vec2 uv = vec2(barkUv.x, barkUv.y * 0.5);
-    vec3 bark = texture(barkTexture, uv).rgb;
+    vec4 texel = texture(barkTexture, vec3(uv, barkLayerIndex));
+    vec3 bark = texel.rgb;
 
-    // Normal variation from the bark's luminance (screen-space derivative bump mapping, Mikkelsen 2010).
+    // Normal variation from the bark's relief height, in alpha (screen-space derivative bump mapping,
+    // Mikkelsen 2010); glTF export writes the same relief as a normal map.
     vec3 n = normalize(barkNormal);
-    float height = dot(bark, vec3(0.333));
+    float height = texel.a * 0.8;
     vec3 dpdx = dFdx(barkWorld), dpdy = dFdy(barkWorld);
     float dhdx = dFdx(height), dhdy = dFdy(height);
     vec3 r1 = cross(dpdy, n), r2 = cross(n, dpdx);

@@ -1,6 +1,7 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "material.glsl"
 
 // Bark: tree-local vertices of the shared arena, placed by the tree instance (gl_InstanceIndex
 // includes the indirect command's firstInstance).
@@ -25,6 +26,7 @@ void main()
     barkColor = inNormal.w > 0.5 ? vec4(0.55, 0.78, 1.0, inst.barkColor.w + 2.0) : inst.barkColor;
     barkLight = lightSpace(world, barkNormal);
     barkFog = fogAt(world);
+    barkLayerIndex = barkLayer(meshLook(draw.pass == kPassCapture ? draw.captureMesh : uint(inst.params.y)));
     mat4 viewProj = draw.pass == kPassShadow ? frame.lightViewProj
                   : draw.pass == kPassCapture ? draw.captureViewProj : frame.viewProj;
     gl_Position = viewProj * vec4(world, 1.0);

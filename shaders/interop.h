@@ -19,7 +19,8 @@ SYLVA_CONST kBindingFrame = 0;         // uniform FrameUniforms
 SYLVA_CONST kBindingInstances = 1;     // storage TreeInstance[]: one per drawn tree
 SYLVA_CONST kBindingLeaves = 2;        // storage uint[]: leaves, kLeafWords words each
                                        // 3: free (leaves were textured; shaders/leaf_blade.glsl)
-SYLVA_CONST kBindingBarkTexture = 4;   // combined image sampler: the generated bark
+SYLVA_CONST kBindingBarkTexture = 4;   // combined image sampler: the generated barks, an array with one
+                                       // layer per look (engine/tree_look.h), relief height in alpha
 SYLVA_CONST kBindingShadowMap = 5;     // combined image sampler with depth compare: the sun's shadow map
 SYLVA_CONST kBindingMeshes = 6;        // storage MeshInfo[]: per tree mesh, for impostors
 SYLVA_CONST kBindingImpostors = 7;     // combined image sampler: the impostor atlas, one cell per mesh
@@ -55,6 +56,9 @@ struct FrameUniforms {
     vec4 shadowParams;     // x = 1 / shadow map size, y = depth bias, zw unused
     vec4 atlasParams;      // x = impostor cells per atlas row, y = atlas rows, z = cell height and
                            // w = viewport height, pixels
+    // Materials and seasons (shaders/season.glsl; engine::SeasonState): x = fresh (spring), y = autumn
+    // colour, z = share of deciduous leaves shed, w = winter.
+    vec4 season;
 };
 
 // Per drawn tree. std430.
@@ -73,6 +77,9 @@ struct MeshInfo {
     vec4 boundsMin;        // tree-local bounds; w = impostor atlas cell, or -1 without one
     vec4 boundsMax;        // w = 1 when the leaves have a drawn blade (leafBlade), else 0
     vec4 leafBlade[4];     // the drawn blade's kLeafBladeStations half-widths, stalk to tip
+    vec4 look;             // x = the mesh's look (engine::TreeLook: bark layer, leaf shape), y = 1 when
+                           // evergreen, zw unused
+    vec4 autumn;           // rgb: the look's autumn leaf colour, linear; w unused
 };
 
 // Push constants.

@@ -18,5 +18,5 @@ void main()
     if (distance < 0.0)
         discard;
     vec3 blade = vec3(inUvBlade.zw, inBladeVein.x);
-    outColor = vec4(mix(blade, inBladeVein.yzw, leafVeinAmount(s, ax)) * leafRimShade(distance), 1.0);
+    outColor = vec4(mix(blade, inBladeVein.yzw, leafVeinAmountFor(inMesh, s, ax)) * leafRimShade(distance), 1.0);
 }

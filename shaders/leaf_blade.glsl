@@ -7,7 +7,7 @@
 // A tree mesh's drawn blade (a sketched tree's leaf shape, docs/sketch-model.md "Leaf shape"): its
 // MeshInfo's boundsMax.w is 1 and leafBlade holds kLeafBladeStations half-widths, station i at
 // (i + 0.5) / kLeafBladeStations along the blade.
-layout(std430, set = 0, binding = kBindingMeshes) readonly buffer BladeMeshes { MeshInfo bladeMeshes[]; };
+#include "material.glsl"
 
 const float kBladeBase = 0.12, kBladeTip = 0.97;
 
@@ -20,15 +20,49 @@ float drawnHalfWidth(uint mesh, float s)
     float x = s * float(kLeafBladeStations) - 0.5;
     int i = int(floor(x));
     float f = x - float(i);
-    float w0 = i < 0 ? 0.0 : bladeMeshes[mesh].leafBlade[i / 4][i % 4];
+    float w0 = i < 0 ? 0.0 : meshInfos[mesh].leafBlade[i / 4][i % 4];
     int j = i + 1;
-    float w1 = j >= int(kLeafBladeStations) ? 0.0 : bladeMeshes[mesh].leafBlade[j / 4][j % 4];
+    float w1 = j >= int(kLeafBladeStations) ? 0.0 : meshInfos[mesh].leafBlade[j / 4][j % 4];
     // The half stations at the ends run to 0 at s = 0 and s = 1.
     if (i < 0)
         return w1 * (2.0 * f - 1.0);
     if (j >= int(kLeafBladeStations))
         return w0 * (1.0 - 2.0 * f);
     return mix(w0, w1, f);
+}
+
+// The blade's half-width at s in (0, 1) per look: broad with rounded lobes (broadleaf), ovate with a
+// pointed tip and double teeth (birch), deltoid with a broad base and fine teeth (poplar); the
+// texture's 0.4 sin(pi s^0.8)(1 - s/4), as a cubic (within 0.013), is the base of the broadleaf's.
+float lookHalfWidth(uint look, float s)
+{
+    if (look == kLookBirch) {
+        float w = 1.9 * s * (1.0 - s) * sqrt(1.0 - s);
+        return w * (1.0 - 0.06 * abs(2.0 * fract(s * 12.0) - 1.0) - 0.03 * abs(2.0 * fract(s * 24.0) - 1.0));
+    }
+    if (look == kLookPoplar) {
+        float w = 2.4 * s * (1.0 - s) * (1.0 - s);
+        return w * (1.0 - 0.04 * abs(2.0 * fract(s * 16.0) - 1.0));
+    }
+    float w = 2.18 * s * (1.0 - s) * (1.0 - 0.73 * s);
+    return w * (0.68 + 0.32 * abs(sin(3.14159265 * s * 4.5))); // lobes between rounded sinuses
+}
+
+// A conifer's card is a spray: a twig along the midline with needles slanting toward its tip, inside a
+// tapering outline. Needles keep at least about a pixel's width (fwidth), so a far spray fills in
+// rather than shimmering away. Positive inside, in card units.
+float needleSprayDistance(float s, float ax)
+{
+    float phase = s * 24.0 - ax * 16.0;
+    float halfWidth = max(0.1, 0.5 * fwidth(phase)); // before any branch: derivatives need the quad
+    float twig = s > -0.1 && s < 1.0 ? 0.012 - ax : -1.0;
+    if (!(s > 0.0 && s < 1.0))
+        return twig;
+    // A bottlebrush: needles of about the same length along the twig, shorter at both ends.
+    float outline = 0.26 * min(s * 6.0, 1.0) * (1.0 - s * s * s) - ax;
+    float line = abs(fract(phase) - 0.5);
+    const float kPhasePerCard = 32.0; // |grad phase| in card units: hypot(24 / 0.85, 16)
+    return max(twig, min(outline, (halfWidth - line) * (1.0 / kPhasePerCard)));
 }
 
 // Signed distance across the card to the blade's (or the stalk's) edge, positive inside; s the
@@ -39,12 +73,13 @@ float leafBladeDistance(vec2 uv, uint mesh, out float s, out float ax)
     float t = 1.0 - uv.y;
     s = (t - kBladeBase) * (1.0 / (kBladeTip - kBladeBase));
     float halfWidth;
-    if (bladeMeshes[mesh].boundsMax.w > 0.5) {
+    uint look = meshLook(mesh);
+    if (meshInfos[mesh].boundsMax.w > 0.5) {
         halfWidth = drawnHalfWidth(mesh, s);
+    } else if (look == kLookConifer) {
+        return needleSprayDistance(s, ax);
     } else {
-        // The texture's 0.4 sin(pi s^0.8)(1 - s/4) as a cubic (within 0.013), with its serration.
-        halfWidth = s > 0.0 && s < 1.0 ? 2.18 * s * (1.0 - s) * (1.0 - 0.73 * s) : -1.0;
-        halfWidth *= 1.0 - 0.035 * abs(2.0 * fract(s * 18.0) - 1.0);
+        halfWidth = s > 0.0 && s < 1.0 ? lookHalfWidth(look, s) : -1.0;
     }
     float stalk = t < kBladeBase + 0.03 ? 0.012 + 0.006 * clamp(t / kBladeBase, 0.0, 1.0) - ax : -1.0;
     return max(halfWidth - ax, stalk);
@@ -64,6 +99,12 @@ float leafVeinAmount(float s, float ax)
     float across = fwidth(ax) + 1e-4;
     float midrib = clamp((midribHalfWidth - ax) / across + 0.5, 0.0, 1.0) * min(1.0, 2.0 * midribHalfWidth / across);
     return s <= 0.0 ? 1.0 : max(lateral, midrib);
+}
+
+// leafVeinAmount() for a look: a conifer's spray has no veins (its twig is drawn as the blade is).
+float leafVeinAmountFor(uint mesh, float s, float ax)
+{
+    return meshLook(mesh) == kLookConifer && meshInfos[mesh].boundsMax.w < 0.5 ? 0.0 : leafVeinAmount(s, ax);
 }
 
 // The blade darkens toward its rim; a factor on encoded colour, as the texture's design applied it.

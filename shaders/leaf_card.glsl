@@ -3,6 +3,8 @@
 // points at the tree's first leaf), gl_InstanceIndex the tree instance.
 layout(std430, set = 0, binding = kBindingInstances) readonly buffer Instances { TreeInstance instances[]; };
 layout(std430, set = 0, binding = kBindingLeaves) readonly buffer Leaves { uint leafWords[]; };
+#include "material.glsl"
+#include "season.glsl"
 
 // The mesh this leaf belongs to (its MeshInfo holds a drawn blade, leaf_blade.glsl), for the fragment
 // stage: the capture pass draws one mesh through a shared instance, so it names the mesh itself.
@@ -21,6 +23,9 @@ struct LeafCorner {
     vec3 normal;
     vec2 uv;     // x across the card, y from the tip's end (0) to the stalk's (1)
     vec4 color;  // the leaf's tint
+    vec3 local;  // the leaf's tree-local position (its place in the crown)
+    float hash;  // leafHash(): per-leaf variation and shedding
+    uint mesh;   // leafMesh()
 };
 
 // The card trimmed to the blade (leaf_blade.glsl: |x| <= 0.37, y <= 0.97 in card units): a quarter
@@ -63,9 +68,13 @@ LeafCorner leafCorner(vec3 toward, bool screenAligned)
         xAxis = dot(side, side) > 1e-8 ? normalize(side) : normalize(cross(stalk, blade));
         normal = normalize(mix(blade, toEye, 0.5));
     }
-    float s = size * scale * inst.params.x;
     LeafCorner c;
+    c.mesh = leafMesh();
+    c.hash = leafHash(position);
+    // A shed leaf (the season, season.glsl) collapses to its stalk's point: no fragments.
+    float s = leafShed(c.mesh, c.hash) ? 0.0 : size * scale * inst.params.x * leafSeasonSize(c.mesh);
     c.world = world + (xAxis * corner.x + yAxis * corner.y) * s;
+    c.local = position;
     c.normal = normal;
     c.uv = vec2(corner.x + 0.5, 1.0 - corner.y);
     c.color = unpackUnorm4x8(leafWords[base + 8u]);

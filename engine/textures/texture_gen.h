@@ -7,6 +7,7 @@
 #pragma once
 
 #include "../render_types.h"
+#include "../tree_look.h"
 
 #include <cstdint>
 #include <span>
@@ -31,13 +32,30 @@ struct Image {
 // carry the edge colour so filtering shows no dark fringe. A lighter midrib and lateral veins, and
 // low-contrast blotches, on a pale neutral green. `blade`, when it holds kLeafBladeStations half-widths
 // (render_types.h: a sketched tree's drawn leaf shape), replaces the procedural outline (and its
-// serration) with that profile, as shaders/leaf_blade.glsl draws it; any other size is ignored.
-Image makeLeafTexture(int size = 256, std::span<const float> blade = {});
+// serration) with that profile, as shaders/leaf_blade.glsl draws it; any other size is ignored. `look`
+// picks the procedural outline as the leaf shaders draw it: broadleaf's lobed blade, birch's ovate
+// double-toothed one, poplar's deltoid one, a conifer's needle spray (a twig with slanting needles);
+// ground cover's is the plain serrated blade (the outline before looks).
+Image makeLeafTexture(int size = 256, std::span<const float> blade = {}, TreeLook look = TreeLook::GroundCover);
 
-// A bark texture, size x size pixels, size in [16, 4096] (asserted in debug builds), tileable in both u and v (the
-// pattern wraps seamlessly across opposite edges) with vertical furrows (along v, i.e. along the
-// branch) and fine grain; opaque; greyscale with a slight warm cast.
-Image makeBarkTexture(int size = 256);
+// A bark texture, size x size pixels, size in [16, 4096] (asserted in debug builds), tileable in both u
+// and v (the pattern wraps seamlessly across opposite edges; u goes around the branch, v along it);
+// opaque. Per look (the layer of the renderer's bark array; ground cover uses broadleaf's):
+// - Broadleaf: vertical furrows between grey plates, fine grain and horizontal cracks.
+// - Birch: chalk white with dark horizontal lenticels and ragged black patches.
+// - Conifer: red-brown scaly plates between deep dark furrows.
+// - Poplar: smooth pale grey-green with dark diamond-shaped lenticels.
+// Light and nearly neutral where the species' bark colour tints it (base = texture x tint), coloured
+// where the look is (birch's black marks, the conifer's red-brown).
+Image makeBarkTexture(int size = 256, TreeLook look = TreeLook::Broadleaf);
+
+// The bark's relief height in [0, 1] (1 on the plates, 0 deep in a furrow), size x size values, rows
+// as in makeBarkTexture. The renderer keeps it in the bark texture's alpha and bumps from it.
+std::vector<float> makeBarkHeight(int size = 256, TreeLook look = TreeLook::Broadleaf);
+
+// The bark's tangent-space normal map from makeBarkHeight (glTF's convention: x toward +u, y toward
+// -v, i.e. up the image, z out of the surface; rgb = n * 0.5 + 0.5), opaque, tileable as the height is.
+Image makeBarkNormalMap(int size = 256, TreeLook look = TreeLook::Broadleaf);
 
 // The image as a PNG file's bytes (stb_image_write, 4 channels). Empty when the image is malformed
 // (non-positive size or rgba.size() != width * height * 4) or encoding fails.

@@ -95,12 +95,13 @@ GpuImage createImage(const Device& device, const GpuImageCreateInfo& ci)
     img.width = ci.width;
     img.height = ci.height;
     img.mipLevels = ci.mipLevels;
+    img.layers = ci.layers;
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = ci.format;
     info.extent = {ci.width, ci.height, 1};
     info.mipLevels = ci.mipLevels;
-    info.arrayLayers = 1;
+    info.arrayLayers = ci.layers;
     info.samples = VK_SAMPLE_COUNT_1_BIT;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = ci.usage;
@@ -115,10 +116,10 @@ GpuImage createImage(const Device& device, const GpuImageCreateInfo& ci)
                  ci.format == VK_FORMAT_D16_UNORM;
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view.image = img.image;
-    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    view.viewType = ci.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
     view.format = ci.format;
     view.subresourceRange = {VkImageAspectFlags(depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT), 0,
-                             ci.mipLevels, 0, 1};
+                             ci.mipLevels, 0, ci.layers};
     VK_CHECK(vkCreateImageView(device.device, &view, nullptr, &img.view));
     return img;
 }
@@ -145,7 +146,7 @@ VkImageMemoryBarrier2 imageBarrier(VkImage image, VkImageAspectFlags aspect, VkP
     b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.image = image;
-    b.subresourceRange = {aspect, 0, mipLevels, 0, 1};
+    b.subresourceRange = {aspect, 0, mipLevels, 0, VK_REMAINING_ARRAY_LAYERS}; // every layer of an array
     return b;
 }
 
@@ -177,11 +178,11 @@ void recordMipChain(VkCommandBuffer cmd, const GpuImage& img, VkImageLayout leve
         barriers[1].subresourceRange.baseMipLevel = level;
         pipelineBarrier(cmd, barriers, 2);
         VkImageBlit blit{};
-        blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 1};
+        blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, img.layers};
         blit.srcOffsets[1] = {w, h, 1};
         w = std::max(w / 2, 1);
         h = std::max(h / 2, 1);
-        blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+        blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, img.layers};
         blit.dstOffsets[1] = {w, h, 1};
         vkCmdBlitImage(cmd, img.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, img.image,
                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
@@ -210,7 +211,7 @@ void recordMipChain(VkCommandBuffer cmd, const GpuImage& img, VkImageLayout leve
 
 void uploadTexture(const Device& device, const GpuImage& img, const uint8_t* rgba)
 {
-    VkDeviceSize size = VkDeviceSize(img.width) * img.height * 4;
+    VkDeviceSize size = VkDeviceSize(img.width) * img.height * 4 * img.layers;
     Buffer staging = createBuffer(device, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload);
     std::memcpy(staging.mapped, rgba, size);
     submitAndWait(device, [&](VkCommandBuffer cmd) {
@@ -220,7 +221,7 @@ void uploadTexture(const Device& device, const GpuImage& img, const uint8_t* rgb
                                                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, img.mipLevels);
         pipelineBarrier(cmd, &toDst, 1);
         VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, img.layers};
         region.imageExtent = {img.width, img.height, 1};
         vkCmdCopyBufferToImage(cmd, staging.buffer, img.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
 

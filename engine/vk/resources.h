@@ -36,6 +36,7 @@ struct GpuImage {
     VkImageView view = VK_NULL_HANDLE;
     VkFormat format = VK_FORMAT_UNDEFINED;
     uint32_t width = 0, height = 0, mipLevels = 1;
+    uint32_t layers = 1; // more than one: an array image, viewed as a 2D array
 };
 
 struct GpuImageCreateInfo {
@@ -44,12 +45,13 @@ struct GpuImageCreateInfo {
     VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
     VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
     uint32_t mipLevels = 1;
+    uint32_t layers = 1;
 };
 
 GpuImage createImage(const Device& device, const GpuImageCreateInfo& info);
 void destroyImage(const Device& device, GpuImage& image);
 
-// Uploads RGBA8 pixels into mip 0, generates the other mips by blitting, and leaves the image in
+// Uploads RGBA8 pixels (the layers one after the other) into mip 0, generates the other mips by blitting, and leaves the image in
 // SHADER_READ_ONLY_OPTIMAL. The image needs TRANSFER_SRC | TRANSFER_DST | SAMPLED usage.
 void uploadTexture(const Device& device, const GpuImage& image, const uint8_t* rgba);
 

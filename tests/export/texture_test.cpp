@@ -163,6 +163,129 @@ TEST(BarkTexture, OpaqueTileableAndFurrowedAlongV)
     EXPECT_LT(r, 1.3 * b);
 }
 
+constexpr engine::TreeLook kBarkLooks[] = {engine::TreeLook::Broadleaf, engine::TreeLook::Birch,
+                                           engine::TreeLook::Conifer, engine::TreeLook::Poplar};
+
+double meanLuminance(const engine::Image& image)
+{
+    double sum = 0;
+    for (int row = 0; row < image.height; ++row)
+        for (int col = 0; col < image.width; ++col)
+            sum += luminance(image, col, row);
+    return sum / double(image.width * image.height);
+}
+
+// Per look: deterministic, opaque, tileable (the step across each wrap like a step inside), and its
+// height and normal map tileable too.
+TEST(BarkTexture, EveryLookIsDeterministicOpaqueAndTileable)
+{
+    const int n = 128;
+    for (engine::TreeLook look : kBarkLooks) {
+        SCOPED_TRACE(engine::lookTraits(look).name);
+        engine::Image bark = engine::makeBarkTexture(n, look);
+        EXPECT_EQ(bark.rgba, engine::makeBarkTexture(n, look).rgba);
+        EXPECT_EQ(engine::makeBarkHeight(n, look), engine::makeBarkHeight(n, look));
+        EXPECT_EQ(engine::makeBarkNormalMap(n, look).rgba, engine::makeBarkNormalMap(n, look).rgba);
+        double wrapU = 0, insideU = 0, wrapV = 0, insideV = 0;
+        for (int i = 0; i < n; ++i) {
+            ASSERT_EQ(alphaAt(bark, i, i), 255);
+            wrapU += std::abs(luminance(bark, n - 1, i) - luminance(bark, 0, i));
+            insideU += std::abs(luminance(bark, n / 2, i) - luminance(bark, n / 2 + 1, i));
+            wrapV += std::abs(luminance(bark, i, n - 1) - luminance(bark, i, 0));
+            insideV += std::abs(luminance(bark, i, n / 2) - luminance(bark, i, n / 2 + 1));
+        }
+        EXPECT_LT(wrapU, 2.0 * insideU + 2.0 * n);
+        EXPECT_LT(wrapV, 2.0 * insideV + 2.0 * n);
+        std::vector<float> h = engine::makeBarkHeight(n, look);
+        double wrapH = 0, insideH = 0;
+        for (int i = 0; i < n; ++i) {
+            wrapH += std::abs(h[size_t(i) * n + size_t(n - 1)] - h[size_t(i) * n]);
+            insideH += std::abs(h[size_t(i) * n + size_t(n / 2)] - h[size_t(i) * n + size_t(n / 2 + 1)]);
+            for (int j = 0; j < n; ++j)
+                ASSERT_TRUE(h[size_t(i) * n + size_t(j)] >= 0.0f && h[size_t(i) * n + size_t(j)] <= 1.0f);
+        }
+        EXPECT_LT(wrapH, 2.0 * insideH + 0.02 * n);
+    }
+}
+
+// Normal maps decode to unit vectors facing out of the surface (z > 0), with relief (not all flat).
+TEST(BarkTexture, NormalMapsAreUnitLengthAndShowTheRelief)
+{
+    const int n = 64;
+    for (engine::TreeLook look : kBarkLooks) {
+        SCOPED_TRACE(engine::lookTraits(look).name);
+        engine::Image normals = engine::makeBarkNormalMap(n, look);
+        size_t tilted = 0;
+        for (int row = 0; row < n; ++row)
+            for (int col = 0; col < n; ++col) {
+                double v[3];
+                for (int c = 0; c < 3; ++c)
+                    v[c] = channelAt(normals, col, row, c) / 255.0 * 2.0 - 1.0;
+                const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+                ASSERT_NEAR(length, 1.0, 0.015) << "at " << col << ", " << row;
+                ASSERT_GT(v[2], 0.0);
+                tilted += v[2] < 0.97;
+                ASSERT_EQ(alphaAt(normals, col, row), 255);
+            }
+        EXPECT_GT(tilted, size_t(n * n / 20));
+    }
+}
+
+// The looks differ as the species do: birch chalk white, the conifer's red-brown darker and redder
+// than broadleaf's grey, poplar pale.
+TEST(BarkTexture, LooksDifferAsTheirSpecies)
+{
+    const int n = 128;
+    engine::Image broadleaf = engine::makeBarkTexture(n, engine::TreeLook::Broadleaf);
+    engine::Image birch = engine::makeBarkTexture(n, engine::TreeLook::Birch);
+    engine::Image conifer = engine::makeBarkTexture(n, engine::TreeLook::Conifer);
+    engine::Image poplar = engine::makeBarkTexture(n, engine::TreeLook::Poplar);
+    EXPECT_EQ(engine::makeBarkTexture(n).rgba, broadleaf.rgba); // the default look
+    EXPECT_GT(meanLuminance(birch), 180.0);
+    EXPECT_GT(meanLuminance(birch), meanLuminance(broadleaf));
+    EXPECT_GT(meanLuminance(poplar), meanLuminance(broadleaf));
+    auto redOverBlue = [&](const engine::Image& image) {
+        double r = 0, b = 0;
+        for (size_t i = 0; i < size_t(n) * n; ++i) {
+            r += image.rgba[i * 4];
+            b += image.rgba[i * 4 + 2];
+        }
+        return r / b;
+    };
+    EXPECT_GT(redOverBlue(conifer), 1.4);
+    EXPECT_LT(redOverBlue(broadleaf), 1.15);
+    // Birch's marks: a share of its texels are near-black.
+    size_t dark = 0;
+    for (int row = 0; row < n; ++row)
+        for (int col = 0; col < n; ++col)
+            dark += luminance(birch, col, row) < 60;
+    EXPECT_GT(dark, size_t(n * n / 50));
+    EXPECT_LT(dark, size_t(n * n / 3));
+}
+
+// Every look's leaf is a distinct outline; the conifer's spray leaves gaps between its needles.
+TEST(LeafTexture, EachLookHasItsOwnOutline)
+{
+    const int n = 128;
+    std::vector<std::vector<uint8_t>> alphas;
+    for (engine::TreeLook look : kBarkLooks) {
+        engine::Image leaf = engine::makeLeafTexture(n, {}, look);
+        std::vector<uint8_t> alpha;
+        for (size_t i = 0; i < size_t(n) * n; ++i)
+            alpha.push_back(leaf.rgba[i * 4 + 3]);
+        for (const std::vector<uint8_t>& other : alphas)
+            EXPECT_NE(alpha, other) << engine::lookTraits(look).name;
+        alphas.push_back(alpha);
+    }
+    // Across the spray's middle row the cover switches on and off many times (needles, gaps).
+    engine::Image spray = engine::makeLeafTexture(n, {}, engine::TreeLook::Conifer);
+    int switches = 0;
+    for (int row = n / 3; row < 2 * n / 3; ++row)
+        for (int col = n / 2 + 3; col + 1 < n; ++col)
+            switches += (alphaAt(spray, col, row) > 127) != (alphaAt(spray, col + 1, row) > 127);
+    EXPECT_GT(switches, n / 4);
+}
+
 TEST(EncodePng, RoundTripsThroughStbImage)
 {
     for (const engine::Image& image : {engine::makeLeafTexture(64), engine::makeBarkTexture(32)}) {
