@@ -19,6 +19,7 @@ add_library(sylva_app STATIC
   grown/ground_cover.cpp
   grown/tuft_mesh.cpp
   grown/terrain_mesh.cpp
+  grown/ground_shade.cpp
   grown/volume_edits.cpp
   grown/live_forest.cpp
   render/render_session.cpp

@@ -181,7 +181,7 @@ TEST_F(SmallForest, NoLeavesWritesBarkOnly)
     ASSERT_TRUE(exported.result.ok);
     EXPECT_EQ(exported.model.meshes.size(), grown().results.size());
     for (const tinygltf::Material& m : exported.model.materials)
-        EXPECT_NE(m.name, "leaves");
+        EXPECT_NE(m.name.rfind("leaves", 0), 0u) << m.name;
 }
 
 TEST_F(SmallForest, TerrainAndTreesShareTheGround)

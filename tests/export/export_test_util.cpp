@@ -2,6 +2,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -59,6 +60,20 @@ const tinygltf::Mesh* findMesh(const tinygltf::Model& model, const std::string& 
 std::vector<sylva::ExportTemplate> templatesOf(const Grown& grown)
 {
     return sylva::makeExportInput(grown, nullptr).templates;
+}
+
+// A leaf's colour as the exporter writes it in summer (the scenes here have no season): the per-leaf
+// variation the renderer draws (engine::leafSeasonColor), alpha as grown.
+uint32_t summerColor(const growth::LeafInstance& leaf)
+{
+    const glm::vec3 grown(float(leaf.color & 0xff) / 255.0f, float((leaf.color >> 8) & 0xff) / 255.0f,
+                          float((leaf.color >> 16) & 0xff) / 255.0f);
+    const glm::vec3 c = engine::leafSeasonColor(grown, engine::TreeLook::Broadleaf, engine::leafHash(leaf.position),
+                                                engine::seasonState(1.0f));
+    uint32_t packed = leaf.color & 0xff000000u;
+    for (int channel = 0; channel < 3; ++channel)
+        packed |= uint32_t(std::lround(std::clamp(c[channel], 0.0f, 1.0f) * 255.0f)) << (8 * channel);
+    return packed;
 }
 
 std::vector<glm::vec3> leafCorners(const growth::TreeResult& tree)
@@ -306,7 +321,7 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
             ASSERT_EQ(uvs.size(), positions.size());
             size_t badColors = 0, badUvs = 0;
             for (size_t i = 0; i < colors.size(); ++i) {
-                badColors += colors[i] != tree.leaves[i / 4].color; // little-endian: R in the low byte
+                badColors += colors[i] != summerColor(tree.leaves[i / 4]); // little-endian: R in the low byte
                 badUvs += uvs[i] != glm::vec2(sylva::kLeafCardUv[i % 4][0], sylva::kLeafCardUv[i % 4][1]);
             }
             EXPECT_EQ(badColors, 0u) << name;
@@ -316,7 +331,7 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
             const tinygltf::Material& m = model.materials[size_t(p.material)];
             // A drawn leaf shape (a sketched tree's) has its own material and texture.
             if (tree.leafBlade.empty())
-                EXPECT_EQ(m.name, "leaves");
+                EXPECT_EQ(m.name.rfind("leaves (", 0), 0u) << m.name; // "leaves (broadleaf)": per look
             else
                 EXPECT_EQ(m.name.rfind("leaves (drawn ", 0), 0u) << m.name;
             EXPECT_EQ(m.alphaMode, "MASK");
@@ -472,17 +487,25 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
         EXPECT_GE(image.bufferView, 0) << image.name;
         EXPECT_GT(image.width, 0) << image.name << " did not decode";
     }
-    bool anyBark = false, anyLeaves = false;
-    std::set<std::vector<float>> drawnBlades; // one leaf texture each
-    for (const growth::TreeResult& tree : grown.results) {
-        anyBark = anyBark || !tree.bark.indices.empty();
+    // A bark texture and its normal map per bark look, a leaf texture per look and per drawn blade.
+    std::set<uint32_t> barkLooks, leafLooks;
+    std::set<std::vector<float>> drawnBlades;
+    for (size_t k = 0; k < grown.results.size(); ++k) {
+        const growth::TreeResult& tree = grown.results[k];
+        if (!tree.bark.indices.empty())
+            barkLooks.insert(std::min(uint32_t(templates[k].look), engine::kBarkLookCount - 1));
         if (!tree.leaves.empty() && tree.leafBlade.empty())
-            anyLeaves = true;
+            leafLooks.insert(uint32_t(templates[k].look));
         else if (!tree.leaves.empty())
             drawnBlades.insert(tree.leafBlade);
     }
     EXPECT_EQ(model.images.size(),
-              size_t(anyBark) + (options.leaves ? size_t(anyLeaves) + drawnBlades.size() : size_t(0)));
+              2 * barkLooks.size() + (options.leaves ? leafLooks.size() + drawnBlades.size() : size_t(0)));
+    for (const tinygltf::Material& m : model.materials) {
+        if (m.name.rfind("bark", 0) == 0) {
+            EXPECT_GE(m.normalTexture.index, 0) << m.name << " has no normal map";
+        }
+    }
 }
 
 } // namespace export_test

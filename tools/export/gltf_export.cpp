@@ -34,6 +34,40 @@ glm::vec3 rotate(const glm::vec4& q, const glm::vec3& v)
     return v + q.w * t + glm::cross(u, t);
 }
 
+// Per-vertex tangents (xyz toward +u in the surface, w the bitangent's handedness, +-1) from the
+// triangles' uv gradients, for the bark's normal map (glTF requires TANGENT with a normalTexture for a
+// portable tangent space). A vertex without a usable gradient gets any unit vector across its normal.
+std::vector<glm::vec4> tangentsOf(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
+                                  const std::vector<glm::vec2>& uvs, std::span<const uint32_t> indices)
+{
+    std::vector<glm::vec3> du(positions.size(), glm::vec3(0)), dv(positions.size(), glm::vec3(0));
+    for (size_t k = 0; k + 2 < indices.size(); k += 3) {
+        const uint32_t a = indices[k], b = indices[k + 1], c = indices[k + 2];
+        const glm::vec3 e1 = positions[b] - positions[a], e2 = positions[c] - positions[a];
+        const glm::vec2 t1 = uvs[b] - uvs[a], t2 = uvs[c] - uvs[a];
+        const float det = t1.x * t2.y - t2.x * t1.y;
+        if (!(std::abs(det) > 1e-12f))
+            continue;
+        const glm::vec3 u = (e1 * t2.y - e2 * t1.y) / det, v = (e2 * t1.x - e1 * t2.x) / det;
+        for (uint32_t i : {a, b, c}) {
+            du[i] += u;
+            dv[i] += v;
+        }
+    }
+    std::vector<glm::vec4> tangents(positions.size());
+    for (size_t i = 0; i < positions.size(); ++i) {
+        const glm::vec3 n = normals[i];
+        glm::vec3 t = du[i] - n * glm::dot(n, du[i]); // Gram-Schmidt against the normal
+        if (!(glm::dot(t, t) > 1e-20f)) {
+            t = glm::cross(n, std::abs(n.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0));
+        }
+        t = glm::normalize(t);
+        const float w = glm::dot(glm::cross(n, t), dv[i]) < 0.0f ? -1.0f : 1.0f;
+        tangents[i] = glm::vec4(t, w);
+    }
+    return tangents;
+}
+
 tinygltf::Value idValue(uint32_t id)
 {
     return id <= uint32_t(INT_MAX) ? tinygltf::Value(int(id)) : tinygltf::Value(double(id));
@@ -49,7 +83,10 @@ struct TemplateMeshes {
 
 class ForestWriter {
 public:
-    ForestWriter(const ExportOptions& options, tinygltf::Model& model) : options_(options), model_(model), writer_(model) {}
+    ForestWriter(const ExportOptions& options, tinygltf::Model& model, float season)
+        : options_(options), model_(model), writer_(model), season_(engine::seasonState(season))
+    {
+    }
 
     TemplateMeshes addTemplate(const ExportTemplate& t)
     {
@@ -72,6 +109,7 @@ public:
             p.attributes["POSITION"] = writer_.addVec3(positions_, TINYGLTF_TARGET_ARRAY_BUFFER, true);
             p.attributes["NORMAL"] = writer_.addVec3(normals_, TINYGLTF_TARGET_ARRAY_BUFFER, false);
             p.attributes["TEXCOORD_0"] = writer_.addVec2(uvs_, TINYGLTF_TARGET_ARRAY_BUFFER);
+            p.attributes["TANGENT"] = writer_.addVec4(tangentsOf(positions_, normals_, uvs_, indices), TINYGLTF_TARGET_ARRAY_BUFFER);
             p.indices = writer_.addIndices(indices);
             p.material = barkMaterial(t);
             out.bark = writer_.addMesh(t.name + " bark", std::move(p));
@@ -86,28 +124,36 @@ public:
             colors_.clear();
             indices_.clear();
             for (const growth::LeafInstance& leaf : tree.leaves) {
+                // The season as the renderer draws it (shaders/season.glsl): shed leaves are left out.
+                const float hash = engine::leafHash(leaf.position);
+                if (engine::leafShed(t.look, hash, season_))
+                    continue;
+                const uint8_t color[4] = {seasonChannel(leaf.color, 0, t.look, hash), seasonChannel(leaf.color, 1, t.look, hash),
+                                          seasonChannel(leaf.color, 2, t.look, hash), uint8_t(leaf.color >> 24)};
                 LeafCard card = leafCard(leaf);
                 uint32_t first = uint32_t(positions_.size());
                 for (int c = 0; c < 4; ++c) {
                     positions_.push_back(card.corners[c]);
                     normals_.push_back(card.normal);
                     uvs_.push_back({kLeafCardUv[c][0], kLeafCardUv[c][1]});
-                    for (int channel = 0; channel < 4; ++channel)
-                        colors_.push_back(uint8_t(leaf.color >> (8 * channel)));
+                    colors_.insert(colors_.end(), color, color + 4);
                 }
                 indices_.insert(indices_.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
             }
+        }
+        if (options_.leaves && !tree.leaves.empty() && !indices_.empty()) { // all shed: no leaf mesh
+            const size_t leaves = positions_.size() / 4;
             tinygltf::Primitive p;
             p.attributes["POSITION"] = writer_.addVec3(positions_, TINYGLTF_TARGET_ARRAY_BUFFER, true);
             p.attributes["NORMAL"] = writer_.addVec3(normals_, TINYGLTF_TARGET_ARRAY_BUFFER, false);
             p.attributes["TEXCOORD_0"] = writer_.addVec2(uvs_, TINYGLTF_TARGET_ARRAY_BUFFER);
             p.attributes["COLOR_0"] = writer_.addColors(colors_);
             p.indices = writer_.addIndices(indices_);
-            p.material = leafMaterial(tree.leafBlade);
+            p.material = leafMaterial(tree.leafBlade, t.look);
             out.leaves = writer_.addMesh(t.name + " leaves", std::move(p));
-            stats.vertices += 4 * tree.leaves.size();
-            stats.triangles += 2 * tree.leaves.size();
-            out.triangles += 2 * tree.leaves.size();
+            stats.vertices += 4 * leaves;
+            stats.triangles += 2 * leaves;
+            out.triangles += 2 * leaves;
         }
         return out;
     }
@@ -213,19 +259,32 @@ private:
         return int(model_.materials.size() - 1);
     }
 
-    int barkTexture()
+    // A leaf's colour channel (linear RGBA8, as COLOR_0 holds it) in the season.
+    uint8_t seasonChannel(uint32_t packed, int channel, engine::TreeLook look, float hash) const
     {
-        if (barkTexture_ < -1)
-            return barkTexture_;
-        if (barkTexture_ == -1) {
-            int sampler = writer_.addSampler(TINYGLTF_TEXTURE_WRAP_REPEAT, TINYGLTF_TEXTURE_WRAP_REPEAT);
-            barkTexture_ = writer_.addPngTexture("bark", engine::makeBarkTexture(options_.textureSize), sampler);
-            if (barkTexture_ < 0) {
-                textureFailed = true;
-                barkTexture_ = -2;
-            }
-        }
-        return barkTexture_;
+        const glm::vec3 grown(float(packed & 0xff) / 255.0f, float((packed >> 8) & 0xff) / 255.0f,
+                              float((packed >> 16) & 0xff) / 255.0f);
+        const glm::vec3 c = engine::leafSeasonColor(grown, look, hash, season_);
+        return uint8_t(std::lround(std::clamp(c[channel], 0.0f, 1.0f) * 255.0f));
+    }
+
+    // The look's bark texture and normal map (texture indices, -1 each when encoding failed), made once.
+    std::pair<int, int> barkTextures(engine::TreeLook look)
+    {
+        const uint32_t layer = std::min(uint32_t(look), engine::kBarkLookCount - 1);
+        auto it = barkTextures_.find(layer);
+        if (it != barkTextures_.end())
+            return it->second;
+        if (barkSampler_ < 0)
+            barkSampler_ = writer_.addSampler(TINYGLTF_TEXTURE_WRAP_REPEAT, TINYGLTF_TEXTURE_WRAP_REPEAT);
+        const engine::TreeLook barkLook = engine::TreeLook(layer);
+        const std::string name = std::string("bark (") + engine::lookTraits(barkLook).name + ")";
+        int color = writer_.addPngTexture(name, engine::makeBarkTexture(options_.textureSize, barkLook), barkSampler_);
+        int normal = writer_.addPngTexture(name + " normals", engine::makeBarkNormalMap(options_.textureSize, barkLook),
+                                           barkSampler_);
+        if (color < 0 || normal < 0)
+            textureFailed = true;
+        return barkTextures_[layer] = {color, normal};
     }
 
     int barkMaterial(const ExportTemplate& t)
@@ -238,9 +297,11 @@ private:
         m.pbrMetallicRoughness.baseColorFactor = {t.barkColor.x, t.barkColor.y, t.barkColor.z, 1.0};
         m.pbrMetallicRoughness.metallicFactor = 0;
         m.pbrMetallicRoughness.roughnessFactor = 0.9;
-        int texture = barkTexture();
+        const auto [texture, normal] = barkTextures(t.look);
         if (texture >= 0)
             m.pbrMetallicRoughness.baseColorTexture.index = texture;
+        if (normal >= 0)
+            m.normalTexture.index = normal;
         int index = addMaterial(std::move(m));
         barkMaterials_.emplace(t.species, index);
         return index;
@@ -248,11 +309,11 @@ private:
 
     // The leaves' material: one for the procedural blade, and one per distinct drawn blade (a sketched
     // tree's leaf shape, its texture made from that profile).
-    int leafMaterial(const std::vector<float>& blade)
+    int leafMaterial(const std::vector<float>& blade, engine::TreeLook look)
     {
         const bool drawn = blade.size() == engine::kLeafBladeStations;
-        if (!drawn && leafMaterial_ >= 0)
-            return leafMaterial_;
+        if (!drawn && leafMaterials_.count(look))
+            return leafMaterials_[look];
         if (drawn) {
             auto it = drawnLeafMaterials_.find(blade);
             if (it != drawnLeafMaterials_.end())
@@ -261,10 +322,12 @@ private:
         if (leafSampler_ < 0)
             leafSampler_ = writer_.addSampler(TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE, TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE);
         int sampler = leafSampler_;
-        const std::string suffix = drawn ? " (drawn " + std::to_string(drawnLeafMaterials_.size() + 1) + ")" : "";
+        const std::string suffix = drawn ? " (drawn " + std::to_string(drawnLeafMaterials_.size() + 1) + ")"
+                                         : std::string(" (") + engine::lookTraits(look).name + ")";
         int texture = writer_.addPngTexture("leaf" + suffix,
                                             engine::makeLeafTexture(options_.textureSize,
-                                                                    drawn ? std::span<const float>(blade) : std::span<const float>()),
+                                                                    drawn ? std::span<const float>(blade) : std::span<const float>(),
+                                                                    look),
                                             sampler);
         if (texture < 0)
             textureFailed = true;
@@ -283,7 +346,7 @@ private:
         if (drawn)
             drawnLeafMaterials_.emplace(blade, index);
         else
-            leafMaterial_ = index;
+            leafMaterials_[look] = index;
         return index;
     }
 
@@ -291,10 +354,12 @@ private:
     tinygltf::Model& model_;
     ModelWriter writer_;
     std::map<std::string, int> barkMaterials_;
-    int leafMaterial_ = -1;
+    std::map<engine::TreeLook, int> leafMaterials_;
     int leafSampler_ = -1;
     std::map<std::vector<float>, int> drawnLeafMaterials_;
-    int barkTexture_ = -1;
+    std::map<uint32_t, std::pair<int, int>> barkTextures_; // per bark layer: colour, normal map
+    int barkSampler_ = -1;
+    engine::SeasonState season_;
     std::vector<glm::vec3> positions_, normals_;
     std::vector<glm::vec2> uvs_;
     std::vector<uint8_t> colors_;
@@ -349,7 +414,7 @@ ExportResult buildGltf(const ExportInput& input, const ExportOptions& options)
     tinygltf::Model model;
     model.asset.version = "2.0";
     model.asset.generator = options.generator;
-    ForestWriter forest(options, model);
+    ForestWriter forest(options, model, input.season);
 
     const size_t total = input.templates.size() + input.trees.size();
     size_t done = 0;

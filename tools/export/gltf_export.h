@@ -13,7 +13,9 @@
 //   "trees", the ids in order) whose children "bark" and "leaves" carry EXT_mesh_gpu_instancing with
 //   TRANSLATION (float3), ROTATION (unit float4 quaternion) and SCALE (float3) accessors shared by both;
 // - optionally a node "terrain" with the terrain grid (material "terrain").
-// Textures (engine::makeLeafTexture / makeBarkTexture) are PNG bytes in bufferViews with a mimeType,
+// Per look (engine/tree_look.h) a bark texture with its normal map (normalTexture) and a leaf texture
+// with the look's outline; leaves carry the season's colours in COLOR_0 and shed leaves are left out.
+// Textures (engine::makeLeafTexture / makeBarkTexture / makeBarkNormalMap) are PNG bytes in bufferViews with a mimeType,
 // never data URIs. A .gltf file embeds its one buffer as a base64 data URI (a single self-contained file).
 #pragma once
 
@@ -24,6 +26,8 @@
 #include "growth/scene/expand.h"
 #include "growth/scene/scene.h"
 #include "growth/tree_builder.h"
+
+#include "engine/tree_look.h"
 
 #include <glm/vec3.hpp>
 
@@ -42,6 +46,7 @@ struct ExportTemplate {
     std::string name;                         // "tree 105 (broadleaf)" or "broadleaf variant 3"
     std::string species;                      // names the bark material; empty for a volumes-only tree
     glm::vec3 barkColor = {0.30f, 0.24f, 0.18f}; // linear RGB, [0, 1]
+    engine::TreeLook look = engine::TreeLook::Broadleaf; // its bark and leaf textures, autumn colour
 };
 
 // A tree placed in the world.
@@ -58,6 +63,7 @@ struct ExportInput {
     std::vector<ExportTemplate> templates;
     std::vector<ExportPlacement> trees;  // in output order (by id)
     const TerrainMesh* terrain = nullptr; // not owned; null: no terrain node
+    float season = 1;                     // engine::seasonState(): leaves' colours and shedding as drawn
 };
 
 enum class GltfFormat : uint8_t { Binary, Text }; // .glb or .gltf

@@ -2,6 +2,7 @@
 // tree, one placement per tree still in the scene), and writing the file atomically, refusing anything
 // but a regular file.
 #include "export/gltf_export.h"
+#include "grown/render_scene.h"
 
 namespace sylva {
 
@@ -9,6 +10,7 @@ ExportInput makeExportInput(const GrownScene& grown, const TerrainMesh* terrain)
 {
     ExportInput input;
     input.terrain = terrain;
+    input.season = sceneSeason(grown.scene);
     const size_t none = grown.trees.size();
     std::vector<size_t> firstTree(grown.results.size(), none);
     for (size_t i = 0; i < grown.trees.size(); ++i)
@@ -22,6 +24,7 @@ ExportInput makeExportInput(const GrownScene& grown, const TerrainMesh* terrain)
         } else {
             const scene::ExpandedTree& first = grown.trees[firstTree[k]];
             t.species = first.species;
+            t.look = treeLook(grown.scene, first);
             if (first.variant >= 0 && !first.species.empty())
                 t.name = first.species + " variant " + std::to_string(first.variant);
             else

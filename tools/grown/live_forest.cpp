@@ -423,7 +423,7 @@ int LiveForest::update(double now, double settleSeconds)
     if (renderer_ && !(grown_.scene.terrain == shownTerrain_)) {
         // The ground changed (a terrain stroke, or its undo): the trees come with the re-expansion.
         shownTerrain_ = grown_.scene.terrain;
-        uploadTerrain(grown_.scene, *renderer_);
+        uploadTerrain(grown_, *renderer_);
     }
     if (renderer_ && renderer_->shadowsStale() && pending() == 0 && now - lastSwap_ >= settleSeconds)
         renderer_->refreshShadowsAndImpostors();
@@ -458,12 +458,12 @@ void LiveForest::swapIn(Done& d, size_t i, bool& rebuild)
         grown_.resultOfTree[i] = grown_.results.size();
         grown_.results.push_back(std::move(d.result));
         grown_.seconds.push_back(d.seconds);
-        addMesh(grown_.results.back(), d.bark, rebuild);
+        addMesh(grown_.results.back(), treeLook(grown_.scene, grown_.trees[i]), d.bark, rebuild);
         return;
     }
     grown_.results[result] = std::move(d.result);
     grown_.seconds[result] = d.seconds;
-    if (renderer_ && !renderer_->updateTreeMesh(uint32_t(result), meshDesc(grown_.results[result]), d.bark))
+    if (renderer_ && !renderer_->updateTreeMesh(uint32_t(result), meshDesc(grown_.results[result], treeLook(grown_.scene, grown_.trees[i])), d.bark))
         rebuild = true;
 }
 
@@ -487,11 +487,12 @@ void LiveForest::follow(Done& d, size_t leader)
     }
 }
 
-void LiveForest::addMesh(const growth::TreeResult& result, const engine::SimplifiedBark& bark, bool& rebuild)
+void LiveForest::addMesh(const growth::TreeResult& result, engine::TreeLook look, const engine::SimplifiedBark& bark,
+                         bool& rebuild)
 {
     hidden_ = true; // a new instance, or one that draws another mesh
     if (renderer_ && !rebuild) {
-        std::optional<uint32_t> mesh = renderer_->addTreeMesh(meshDesc(result), bark);
+        std::optional<uint32_t> mesh = renderer_->addTreeMesh(meshDesc(result, look), bark);
         rebuild = !mesh || *mesh != grown_.results.size() - 1;
     }
 }
@@ -505,7 +506,7 @@ bool LiveForest::join(Done& d)
     grown_.seconds.push_back(d.seconds);
     ++swaps_;
     bool rebuild = false;
-    addMesh(grown_.results.back(), d.bark, rebuild);
+    addMesh(grown_.results.back(), treeLook(grown_.scene, grown_.trees.back()), d.bark, rebuild);
     return rebuild;
 }
 

@@ -162,7 +162,8 @@ private:
     // Trees of the swapped-in tree's template (a species edit of a variant species) take their places
     // and draw its result.
     void follow(Done& d, size_t leader);
-    void addMesh(const growth::TreeResult& result, const engine::SimplifiedBark& bark, bool& rebuild);
+    void addMesh(const growth::TreeResult& result, engine::TreeLook look, const engine::SimplifiedBark& bark,
+                 bool& rebuild);
     void upload(double now, bool rebuild);
     // Ground cover: placed again on a worker once regrowth settles after a change that may move it (the
     // understory, the terrain, the trees over it), handed to the renderer on the frame thread.

@@ -1,6 +1,7 @@
 #include "grown/render_scene.h"
 
 #include "grown/ground_cover.h"
+#include "grown/ground_shade.h"
 #include "grown/terrain_mesh.h"
 
 #include "growth/scene/scene.h"
@@ -23,7 +24,8 @@ static_assert(offsetof(growth::LeafInstance, color) == offsetof(engine::LeafCard
 
 namespace {
 
-engine::MeshVertex terrainVertex(glm::vec3 p, glm::vec3 n)
+// uv carries what the ground's shading needs besides the position: canopy cover and altitude.
+engine::MeshVertex terrainVertex(glm::vec3 p, glm::vec3 n, float forest, float altitude)
 {
     engine::MeshVertex v;
     v.position = p;
@@ -31,14 +33,14 @@ engine::MeshVertex terrainVertex(glm::vec3 p, glm::vec3 n)
     v.normal[1] = int8_t(std::lround(std::clamp(n.y, -1.0f, 1.0f) * 127.0f));
     v.normal[2] = int8_t(std::lround(std::clamp(n.z, -1.0f, 1.0f) * 127.0f));
     v.normal[3] = 0;
-    v.uv[0] = p.x;
-    v.uv[1] = p.z;
+    v.uv[0] = forest;
+    v.uv[1] = altitude;
     return v;
 }
 
 } // namespace
 
-engine::TreeMeshDesc meshDesc(const growth::TreeResult& r)
+engine::TreeMeshDesc meshDesc(const growth::TreeResult& r, engine::TreeLook look)
 {
     // The renderer copies bytes; the layouts are asserted identical above.
     engine::TreeMeshDesc m;
@@ -49,8 +51,23 @@ engine::TreeMeshDesc meshDesc(const growth::TreeResult& r)
         m.leafBlade = r.leafBlade;
     m.boundsMin = r.boundsMin;
     m.boundsMax = r.boundsMax;
+    m.look = look;
     return m;
 }
+
+// scene::SpeciesLook's values are the tree looks' first ones, in the same order.
+static_assert(uint32_t(scene::SpeciesLook::Broadleaf) == uint32_t(engine::TreeLook::Broadleaf) &&
+              uint32_t(scene::SpeciesLook::Birch) == uint32_t(engine::TreeLook::Birch) &&
+              uint32_t(scene::SpeciesLook::Conifer) == uint32_t(engine::TreeLook::Conifer) &&
+              uint32_t(scene::SpeciesLook::Poplar) == uint32_t(engine::TreeLook::Poplar));
+
+engine::TreeLook treeLook(const scene::Scene& scene, const scene::ExpandedTree& tree)
+{
+    const scene::Species* s = tree.species.empty() ? nullptr : scene::findSpecies(scene, tree.species);
+    return s && s->look ? engine::TreeLook(uint32_t(*s->look)) : engine::TreeLook::Broadleaf;
+}
+
+float sceneSeason(const scene::Scene& scene) { return float(scene.season.value_or(scene::kSummer)); }
 
 namespace {
 
@@ -78,25 +95,31 @@ bool updateGroundCover(const GroundCover& cover, engine::Renderer& renderer)
 void uploadScene(const GrownScene& grown, engine::Renderer& renderer)
 {
     uploadGroundCover(grown, renderer); // placed in the arenas by setTreeMeshes, after the trees
+    // A result's look is its trees' species' (trees sharing a result share a species).
+    std::vector<engine::TreeLook> looks(grown.results.size(), engine::TreeLook::Broadleaf);
+    for (size_t i = 0; i < grown.trees.size(); ++i)
+        looks[grown.resultOfTree[i]] = treeLook(grown.scene, grown.trees[i]);
     std::vector<engine::TreeMeshDesc> meshes(grown.results.size());
     for (size_t i = 0; i < grown.results.size(); ++i)
-        meshes[i] = meshDesc(grown.results[i]);
+        meshes[i] = meshDesc(grown.results[i], looks[i]);
+    renderer.setSeason(sceneSeason(grown.scene));
     renderer.setTreeMeshes(meshes);
 
     renderer.setInstances(sceneInstances(grown));
-    uploadTerrain(grown.scene, renderer);
+    uploadTerrain(grown, renderer);
     renderer.setLighting(sceneLighting(grown));
 }
 
-void uploadTerrain(const scene::Scene& scene, engine::Renderer& renderer)
+void uploadTerrain(const GrownScene& grown, engine::Renderer& renderer)
 {
     // 2 m cells: the terrain's features are tens of metres, and lavapipe pays per triangle.
     TerrainMeshOptions terrainOptions;
     terrainOptions.cellSize = 2.0f;
-    TerrainMesh terrain = makeTerrainMesh(scene, terrainOptions);
+    TerrainMesh terrain = makeTerrainMesh(grown.scene, terrainOptions);
+    GroundShade shade = makeGroundShade(grown, terrain);
     std::vector<engine::MeshVertex> vertices(terrain.positions.size());
     for (size_t i = 0; i < vertices.size(); ++i)
-        vertices[i] = terrainVertex(terrain.positions[i], terrain.normals[i]);
+        vertices[i] = terrainVertex(terrain.positions[i], terrain.normals[i], shade.forest[i], shade.altitude[i]);
     renderer.setTerrain({vertices, terrain.indices});
 }
 

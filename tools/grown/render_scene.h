@@ -14,7 +14,13 @@
 namespace sylva {
 
 // A grown tree as the renderer's mesh: spans over `tree`'s own arrays (the layouts are identical).
-engine::TreeMeshDesc meshDesc(const growth::TreeResult& tree);
+engine::TreeMeshDesc meshDesc(const growth::TreeResult& tree, engine::TreeLook look = engine::TreeLook::Broadleaf);
+
+// The look a tree is drawn with: its species' (scene::Species::look), broadleaf without one.
+engine::TreeLook treeLook(const scene::Scene& scene, const scene::ExpandedTree& tree);
+
+// The scene's season for the renderer (scene::Scene::season; summer without one).
+float sceneSeason(const scene::Scene& scene);
 
 // Uploads every distinct grown tree as a mesh, every tree as an instance, the scene's understory as
 // ground cover (after the trees, never one of them), the terrain and the light.
@@ -31,8 +37,9 @@ void uploadGroundCover(const GrownScene& grown, engine::Renderer& renderer);
 // or colour): the caller then calls uploadGroundCover() and setTreeMeshes() (a rebuild).
 bool updateGroundCover(const GroundCover& cover, engine::Renderer& renderer);
 
-// The scene's terrain as the renderer's ground mesh (2 m cells); waits for the GPU (setTerrain).
-void uploadTerrain(const scene::Scene& scene, engine::Renderer& renderer);
+// The scene's terrain as the renderer's ground mesh (2 m cells), shaded as forest floor under the grown
+// trees' crowns and meadow elsewhere (ground_shade.h); waits for the GPU (setTerrain).
+void uploadTerrain(const GrownScene& grown, engine::Renderer& renderer);
 
 // One instance per tree (in grown.trees order), drawing its grown result.
 std::vector<engine::TreeInstanceDesc> sceneInstances(const GrownScene& grown);

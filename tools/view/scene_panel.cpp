@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace sylva {
@@ -31,6 +33,14 @@ void drawScenePanel(const ScenePanel& panel)
     }
     if (panel.toolRequest && ImGui::Button("sketch tool (K)"))
         *panel.toolRequest = 3;
+    if (panel.setSeason) {
+        // 0 spring, 1 summer, 2 autumn, 3 winter (scenes/README.md, "Looks and seasons"); one drag, one edit.
+        static const char* const kNames[] = {"spring", "summer", "autumn", "winter"};
+        float season = float(grown.scene.season.value_or(scene::kSummer));
+        const char* name = kNames[std::clamp(int(std::lround(season)), 0, 3)];
+        if (ImGui::SliderFloat("season", &season, float(scene::kSeasonMin), float(scene::kSeasonMax), name))
+            panel.setSeason(double(season));
+    }
     ImGui::Separator();
     if (!selected) {
         ImGui::TextDisabled("click a tree to select it");

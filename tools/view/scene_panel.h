@@ -9,6 +9,7 @@
 #include "engine/renderer.h"
 #include "engine/vk/device.h"
 
+#include <functional>
 #include <optional>
 
 namespace sylva {
@@ -23,6 +24,7 @@ struct ScenePanel {
     bool* showHelp = nullptr;      // the key help overlay (F1)
     bool* showReference = nullptr; // the reference photo panel (R)
     int* toolRequest = nullptr;    // set to 3 by the sketch tool's button (EditUiState::toolRequest)
+    std::function<void(double)> setSeason; // applies a setSeason edit from the season slider
 };
 
 void drawScenePanel(const ScenePanel& panel);

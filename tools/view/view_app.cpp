@@ -1,5 +1,6 @@
 #include "view/view_app.h"
 
+#include "view/edit_panel.h"
 #include "view/key_bindings.h"
 #include "view/overlays.h"
 #include "view/recovery_prompt.h"
@@ -219,13 +220,16 @@ void ViewApp::drawOverlays(uint32_t slot)
     ToolContext context = toolContext();
     tool(activeTool_).appendOverlay(context, camera_.camera(), lines);
     renderer_.setLines(slot, lines);
+    renderer_.setSeason(sceneSeason(grown_.scene)); // a setSeason edit, its undo, a load; nothing when unchanged
     renderer_.setOverlaysVisible(showUi_);
 }
 
 void ViewApp::drawUi()
 {
     drawScenePanel({grown_, window_.device(), stats_, frameMs_, camera_, selected_, &showHelp_, &showReference_,
-                    &editUi_.toolRequest});
+                    &editUi_.toolRequest, [&](double season) {
+                        applyFromWidget(live_, scene::SetSeason{season}, editUi_, "season");
+                    }});
     InteractionTool& active = tool(activeTool_);
     if (*active.prompt()) {
         ImGui::SetNextWindowPos(ImVec2(400, 60), ImGuiCond_Always);
