@@ -125,7 +125,16 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
                                            GoldenCase{"sketch_leaf_shape", "tests/scenes/sketch_leaf_shape.json", {2, 0.0005}},
                                            // Ground cover: patchy grass with a path mown through it, painted
                                            // shrubs, under and between a few trees.
-                                           GoldenCase{"render_understory", "tests/scenes/render_understory.json", {2, 0.001}}),
+                                           GoldenCase{"render_understory", "tests/scenes/render_understory.json", {2, 0.001}},
+                                           // Each species' look close up, and the forest in each season
+                                           // (scenes/README.md, "Looks and seasons").
+                                           GoldenCase{"look_broadleaf", "tests/scenes/look_broadleaf.json", {2, 0.0005}},
+                                           GoldenCase{"look_birch", "tests/scenes/look_birch.json", {2, 0.0005}},
+                                           GoldenCase{"look_conifer", "tests/scenes/look_conifer.json", {2, 0.0005}},
+                                           GoldenCase{"look_poplar", "tests/scenes/look_poplar.json", {2, 0.0005}},
+                                           GoldenCase{"season_spring", "tests/scenes/season_spring.json", {2, 0.001}},
+                                           GoldenCase{"season_autumn", "tests/scenes/season_autumn.json", {2, 0.001}},
+                                           GoldenCase{"season_winter", "tests/scenes/season_winter.json", {2, 0.001}}),
                          [](const ::testing::TestParamInfo<GoldenCase>& p) { return std::string(p.param.name); });
 
 TEST(Render, TheSameSceneTwiceIsBitIdentical)
@@ -585,4 +594,94 @@ TEST(Render, GroundCoverIsTheSameForOneAndTwoThreads)
     RgbaImage two = render(2);
     ASSERT_FALSE(one.pixels.empty());
     EXPECT_TRUE(one.pixels == two.pixels);
+}
+
+// Looks and seasons (scenes/README.md, "Looks and seasons"): what can be checked without goldens.
+namespace {
+
+uint64_t leavesDrawn(const engine::LodStats& s) { return s.leaves[0] + s.leaves[1]; }
+
+} // namespace
+
+// Winter: a birch (deciduous) draws no leaf at all, a conifer keeps its needles; either way the trees
+// and their bark are drawn as in summer.
+TEST(Render, WinterLeavesDeciduousTreesBareAndKeepsConifersNeedles)
+{
+    uint32_t errorsBefore = engine::validationErrorCount();
+    for (const char* scenePath : {"tests/scenes/look_birch.json", "tests/scenes/look_conifer.json"}) {
+        SCOPED_TRACE(scenePath);
+        Fig3View view(scenePath);
+        ASSERT_TRUE(view.ready);
+        const engine::LodStats summer = view.renderer->lodStats();
+        const std::vector<uint8_t> summerPixels = view.target->pixels();
+        ASSERT_GT(leavesDrawn(summer), 0u);
+        view.renderer->setSeason(3.0f);
+        view.target->renderFrame(*view.renderer, view.camera, true);
+        const engine::LodStats winter = view.renderer->lodStats();
+        const bool conifer = std::string(scenePath).find("conifer") != std::string::npos;
+        if (conifer)
+            EXPECT_EQ(leavesDrawn(winter), leavesDrawn(summer));
+        else
+            EXPECT_EQ(leavesDrawn(winter), 0u);
+        EXPECT_EQ(winter.instances[0] + winter.instances[1], summer.instances[0] + summer.instances[1]);
+        EXPECT_NE(view.target->pixels(), summerPixels); // bare, or darker needles and dormant ground
+        // Back to summer: the same image as before, bit for bit.
+        view.renderer->setSeason(1.0f);
+        view.target->renderFrame(*view.renderer, view.camera, true);
+        EXPECT_TRUE(view.target->pixels() == summerPixels);
+    }
+    EXPECT_EQ(engine::validationErrorCount(), errorsBefore);
+}
+
+// Autumn thins a deciduous crown: fewer leaf pixels than summer and more than winter; the scene's own
+// season field gives the same image as setting it on the renderer; the same frame twice is identical.
+TEST(Render, AutumnThinsTheCrownAndRendersReproducibly)
+{
+    uint32_t errorsBefore = engine::validationErrorCount();
+    Fig3View view("tests/scenes/look_broadleaf.json");
+    ASSERT_TRUE(view.ready);
+    auto render = [&](float season) {
+        view.renderer->setSeason(season);
+        view.target->renderFrame(*view.renderer, view.camera, true);
+        return view.target->pixels();
+    };
+    // In the image's top rows (sky behind the crown; the ground, whose colour follows the season, is
+    // lower) the pixels that differ from the bare tree's image are where leaves are drawn.
+    const std::vector<uint8_t> bare = render(3.0f);
+    auto leafPixels = [&](const std::vector<uint8_t>& image) {
+        size_t n = 0;
+        for (size_t i = 0; i + 3 < image.size() * 2 / 5; i += 4)
+            n += image[i] != bare[i] || image[i + 1] != bare[i + 1] || image[i + 2] != bare[i + 2];
+        return n;
+    };
+    const size_t summer = leafPixels(render(1.0f));
+    const std::vector<uint8_t> autumn = render(2.3f);
+    EXPECT_GT(summer, 300u);
+    EXPECT_LT(leafPixels(autumn), summer * 9 / 10);
+    EXPECT_GT(leafPixels(autumn), summer / 20);
+    EXPECT_TRUE(render(2.3f) == autumn);
+    // The document's field: the same frame as the renderer's setting.
+    view.grown.scene.season = 2.3;
+    uploadScene(view.grown, *view.renderer);
+    view.target->renderFrame(*view.renderer, view.camera, true);
+    EXPECT_TRUE(view.target->pixels() == autumn);
+    EXPECT_EQ(engine::validationErrorCount(), errorsBefore);
+}
+
+// Each species' look draws its own bark and leaf: the four close-ups all differ, and a look changes no
+// tree (the same meshes are drawn, only shaded differently).
+TEST(Render, EverySpeciesLookDrawsItsOwnMaterials)
+{
+    Fig3View view("tests/scenes/look_birch.json");
+    ASSERT_TRUE(view.ready);
+    const std::vector<uint8_t> birch = view.target->pixels();
+    // The same grown tree drawn with the broadleaf look: same geometry, other bark and leaf.
+    view.grown.scene.species[0].look = scene::SpeciesLook::Broadleaf;
+    uploadScene(view.grown, *view.renderer);
+    view.target->renderFrame(*view.renderer, view.camera, true);
+    EXPECT_NE(view.target->pixels(), birch);
+    view.grown.scene.species[0].look = scene::SpeciesLook::Birch;
+    uploadScene(view.grown, *view.renderer);
+    view.target->renderFrame(*view.renderer, view.camera, true);
+    EXPECT_TRUE(view.target->pixels() == birch);
 }
