@@ -29,11 +29,13 @@ vec3 groundAlbedo(vec3 p, vec3 n, float forest, float altitude)
     // Seasons: fresh green in spring, straw in autumn, dormant grey-brown in winter.
     meadow = mix(meadow, meadow * vec3(1.25, 1.35, 0.9), frame.season.x);
     meadow = mix(meadow, vec3(0.20, 0.17, 0.08) * (0.8 + 0.4 * patches), 0.45 * frame.season.y);
-    meadow = mix(meadow, vec3(0.17, 0.15, 0.10) * (0.8 + 0.4 * patches), 0.7 * frame.season.w);
+    meadow = mix(meadow, vec3(0.12, 0.11, 0.08) * (0.8 + 0.4 * patches), 0.75 * frame.season.w);
     // Forest floor: leaf litter in brown and rust patches with darker humus, more fallen leaves in autumn.
     float litter = groundNoise(xz * 0.7 + 11.0);
     vec3 floorColor = mix(vec3(0.12, 0.08, 0.04), vec3(0.25, 0.16, 0.08), litter);
-    floorColor = mix(floorColor, vec3(0.30, 0.14, 0.05), frame.season.y * smoothstep(0.4, 0.8, litter) * 0.7);
+    floorColor = mix(floorColor, vec3(0.26, 0.14, 0.06), frame.season.y * (1.0 - 0.6 * frame.season.w) *
+                                                         smoothstep(0.4, 0.8, litter) * 0.6);
+    floorColor *= 1.0 - 0.3 * frame.season.w; // wet, dark litter in winter
     float floorShare = smoothstep(0.1, 0.7, forest + (patches - 0.5) * 0.5);
     vec3 albedo = mix(meadow, floorColor, floorShare);
     // Bare soil where the ground is steep, and in a few patches.

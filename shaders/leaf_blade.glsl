@@ -53,15 +53,18 @@ float lookHalfWidth(uint look, float s)
 // rather than shimmering away. Positive inside, in card units.
 float needleSprayDistance(float s, float ax)
 {
-    float phase = s * 24.0 - ax * 16.0;
-    float halfWidth = max(0.1, 0.5 * fwidth(phase)); // before any branch: derivatives need the quad
+    float phase = s * 14.0 - ax * 10.0;
+    // Before any branch: derivatives need the whole quad. Needles under about a pixel's spacing merge
+    // into a solid spray (no thin gaps that would read as a leaf's veins).
+    float halfWidth = max(0.12, 0.8 * fwidth(phase));
     float twig = s > -0.1 && s < 1.0 ? 0.012 - ax : -1.0;
     if (!(s > 0.0 && s < 1.0))
         return twig;
-    // A bottlebrush: needles of about the same length along the twig, shorter at both ends.
-    float outline = 0.26 * min(s * 6.0, 1.0) * (1.0 - s * s * s) - ax;
     float line = abs(fract(phase) - 0.5);
-    const float kPhasePerCard = 32.0; // |grad phase| in card units: hypot(24 / 0.85, 16)
+    // A bottlebrush: needles of about the same length along the twig, shorter at both ends; the edge is
+    // their tips, each a little longer or shorter.
+    float outline = 0.28 * min(s * 5.0, 1.0) * (1.0 - s * s * s) * (0.85 + 0.3 * line) - ax;
+    const float kPhasePerCard = 19.3; // |grad phase| in card units: hypot(14 / 0.85, 10)
     return max(twig, min(outline, (halfWidth - line) * (1.0 / kPhasePerCard)));
 }
 

@@ -107,11 +107,11 @@ float needleSprayDistance(float s, float ax, float pixel)
     const float twig = s > -0.1f && s < 1.0f ? 0.012f - ax : -1.0f;
     if (!(s > 0 && s < 1))
         return twig;
-    const float outline = 0.26f * std::min(s * 6.0f, 1.0f) * (1 - s * s * s) - ax;
-    const float phase = s * 24 - ax * 16;
+    const float phase = s * 14 - ax * 10;
     const float line = std::abs(phase - std::floor(phase) - 0.5f);
-    const float halfWidth = std::max(0.1f, 0.5f * 32.0f * pixel);
-    return std::max(twig, std::min(outline, (halfWidth - line) / 32.0f));
+    const float halfWidth = std::max(0.12f, 0.8f * 19.3f * pixel);
+    const float outline = 0.28f * std::min(s * 5.0f, 1.0f) * (1 - s * s * s) * (0.85f + 0.3f * line) - ax;
+    return std::max(twig, std::min(outline, (halfWidth - line) / 19.3f));
 }
 
 } // namespace
@@ -240,7 +240,7 @@ BarkTexel birchBark(float u, float v)
     float grain = periodicFbm(u, v, 24, 8, kBarkSalt + 64);
     float light = 0.90f + 0.10f * (grain - 0.5f);
     float r = 0.96f * light, g = 0.95f * light, b = 0.91f * light;
-    float height = 0.75f + 0.1f * grain;
+    float height = 0.8f + 0.03f * grain; // smooth skin: the relief is the marks'
     // Lenticels: one short dark horizontal dash per cell (5 around, 28 along), placed by the cell's hash.
     Cell c = cellAt(u, v, 5, 40);
     float centre = 0.25f + 0.5f * lattice(c.i, c.j, kBarkSalt + 65);
@@ -257,7 +257,7 @@ BarkTexel birchBark(float u, float v)
     r = (r * (1 - grey) + 0.55f * grey) * (1 - dark) + mark * dark;
     g = (g * (1 - grey) + 0.54f * grey) * (1 - dark) + mark * dark;
     b = (b * (1 - grey) + 0.50f * grey) * (1 - dark) + 0.9f * mark * dark;
-    height -= 0.2f * dash + 0.2f * patch * (0.6f + 0.8f * grain);
+    height -= 0.15f * dash + 0.15f * patch * (0.6f + 0.8f * grain);
     return {r, g, b, clamp01(height)};
 }
 

@@ -224,10 +224,10 @@ TEST(BarkTexture, NormalMapsAreUnitLengthAndShowTheRelief)
                 const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
                 ASSERT_NEAR(length, 1.0, 0.015) << "at " << col << ", " << row;
                 ASSERT_GT(v[2], 0.0);
-                tilted += v[2] < 0.97;
+                tilted += v[2] < 0.995;
                 ASSERT_EQ(alphaAt(normals, col, row), 255);
             }
-        EXPECT_GT(tilted, size_t(n * n / 20));
+        EXPECT_GT(tilted, size_t(n * n / 50));
     }
 }
 

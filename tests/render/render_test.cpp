@@ -612,6 +612,8 @@ TEST(Render, WinterLeavesDeciduousTreesBareAndKeepsConifersNeedles)
         SCOPED_TRACE(scenePath);
         Fig3View view(scenePath);
         ASSERT_TRUE(view.ready);
+        view.renderer->forceLod(0); // the tree's own leaves (at 320 x 180 it would be an impostor)
+        view.target->renderFrame(*view.renderer, view.camera, true);
         const engine::LodStats summer = view.renderer->lodStats();
         const std::vector<uint8_t> summerPixels = view.target->pixels();
         ASSERT_GT(leavesDrawn(summer), 0u);

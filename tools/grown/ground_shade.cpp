@@ -4,6 +4,11 @@
 #include <cmath>
 
 namespace sylva {
+namespace {
+
+constexpr float kCrownRadius = 3.0f; // metres: the shipped species' crowns are 2.5 to 7.5 m wide
+
+} // namespace
 
 GroundShade makeGroundShade(const GrownScene& grown, const TerrainMesh& terrain)
 {
@@ -24,13 +29,13 @@ GroundShade makeGroundShade(const GrownScene& grown, const TerrainMesh& terrain)
     const float x0 = terrain.positions.front().x, z0 = terrain.positions.front().z;
     const float dx = (terrain.positions.back().x - x0) / float(std::max(terrain.cellsX, 1));
     const float dz = (terrain.positions.back().z - z0) / float(std::max(terrain.cellsZ, 1));
-    if (!(dx > 0) || !(dz > 0) || grown.results.empty())
+    if (!(dx > 0) || !(dz > 0))
         return shade;
     for (size_t t = 0; t < grown.trees.size(); ++t) {
-        const growth::TreeResult& r = grown.results[grown.resultOfTree[t]];
-        const float scale = grown.trees[t].scale;
-        // The crown's radius: half its mean width; the floor fades out to 1.4 times that.
-        const float radius = 0.25f * ((r.boundsMax.x - r.boundsMin.x) + (r.boundsMax.z - r.boundsMin.z)) * scale;
+        // A typical crown's radius at the tree's scale, not its grown bounds: a tree regrown in the
+        // window (Renderer::updateTreeMesh) then leaves the ground as a whole upload would draw it.
+        // The floor fades out to 1.4 times that.
+        const float radius = kCrownRadius * grown.trees[t].scale;
         if (!(radius > 0))
             continue;
         const float cx = float(grown.trees[t].position.x), cz = float(grown.trees[t].position.z);

@@ -11,11 +11,13 @@
 namespace sylva {
 
 struct GroundShade {
-    std::vector<float> forest;   // per vertex, [0, 1]: canopy cover, 1 under a crown, fading out past its rim
+    std::vector<float> forest;   // per vertex, [0, 1]: canopy cover, 1 within a typical crown's radius of a
+                                 // trunk (3 m at scale 1), fading out past its rim
     std::vector<float> altitude; // per vertex, [0, 1]: 0 at the lowest vertex, 1 at the highest
 };
 
-// Pure; O(vertices + trees x the vertices under a crown).
+// From the trees' places and scales only, so a regrown tree does not change the ground. Pure;
+// O(vertices + trees x the vertices under a crown).
 GroundShade makeGroundShade(const GrownScene& grown, const TerrainMesh& terrain);
 
 } // namespace sylva
