@@ -8,7 +8,7 @@
 // (blade and vein) encoded there; the fragment stage draws the blade and mixes them.
 layout(location = 0) out vec4 outUvBlade;  // xy uv, zw encoded blade colour rg
 layout(location = 1) out vec4 outBladeVein; // x blade b, yzw encoded vein colour
-layout(location = 2) flat out uint outMesh; // the tree mesh (its drawn blade, if any)
+layout(location = 2) flat out uint outMesh; // leafShapeCode(): the tree mesh and its leaf shape
 
 // Crown self-occlusion: a leaf deep inside its crown (near the middle of the mesh's bounds, whose upper
 // part holds the crown) and low in it sees less sky; 1 on the crown's hull.
@@ -45,7 +45,7 @@ void main()
     vec3 vein = min(blade * kVeinOverBlade, vec3(1.0));
     outUvBlade = vec4(c.uv, blade.rg);
     outBladeVein = vec4(blade.b, vein);
-    outMesh = c.mesh;
+    outMesh = leafShapeCode(c.mesh);
     mat4 viewProj = draw.pass == kPassCapture ? draw.captureViewProj : frame.viewProj;
     gl_Position = viewProj * vec4(c.world, 1.0);
 }

@@ -45,7 +45,8 @@ float lookHalfWidth(uint look, float s)
         return w * (1.0 - 0.04 * abs(2.0 * fract(s * 16.0) - 1.0));
     }
     float w = 2.18 * s * (1.0 - s) * (1.0 - 0.73 * s);
-    return w * (0.68 + 0.32 * abs(sin(3.14159265 * s * 4.5))); // lobes between rounded sinuses
+    float f = fract(s * 4.5);
+    return w * (0.68 + 1.28 * f * (1.0 - f)); // lobes (parabolic arches) between sinuses
 }
 
 // A conifer's card is a spray: a twig along the midline with needles slanting toward its tip, inside a
@@ -70,15 +71,15 @@ float needleSprayDistance(float s, float ax)
 
 // Signed distance across the card to the blade's (or the stalk's) edge, positive inside; s the
 // fraction along the blade, ax the distance from the midrib. `mesh` the leaf's tree mesh.
-float leafBladeDistance(vec2 uv, uint mesh, out float s, out float ax)
+float leafBladeDistance(vec2 uv, uint code, out float s, out float ax)
 {
     ax = abs(uv.x - 0.5);
     float t = 1.0 - uv.y;
     s = (t - kBladeBase) * (1.0 / (kBladeTip - kBladeBase));
     float halfWidth;
-    uint look = meshLook(mesh);
-    if (meshInfos[mesh].boundsMax.w > 0.5) {
-        halfWidth = drawnHalfWidth(mesh, s);
+    uint look = code >> 24;
+    if (look == kShapeDrawn) {
+        halfWidth = drawnHalfWidth(code & 0xffffffu, s);
     } else if (look == kLookConifer) {
         return needleSprayDistance(s, ax);
     } else {
@@ -105,9 +106,9 @@ float leafVeinAmount(float s, float ax)
 }
 
 // leafVeinAmount() for a look: a conifer's spray has no veins (its twig is drawn as the blade is).
-float leafVeinAmountFor(uint mesh, float s, float ax)
+float leafVeinAmountFor(uint code, float s, float ax)
 {
-    return meshLook(mesh) == kLookConifer && meshInfos[mesh].boundsMax.w < 0.5 ? 0.0 : leafVeinAmount(s, ax);
+    return (code >> 24) == kLookConifer ? 0.0 : leafVeinAmount(s, ax);
 }
 
 // The blade darkens toward its rim; a factor on encoded colour, as the texture's design applied it.

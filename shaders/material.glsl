@@ -9,6 +9,16 @@ const uint kLookBroadleaf = 0u, kLookBirch = 1u, kLookConifer = 2u, kLookPoplar 
 
 uint meshLook(uint mesh) { return uint(meshInfos[mesh].look.x); }
 
+// What the leaf fragment stages need of a mesh, packed into one flat varying so that they read no
+// buffer per fragment: the mesh (low 24 bits, for a drawn blade's stations) and its leaf shape (high 8
+// bits: its look, or kShapeDrawn for a drawn blade).
+const uint kShapeDrawn = 15u;
+
+uint leafShapeCode(uint mesh)
+{
+    return mesh | ((meshInfos[mesh].boundsMax.w > 0.5 ? kShapeDrawn : meshLook(mesh)) << 24);
+}
+
 // The bark texture array's layer of a look: ground cover's stems use broadleaf's.
 float barkLayer(uint look) { return look >= kLookGroundCover ? 0.0 : float(look); }
 

@@ -98,7 +98,8 @@ float lookHalfWidth(TreeLook look, float s)
     if (look == TreeLook::Poplar)
         return 2.4f * s * (1 - s) * (1 - s) * (1 - 0.04f * tooth(s * 16));
     const float w = 2.18f * s * (1 - s) * (1 - 0.73f * s);
-    return w * (0.68f + 0.32f * std::abs(std::sin(std::numbers::pi_v<float> * s * 4.5f)));
+    const float f = s * 4.5f - std::floor(s * 4.5f);
+    return w * (0.68f + 1.28f * f * (1 - f));
 }
 
 // shaders/leaf_blade.glsl's needleSprayDistance at a needle width of a texel or more.
@@ -146,8 +147,10 @@ Image makeLeafTexture(int size, std::span<const float> blade, TreeLook look)
                     halfWidth = kHalfWidth * std::sin(kPi * std::pow(s, 0.8f)) * (1.0f - 0.25f * s);
                     float tooth = std::abs(2.0f * (s * 18.0f - std::floor(s * 18.0f)) - 1.0f); // serration
                     halfWidth *= 1.0f - 0.035f * tooth;
-                    if (look == TreeLook::Broadleaf) // the drawn lobes (leaf_blade.glsl)
-                        halfWidth *= 0.68f + 0.32f * std::abs(std::sin(kPi * s * 4.5f));
+                    if (look == TreeLook::Broadleaf) { // the drawn lobes (leaf_blade.glsl)
+                        const float f = s * 4.5f - std::floor(s * 4.5f);
+                        halfWidth *= 0.68f + 1.28f * f * (1 - f);
+                    }
                 } else {
                     halfWidth = lookHalfWidth(look, s);
                 }

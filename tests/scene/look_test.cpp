@@ -1,5 +1,7 @@
 // Looks and seasons (scenes/README.md, "Looks and seasons"): a species' "look" and the scene's "season"
 // load, save back as written, are refused with their pointer when bad, and change no tree.
+#include "growth/scene/command_json.h"
+#include "growth/scene/edit_command.h"
 #include "growth/scene/expand.h"
 #include "growth/scene/scene_load.h"
 #include "growth/scene/scene_save.h"
@@ -84,6 +86,41 @@ TEST(Looks, LookAndSeasonChangeNoTree)
     ASSERT_TRUE(a.errors.empty() && b.errors.empty());
     ASSERT_EQ(a.trees.size(), b.trees.size());
     EXPECT_TRUE(scene::changedTrees(a.trees, b.trees).empty());
+}
+
+// setSeason: a scene-wide edit that touches no tree, undone by its Restore step, refused out of range
+// (the Document unchanged), and written to and read from scripts as it was given.
+TEST(Looks, SetSeasonIsAnEditThatTouchesNoTree)
+{
+    scene::LoadResult loaded = scene::parseScene(sceneWith("", ""), "mem.json");
+    ASSERT_TRUE(loaded.scene) << firstError(loaded);
+    scene::Scene doc = *loaded.scene;
+    const scene::Scene before = doc;
+    scene::ApplyResult r = scene::applyCommand(doc, scene::SetSeason{2.5});
+    ASSERT_TRUE(r.ok) << r.error.reason;
+    EXPECT_TRUE(r.wholeScene);
+    EXPECT_TRUE(r.touched.empty());
+    EXPECT_EQ(doc.season, 2.5);
+    scene::revert(doc, r.revert);
+    EXPECT_TRUE(doc == before);
+    for (double bad : {-0.5, 3.01}) {
+        scene::ApplyResult refused = scene::applyCommand(doc, scene::SetSeason{bad});
+        EXPECT_FALSE(refused.ok) << bad;
+        EXPECT_EQ(refused.error.pointer, "/season");
+        EXPECT_TRUE(doc == before);
+    }
+    scene::Script script;
+    script.steps.push_back({scene::ScriptStep::Kind::Apply, scene::SetSeason{0.75}, ""});
+    script.steps.push_back({scene::ScriptStep::Kind::Apply, scene::SetSeason{}, ""});
+    scene::ScriptLoadResult back = scene::parseScript(scene::serializeScript(script), "s.json", doc);
+    ASSERT_TRUE(back.script) << (back.errors.empty() ? "" : back.errors[0].reason);
+    ASSERT_EQ(back.script->steps.size(), 2u);
+    EXPECT_TRUE(back.script->steps[0].command == scene::Command(scene::SetSeason{0.75}));
+    EXPECT_TRUE(back.script->steps[1].command == scene::Command(scene::SetSeason{}));
+    scene::ScriptLoadResult badScript = scene::parseScript(
+        R"({"format": "sylva-script", "version": 1, "commands": [{"op": "setSeason", "season": 7}]})", "s.json", doc);
+    ASSERT_FALSE(badScript.errors.empty());
+    EXPECT_EQ(badScript.errors[0].pointer, "/commands/0/season");
 }
 
 } // namespace
