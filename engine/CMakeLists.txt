@@ -16,6 +16,7 @@ add_library(sylva_engine STATIC
   renderer_impostors.cpp
   renderer_pipelines.cpp
   lod.cpp
+  sky_model.cpp
   headless.cpp
 )
 target_include_directories(sylva_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -2,6 +2,7 @@
 // the terrain, overlay lines, the camera and the light. Nothing here knows how trees are grown.
 #pragma once
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -83,6 +84,16 @@ struct Camera {
 
 enum class LeafMode : uint32_t { Axis = 0, Facing = 1, Card = 2 };
 
+// Wind (shaders/wind.glsl): strength 0 draws exactly as no wind.
+struct WindDesc {
+    float strength = 0;             // 0 still, 1 a fresh breeze, 3 a gale
+    glm::vec2 direction{0, 1};      // (x, z) the wind blows toward; normalized by the renderer
+    float gusts = 0.5f;             // share of the strength in gusts, [0, 1]
+    float gustSpeed = 6;            // m/s, downwind
+    float gustLength = 40;          // metres between gust fronts
+    bool operator==(const WindDesc&) const = default;
+};
+
 struct Lighting {
     glm::vec3 sunDirection{0.4f, 0.8f, 0.3f}; // toward the sun; normalized by the renderer
     glm::vec3 sunColor{2.1f, 1.95f, 1.75f};
@@ -91,6 +102,11 @@ struct Lighting {
     float fogDensity = 0.004f;                // per metre
     bool shadows = true;
     LeafMode leafMode = LeafMode::Axis;
+    WindDesc wind;
+    // The Preetham sky (shaders/sky_model.glsl) instead of the horizon-to-zenith gradient; skyLighting()
+    // (sky_model.h) sets the sun's colour and the gradient's ends to match it.
+    bool skyModel = false;
+    float turbidity = 3;
 };
 
 struct FrameStats {

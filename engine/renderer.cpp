@@ -23,7 +23,7 @@ namespace engine {
 using namespace detail;
 
 // The std140/std430 layouts the shaders expect (shaders/interop.h).
-static_assert(sizeof(shader::FrameUniforms) == 3 * 64 + 9 * 16);
+static_assert(sizeof(shader::FrameUniforms) == 3 * 64 + 17 * 16);
 static_assert(offsetof(shader::FrameUniforms, cameraPosition) == 192);
 static_assert(offsetof(shader::FrameUniforms, atlasParams) == 192 + 8 * 16);
 static_assert(sizeof(shader::TreeInstance) == 64);
@@ -721,6 +721,8 @@ void Renderer::setLighting(const Lighting& lighting)
     glm::vec3 sun = glm::normalize(lighting.sunDirection);
     bool changed = sun != lighting_.sunDirection || lighting.shadows != lighting_.shadows ||
                    lighting.leafMode != lighting_.leafMode || lighting.sunColor != lighting_.sunColor;
+    if (lighting.wind != lighting_.wind && options_.windShadowHz > 0)
+        shadowDirty_ = true; // the map may hold a swayed pose
     lighting_ = lighting;
     lighting_.sunDirection = sun;
     if (changed) {

@@ -53,6 +53,10 @@ struct RendererOptions {
     // Ground cover shorter than this on screen is thinned: a fraction (pixels / this)^2 of it is drawn,
     // grown by up to kCoverMaxGrowth to keep its cover (docs/renderer.md, "Ground cover").
     float coverFullPixels = 10.0f;
+    // With wind, how often a second the shadow map is re-rendered to follow the sway (at the animation
+    // time's ticks, so headless renders stay reproducible); 0 keeps the rest pose's map, which swaying
+    // surfaces read at their rest positions (docs/renderer.md, "Wind").
+    float windShadowHz = 0.0f;
 };
 
 struct LodStats {
@@ -119,6 +123,9 @@ public:
     bool updateGroundCover(std::span<const GroundCoverMeshDesc> meshes, std::span<const TreeInstanceDesc> instances);
     void setTerrain(const TerrainDesc& terrain);
     void setLighting(const Lighting& lighting);
+    // The animation time, seconds (the wind's): from the frame count and time step headless, the frame
+    // clock in the window. Never read from a clock here.
+    void setTime(double seconds) { time_ = seconds; }
     // Overlay lines for frame slot `slot` (pairs of vertices; drawn on top of the scene, depth-tested).
     void setLines(uint32_t slot, std::span<const LineVertex> vertices);
     void setOverlaysVisible(bool visible) { overlaysVisible_ = visible; }
@@ -230,6 +237,7 @@ private:
     void drawTrees(VkCommandBuffer cmd, VkBuffer barkCommands, uint32_t barkCount, VkBuffer leafCommands,
                    uint32_t leafCount, uint32_t pass);
     shader::FrameUniforms frameUniforms(const Camera& camera, float aspect, uint32_t viewportHeight) const;
+    void windAndSkyUniforms(shader::FrameUniforms& u) const; // the wind's and the sky model's block
 
     const Device& device_;
     RendererOptions options_;
@@ -311,6 +319,8 @@ private:
     glm::mat4 lightViewProj_{1};
     bool shadowDirty_ = true;
     bool shadowInitialized_ = false;
+    double time_ = 0;
+    int64_t windShadowTick_ = -1; // the windShadowHz tick the shadow map was rendered at
 };
 
 } // namespace engine

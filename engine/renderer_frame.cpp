@@ -1,6 +1,7 @@
 // Per frame: uploads, culling and level selection, the shadow pass, and the passes into the target.
 #include "renderer_internal.h"
 #include "look_at.h"
+#include "sky_model.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -351,6 +352,23 @@ void Renderer::renderShadowMap(VkCommandBuffer cmd, uint32_t slot)
     shadowDirty_ = false;
 }
 
+void Renderer::windAndSkyUniforms(shader::FrameUniforms& u) const
+{
+    // Zero unless on: strength 0 gives the same uniforms, and so the same pixels, as no wind.
+    const WindDesc& w = lighting_.wind;
+    if (w.strength > 0) {
+        glm::vec2 d = glm::length(w.direction) > 1e-6f ? glm::normalize(w.direction) : glm::vec2(0, 1);
+        u.wind = glm::vec4(d, w.strength, float(time_));
+        u.gusts = glm::vec4(w.gusts, w.gustSpeed, 1.0f / std::max(w.gustLength, 1e-3f), options_.windShadowHz > 0 ? 1.0f : 0.0f);
+    }
+    if (lighting_.skyModel) {
+        const PerezSky sky = perezSky(lighting_.sunDirection, lighting_.turbidity);
+        for (int k = 0; k < 5; ++k)
+            u.skyPerez[k] = sky.perez[k];
+        u.skyZenithYxy = sky.zenithYxy;
+    }
+}
+
 shader::FrameUniforms Renderer::frameUniforms(const Camera& camera, float aspect, uint32_t viewportHeight) const
 {
     shader::FrameUniforms u{};
@@ -367,6 +385,7 @@ shader::FrameUniforms Renderer::frameUniforms(const Camera& camera, float aspect
     u.skyZenith = glm::vec4(lighting_.skyZenith, 0);
     u.shadowParams = glm::vec4(1.0f / float(shadowMap_.width), 0.0005f, 0, 0);
     u.atlasParams = glm::vec4(float(atlasPerRow_), float(atlasRows_), float(cellHeight_), float(viewportHeight));
+    windAndSkyUniforms(u);
     return u;
 }
 
@@ -396,6 +415,12 @@ FrameStats Renderer::record(VkCommandBuffer cmd, const RenderTarget& target, con
         }
         if (glm::length(centre - shadowCentre_) > 0.25f * radius || radius != shadowRadius_)
             shadowDirty_ = true;
+        // Shadows that follow the wind's sway: re-rendered at each windShadowHz tick of the animation time.
+        if (lighting_.wind.strength > 0 && options_.windShadowHz > 0) {
+            const int64_t tick = int64_t(std::floor(time_ * double(options_.windShadowHz)));
+            shadowDirty_ = shadowDirty_ || tick != windShadowTick_;
+            windShadowTick_ = tick;
+        }
         if (shadowDirty_) {
             shadowCentre_ = centre;
             shadowRadius_ = radius;

@@ -6,6 +6,8 @@
 // tree's cell of the impostor atlas (a capture of its reduced mesh, lit by the sun).
 layout(std430, set = 0, binding = kBindingInstances) readonly buffer Instances { TreeInstance instances[]; };
 layout(std430, set = 0, binding = kBindingMeshes) readonly buffer Meshes { MeshInfo meshes[]; };
+#define SYLVA_MESHES
+#include "wind.glsl"
 
 layout(location = 0) out vec2 outUv;
 // The fog per corner (a far tree's card spans little of its range). The atlas holds encoded colours;
@@ -32,6 +34,8 @@ void main()
     vec3 toEye = frame.cameraPosition.xyz - centre;
     vec3 right = normalize(cross(vec3(0, 1, 0), vec3(toEye.x, 0, toEye.z) + vec3(1e-5, 0, 0)));
     vec3 world = centre + right * ((corner.x - 0.5) * 2.0 * halfWidth) + vec3(0, corner.y * (hi.y - lo.y) * scale, 0);
+    if (windOn())
+        world = windBend(windTree(inst), world); // the card leans with the trunk (wind.glsl)
 
     float cell = mesh.boundsMin.w;
     float perRow = frame.atlasParams.x, rows = frame.atlasParams.y;

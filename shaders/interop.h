@@ -55,6 +55,12 @@ struct FrameUniforms {
     vec4 shadowParams;     // x = 1 / shadow map size, y = depth bias, zw unused
     vec4 atlasParams;      // x = impostor cells per atlas row, y = atlas rows, z = cell height and
                            // w = viewport height, pixels
+    // Wind and the sky model (shaders/wind.glsl, shaders/sky_model.glsl): all zero when off.
+    vec4 wind;             // xy = unit direction blown toward (x, z), z = strength, w = time, seconds
+    vec4 gusts;            // x = share in gusts, y = gust speed m/s, z = 1 / gust length m, w = 1 when
+                           // the shadow pass follows the sway
+    vec4 skyPerez[5];      // Perez coefficients A..E for (Y, x, y) in xyz; [0].w = 1 with the sky model
+    vec4 skyZenithYxy;     // xyz = zenith (Y, x, y) over F(0, sun), Y times the exposure; w unused
 };
 
 // Per drawn tree. std430.

@@ -16,7 +16,7 @@ void main()
     vec3 eye = normalize(frame.cameraPosition.xyz - c.world);
     vec3 n = dot(c.normal, eye) < 0.0 ? -c.normal : c.normal;
     vec3 sun = frame.sunDirection.xyz;
-    float visibility = sunVisibility(lightSpace(c.world, n));
+    float visibility = sunVisibility(lightSpace(windShadowPoint(c.rest, c.world), n));
     // Wrapped diffuse for the side facing the sun, translucency for light coming through the blade.
     float diffuse = max(dot(n, sun) * 0.6 + 0.4, 0.0);
     float through = max(dot(-eye, sun), 0.0);

@@ -3,6 +3,7 @@
 // points at the tree's first leaf), gl_InstanceIndex the tree instance.
 layout(std430, set = 0, binding = kBindingInstances) readonly buffer Instances { TreeInstance instances[]; };
 layout(std430, set = 0, binding = kBindingLeaves) readonly buffer Leaves { uint leafWords[]; };
+#include "wind.glsl"
 
 // The mesh this leaf belongs to (its MeshInfo holds a drawn blade, leaf_blade.glsl), for the fragment
 // stage: the capture pass draws one mesh through a shared instance, so it names the mesh itself.
@@ -18,6 +19,7 @@ const vec3 kVeinOverBlade = vec3(0.93 / 0.78, 0.96 / 0.88, 0.80 / 0.66); // enco
 
 struct LeafCorner {
     vec3 world;
+    vec3 rest;   // the corner without wind (wind.glsl: where it reads the shadow map)
     vec3 normal;
     vec2 uv;     // x across the card, y from the tip's end (0) to the stalk's (1)
     vec4 color;  // the leaf's tint
@@ -43,6 +45,14 @@ LeafCorner leafCorner(vec3 toward, bool screenAligned)
     TreeInstance inst = instances[gl_InstanceIndex];
     float scale = inst.positionScale.w;
     vec3 world = rotateByQuaternion(inst.rotation, position * scale) + inst.positionScale.xyz;
+    // Wind: the leaf moves with the point of its branch it grows from, and flutters about its stalk.
+    vec3 anchor = world;
+    float flutter = 0.0;
+    if (windOn()) {
+        WindTree w = windTree(inst);
+        world = windDisplace(w, world);
+        flutter = windFlutter(w, leaf);
+    }
     vec3 stalk = rotateByQuaternion(inst.rotation, rotateByQuaternion(q, vec3(0, 1, 0)));
     vec3 blade = rotateByQuaternion(inst.rotation, rotateByQuaternion(q, vec3(0, 0, 1)));
 
@@ -66,6 +76,9 @@ LeafCorner leafCorner(vec3 toward, bool screenAligned)
     float s = size * scale * inst.params.x;
     LeafCorner c;
     c.world = world + (xAxis * corner.x + yAxis * corner.y) * s;
+    c.rest = anchor + (xAxis * corner.x + yAxis * corner.y) * s;
+    if (flutter != 0.0)
+        c.world += normal * (flutter * corner.y * s);
     c.normal = normal;
     c.uv = vec2(corner.x + 0.5, 1.0 - corner.y);
     c.color = unpackUnorm4x8(leafWords[base + 8u]);

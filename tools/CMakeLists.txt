@@ -50,6 +50,7 @@ add_library(sylva_app STATIC
   view/sketch_tool.cpp
   view/ground_pick.cpp
   view/ecosystem_tool.cpp
+  view/weather_panel.cpp
   view/species_panel.cpp
   view/keyboard.cpp
   view/key_bindings.cpp

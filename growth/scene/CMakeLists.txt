@@ -29,6 +29,8 @@ add_library(sylva_scene STATIC
   species_commands.cpp
   species_preset.cpp
   understory_commands.cpp
+  weather_json.cpp
+  weather_commands.cpp
   edit_history.cpp
   command_json.cpp
   scatter_plan.cpp

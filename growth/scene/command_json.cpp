@@ -13,6 +13,7 @@
 #include "species_commands.h"
 #include "tree_reader.h"
 #include "understory_json.h"
+#include "weather_json.h"
 
 #include <filesystem>
 #include <new>
@@ -498,6 +499,40 @@ private:
         return ok;
     }
 
+    // The wind and sky commands: the whole object as the scene holds it, or null for none.
+    template <class T, class ReadFn>
+    bool weatherCommand(const Json& j, const std::string& ptr, const char* name, ReadFn readValue, std::optional<T>& out)
+    {
+        r_.object(j, ptr, {"op", name});
+        return r_.field(j, ptr, name, true, [&](const Json& v, const std::string& p) {
+            if (v.is_null()) {
+                out.reset();
+                return true;
+            }
+            T value;
+            if (!readValue(r_, v, p, value))
+                return false;
+            out = value;
+            return true;
+        });
+    }
+
+    bool setWind(const Json& j, const std::string& ptr, Command& out)
+    {
+        SetWind c;
+        bool ok = weatherCommand(j, ptr, "wind", detail::readWind, c.wind);
+        out = c;
+        return ok;
+    }
+
+    bool setSky(const Json& j, const std::string& ptr, Command& out)
+    {
+        SetSky c;
+        bool ok = weatherCommand(j, ptr, "sky", detail::readSky, c.sky);
+        out = c;
+        return ok;
+    }
+
     struct CommandReader {
         const char* op;
         bool (ScriptReader::*read)(const Json&, const std::string&, Command&);
@@ -531,6 +566,7 @@ std::span<const ScriptReader::CommandReader> ScriptReader::commandReaders()
         {"setUnderstoryLayer", &ScriptReader::setUnderstoryLayer},
         {"deleteUnderstoryLayer", &ScriptReader::deleteUnderstoryLayer},
         {"understoryStroke", &ScriptReader::understoryStroke},
+        {"setWind", &ScriptReader::setWind},           {"setSky", &ScriptReader::setSky},
     };
     return readers;
 }
@@ -668,6 +704,8 @@ Out commandJson(const Command& command)
                        o["layer"] = c.layer;
                        o["stroke"] = detail::coverStrokeJson(c.stroke);
                    },
+                   [&](const SetWind& c) { o["wind"] = c.wind ? detail::windJson(*c.wind) : Out(nullptr); },
+                   [&](const SetSky& c) { o["sky"] = c.sky ? detail::skyJson(*c.sky) : Out(nullptr); },
                },
                command);
     return o;

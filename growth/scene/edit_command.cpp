@@ -9,6 +9,7 @@
 #include "terrain.h"
 #include "terrain_commands.h"
 #include "understory_commands.h"
+#include "weather_commands.h"
 
 #include "growth/sketch/sketch_camera.h"
 #include "growth/sketch/leaf_shape.h"
@@ -132,6 +133,8 @@ public:
                                     [&](const SetUnderstoryLayer& c) { return done(detail::setUnderstoryLayer(scene_, c, result_.revert)); },
                                     [&](const DeleteUnderstoryLayer& c) { return done(detail::deleteUnderstoryLayer(scene_, c, result_.revert)); },
                                     [&](const UnderstoryStroke& c) { return done(detail::understoryStroke(scene_, c, result_.revert)); },
+                                    [&](const SetWind& c) { return done(detail::setWind(scene_, c, result_.revert)); },
+                                    [&](const SetSky& c) { return done(detail::setSky(scene_, c, result_.revert)); },
                                 },
                                 command);
         if (!result_.ok)
@@ -378,6 +381,8 @@ const char* commandName(const Command& command)
                           [](const SetUnderstoryLayer&) { return "setUnderstoryLayer"; },
                           [](const DeleteUnderstoryLayer&) { return "deleteUnderstoryLayer"; },
                           [](const UnderstoryStroke&) { return "understoryStroke"; },
+                          [](const SetWind&) { return "setWind"; },
+                          [](const SetSky&) { return "setSky"; },
                       },
                       command);
 }
@@ -395,6 +400,8 @@ std::optional<uint32_t> commandTree(const Command& command)
                           [](const SetUnderstoryLayer&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const DeleteUnderstoryLayer&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const UnderstoryStroke&) -> std::optional<uint32_t> { return std::nullopt; },
+                          [](const SetWind&) -> std::optional<uint32_t> { return std::nullopt; },
+                          [](const SetSky&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const BrushStroke&) -> std::optional<uint32_t> { return std::nullopt; },
                           [](const auto& c) -> std::optional<uint32_t> {
                               if constexpr (isSpeciesCommand<std::decay_t<decltype(c)>>)

@@ -202,6 +202,19 @@ struct UnderstoryStroke {
     bool operator==(const UnderstoryStroke&) const = default;
 };
 
+// Scene-wide wind and sky commands (weather_commands.cpp): how the scene is drawn changes, no tree does.
+// Replaces the scene's wind (nullopt: no wind).
+struct SetWind {
+    std::optional<Wind> wind;
+    bool operator==(const SetWind&) const = default;
+};
+
+// Replaces the scene's sky and time of day (nullopt: the sun along `light`, the fixed gradient sky).
+struct SetSky {
+    std::optional<Sky> sky;
+    bool operator==(const SetSky&) const = default;
+};
+
 // A camera given in world metres as tree `tree` sees it (tree-local: the inverse of the placement the
 // renderer applies: base on the terrain, rotation about +Y, uniform scale). What SketchEdit does with
 // its camera; the window uses it to preview what a stroke will do.
@@ -214,7 +227,7 @@ const char* sketchOpName(SketchOp op);
 using Command = std::variant<SetVolume, MoveVolume, SetVolumeParams, AddVolume, DeleteVolume, SetTreeSeed, AddTree,
                              DeleteTree, SketchEdit, SetTerrain, TerrainStroke, AddSpecies, SetSpecies, RenameSpecies,
                              DeleteSpecies, DeriveSpecies, BrushStroke, PlaceTree, SetUnderstoryLayer,
-                             DeleteUnderstoryLayer, UnderstoryStroke>;
+                             DeleteUnderstoryLayer, UnderstoryStroke, SetWind, SetSky>;
 
 // The command's name in scripts ("setVolume", ...).
 const char* commandName(const Command& command);

@@ -9,6 +9,7 @@
 
 #include "growth/sketch/sketch_tree.h"
 #include "understory_layer.h"
+#include "weather.h"
 
 #include <array>
 #include <cstdint>
@@ -264,6 +265,10 @@ struct Scene {
     std::vector<Scatter> scatter;
     std::vector<UnderstoryLayer> understory; // ground cover (understory_layer.h); empty: none
     std::vector<Stroke> paint; // brush strokes, applied in order
+    // How the scene is drawn (weather.h), never how it grows: none means no wind, and the sun along
+    // `light` with the fixed gradient sky.
+    std::optional<Wind> wind;
+    std::optional<Sky> sky;
     bool operator==(const Scene&) const = default;
 };
 

@@ -4,6 +4,7 @@
 #include "paint_json.h"
 #include "tree_reader.h"
 #include "understory_json.h"
+#include "weather_json.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +28,7 @@ public:
         if (!readHeader(r_, root, "sylva-scene", kSceneFormatVersion, &version_))
             return;
         r_.object(root, "", {"format", "version", "seed", "branchBudget", "light", "terrain", "cameras", "species",
-                             "trees", "scatter", "understory", "paint"});
+                             "trees", "scatter", "understory", "paint", "wind", "sky"});
         r_.field(root, "", "seed", false, [&](const Json& v, const std::string& p) { return r_.u64(v, p, scene_.seed); });
         r_.field(root, "", "branchBudget", false,
                  [&](const Json& v, const std::string& p) { return r_.integer(v, p, 1, kMaxBudget, scene_.branchBudget); });
@@ -42,6 +43,8 @@ public:
             return readUnderstory(r_, v, p, scene_.terrain, scene_.understory);
         });
         r_.field(root, "", "paint", false, [&](const Json& v, const std::string& p) { return readPaint(v, p); });
+        r_.optional(root, "", "wind", scene_.wind, [&](const Json& v, const std::string& p, Wind& w) { return readWind(r_, v, p, w); });
+        r_.optional(root, "", "sky", scene_.sky, [&](const Json& v, const std::string& p, Sky& s) { return readSky(r_, v, p, s); });
         checkIds();
     }
 

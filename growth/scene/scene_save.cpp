@@ -8,6 +8,7 @@
 #include "sketch_json.h"
 #include "terrain_json.h"
 #include "understory_json.h"
+#include "weather_json.h"
 
 #include <nlohmann/json.hpp>
 
@@ -187,6 +188,10 @@ Json toJson(const Scene& s, const std::optional<PresetFolders>& folders = std::n
             ps.push_back(detail::strokeJson(st));
         o["paint"] = std::move(ps);
     }
+    if (s.wind)
+        o["wind"] = detail::windJson(*s.wind);
+    if (s.sky)
+        o["sky"] = detail::skyJson(*s.sky);
     return o;
 }
 

@@ -4,7 +4,7 @@
 # before committing it).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-add_executable(render_tests render_test.cpp vertical_camera_test.cpp image_compare.cpp)
+add_executable(render_tests render_test.cpp vertical_camera_test.cpp weather_render_test.cpp image_compare.cpp)
 target_link_libraries(render_tests PRIVATE sylva_app GTest::gtest PkgConfig::STB)
 target_compile_definitions(render_tests PRIVATE SYLVA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 SYLVA_RENDER_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")

@@ -52,6 +52,7 @@ void timeIdle(RenderSession& s, int frames, RenderTimes& t)
     for (int i = 0; i < 2; ++i)
         s.target->renderFrame(*s.renderer, s.camera, false);
     for (int f = 0; f < frames; ++f) {
+        s.renderer->setTime(double(f) / 60.0); // the wind moves as it would at 60 fps
         t0 = BenchClock::now();
         t.stats = s.target->renderFrame(*s.renderer, s.camera, false);
         t.idle.push_back(millisecondsSince(t0));

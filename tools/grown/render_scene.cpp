@@ -3,6 +3,8 @@
 #include "grown/ground_cover.h"
 #include "grown/terrain_mesh.h"
 
+#include "engine/sky_model.h"
+
 #include "growth/scene/scene.h"
 
 #include <glm/geometric.hpp>
@@ -118,10 +120,29 @@ std::vector<engine::TreeInstanceDesc> sceneInstances(const GrownScene& grown)
 
 engine::Lighting sceneLighting(const GrownScene& grown)
 {
+    engine::Lighting l = lightLighting(grown.scene);
+    applyWindAndSky(grown.scene, l);
+    return l;
+}
+
+engine::Lighting lightLighting(const scene::Scene& doc)
+{
     engine::Lighting l;
-    const scene::Vec3& d = grown.scene.light.direction;
+    const scene::Vec3& d = doc.light.direction;
     l.sunDirection = glm::normalize(glm::vec3(float(d[0]), float(d[1]), float(d[2])));
     return l;
+}
+
+void applyWindAndSky(const scene::Scene& doc, engine::Lighting& l)
+{
+    l.wind = {};
+    if (const std::optional<scene::Wind>& w = doc.wind) {
+        const float a = float(w->direction * M_PI / 180);
+        l.wind = {.strength = float(w->strength), .direction = {std::sin(a), std::cos(a)}, .gusts = float(w->gusts),
+                  .gustSpeed = float(w->gustSpeed), .gustLength = float(w->gustLength)};
+    }
+    if (const std::optional<scene::Sky>& s = doc.sky)
+        engine::applySkyModel(l, engine::sunDirectionAt(s->timeOfDay, s->latitude, s->dayOfYear), float(s->turbidity));
 }
 
 std::optional<engine::Camera> sceneCamera(const GrownScene& grown, const std::string& name)

@@ -43,5 +43,9 @@ std::optional<engine::Camera> sceneCamera(const GrownScene& grown, const std::st
 
 // The renderer's lighting for the scene (sun toward the scene's light direction).
 engine::Lighting sceneLighting(const GrownScene& grown);
+// The lighting of the scene's `light` alone: the sun along it, the gradient sky, no wind.
+engine::Lighting lightLighting(const scene::Scene& doc);
+// The document's wind and sky into `lighting` (no wind: still; no sky: its sun and colours stay).
+void applyWindAndSky(const scene::Scene& doc, engine::Lighting& lighting);
 
 } // namespace sylva

@@ -117,7 +117,8 @@ int runRender(int argc, char** argv)
         return rc;
     RenderOutcome o;
     for (int f = 0; f < r.frames; ++f) {
-        // The animation clock: frame f shows time f * timeStep (nothing in the scene moves yet).
+        // The animation clock: frame f shows time f * timeStep (the wind's).
+        s.renderer->setTime(double(f) * r.timeStep);
         auto t0 = BenchClock::now();
         o.stats = s.target->renderFrame(*s.renderer, s.camera, f + 1 == r.frames);
         o.frameMs.push_back(millisecondsSince(t0));

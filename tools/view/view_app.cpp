@@ -4,6 +4,7 @@
 #include "view/overlays.h"
 #include "view/recovery_prompt.h"
 #include "view/scene_panel.h"
+#include "view/weather_panel.h"
 #include "grown/render_scene.h"
 
 #include "engine/textures/texture_gen.h"
@@ -22,7 +23,7 @@ namespace sylva {
 ViewApp::ViewApp(engine::Window& window, engine::Renderer& renderer, GrownScene& grown, const ViewOptions& options,
                  WindowRecovery& recovery)
     : window_(window), renderer_(renderer), grown_(grown), options_(options), live_(grown, &renderer),
-      camera_(sceneCamera(grown, options.camera).value_or(engine::Camera{})), lighting_(sceneLighting(grown)),
+      camera_(sceneCamera(grown, options.camera).value_or(engine::Camera{})), lighting_(lightLighting(grown.scene)),
       recovery_(recovery), showUi_(options.showUi), reference_(renderer)
 {
     if (!options.commandLog.empty())
@@ -103,6 +104,12 @@ void ViewApp::frame()
             quit();
     }
     finishJobs();
+    // Wind and sky follow the document (their commands), the wind's time the frame clock.
+    animationTime_ += dt;
+    engine::Lighting lighting = lighting_;
+    applyWindAndSky(live_.document(), lighting);
+    renderer_.setLighting(lighting); // re-renders shadows and impostors only when the sun changed
+    renderer_.setTime(animationTime_);
     drawOverlays(frame.slot);
     window_.beginUi();
     if (showUi_)
@@ -274,6 +281,8 @@ void ViewApp::drawEcosystemPanel()
         ToolContext context = toolContext();
         ecosystemTool_.drawTerrainPanel(context);
     }
+    if (ImGui::CollapsingHeader("wind and sky"))
+        drawWeatherPanel(live_, editUi_);
     if (!editUi_.status.empty())
         ImGui::TextWrapped("%s", editUi_.status.c_str());
     ImGui::End();

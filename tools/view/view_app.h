@@ -153,6 +153,7 @@ private:
     int screenshots_ = 0;
     int frames_ = 0;
     double lastTime_ = 0, frameMs_ = 0;
+    double animationTime_ = 0; // the wind's clock: the sum of frame times
     engine::FrameStats stats_;
 };
 
