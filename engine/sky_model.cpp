@@ -107,8 +107,9 @@ glm::vec3 perezRadiance(const PerezSky& s, glm::vec3 sun, glm::vec3 dir)
     glm::vec3 yxy = glm::vec3(s.zenithYxy) * perez(s.perez, cosTheta, std::acos(cosGamma), cosGamma);
     float y = std::max(yxy.x, 0.0f);
     float x = yxy.y / yxy.z * y, z = (1 - yxy.y - yxy.z) / yxy.z * y;
-    glm::vec3 rgb(3.2406f * x - 1.5372f * y - 0.4986f * z, -0.9689f * x + 1.8758f * y + 0.0415f * z,
-                  0.0557f * x - 0.2040f * y + 1.0570f * z);
+    // Linear sRGB, white-balanced for the model's illuminant C white (as sky_model.glsl).
+    glm::vec3 rgb(3.0775f * x - 1.4598f * y - 0.4735f * z, -0.9948f * x + 1.9259f * y + 0.0426f * z,
+                  0.0506f * x - 0.1855f * y + 0.9609f * z);
     return glm::max(rgb, glm::vec3(0));
 }
 

@@ -4,9 +4,6 @@
 // the sun's glow and, scaled by `disc`, its disc.
 vec3 skyRadiance(vec3 dir, float disc)
 {
-    // The scene's sky and time of day (sky_model.glsl): the Preetham sky, which holds its own glow.
-    if (skyModelOn())
-        return skyModelRadiance(dir) + frame.sunColor.rgb * (disc * 4.0);
     float sunAmount = max(dot(dir, frame.sunDirection.xyz), 0.0);
     // A glow from products rather than a high power: every transcendental counts on the CPU.
     float glow = sunAmount * sunAmount;

@@ -9,6 +9,7 @@
 // sun's disc, the one sharp thing.
 layout(location = 0) out vec3 outRay;
 layout(location = 1) out vec3 outColor; // encoded
+layout(location = 2) out vec3 outRadiance; // linear, for the sun's disc over the sky model
 
 const uvec2 kCellCorners[6] = uvec2[](uvec2(0, 0), uvec2(1, 0), uvec2(1, 1), uvec2(0, 0), uvec2(1, 1), uvec2(0, 1));
 
@@ -19,6 +20,9 @@ void main()
     vec2 p = vec2(corner) / vec2(kSkyColumns, kSkyRows) * 2.0 - 1.0;
     vec4 far = frame.inverseViewProj * vec4(p, 1.0, 1.0);
     outRay = far.xyz / far.w - frame.cameraPosition.xyz;
-    outColor = displayColor(skyRadiance(normalize(outRay), 0.0));
+    // The scene's sky (sky_model.glsl) when it has one: the Preetham sky, which holds its own glow.
+    vec3 radiance = skyModelOn() ? skyModelRadiance(normalize(outRay)) : skyRadiance(normalize(outRay), 0.0);
+    outRadiance = radiance;
+    outColor = displayColor(radiance);
     gl_Position = vec4(p, 1.0, 1.0);
 }

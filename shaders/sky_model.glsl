@@ -22,10 +22,12 @@ vec3 skyModelRadiance(vec3 dir)
     vec3 f = (1.0 + frame.skyPerez[0].xyz * exp(frame.skyPerez[1].xyz / cosTheta)) *
              (1.0 + frame.skyPerez[2].xyz * exp(frame.skyPerez[3].xyz * gamma) + frame.skyPerez[4].xyz * cosGamma * cosGamma);
     vec3 Yxy = frame.skyZenithYxy.xyz * f;
-    // xyY to XYZ to linear sRGB (Rec. 709 primaries, D65).
+    // xyY to XYZ to linear sRGB (Rec. 709 primaries), white-balanced: the model's chromaticities are
+    // relative to about CIE illuminant C (its horizon at noon sits there), which sRGB's D65 matrix alone
+    // draws pink; each row is divided by illuminant C's sRGB (1.053, 0.974, 1.100) (sky_model.cpp).
     float Y = max(Yxy.x, 0.0);
     float X = Yxy.y / Yxy.z * Y;
     float Z = (1.0 - Yxy.y - Yxy.z) / Yxy.z * Y;
-    vec3 rgb = mat3(3.2406, -0.9689, 0.0557, -1.5372, 1.8758, -0.2040, -0.4986, 0.0415, 1.0570) * vec3(X, Y, Z);
+    vec3 rgb = mat3(3.0775, -0.9948, 0.0506, -1.4598, 1.9259, -0.1855, -0.4735, 0.0426, 0.9609) * vec3(X, Y, Z);
     return max(rgb, vec3(0.0));
 }

@@ -17,3 +17,10 @@ add_executable(lod_tests lod_test.cpp)
 target_link_libraries(lod_tests PRIVATE sylva_engine sylva_growth GTest::gtest_main)
 target_include_directories(lod_tests PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(lod_tests DISCOVERY_TIMEOUT 60)
+
+# A windy frame (tests/scenes/render_windy.json: wind and an afternoon sky) is the same in two processes.
+add_test(NAME render.wind_same_in_two_processes
+         COMMAND ${CMAKE_COMMAND} -DSYLVA=$<TARGET_FILE:sylva> -DSCENE=${PROJECT_SOURCE_DIR}/tests/scenes/render_windy.json
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR} -DFRAMES=4 -DTIME_STEP=0.45
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_in_two_processes.cmake)
+set_tests_properties(render.wind_same_in_two_processes PROPERTIES LABELS "vulkan;no-sanitizer" TIMEOUT 120)

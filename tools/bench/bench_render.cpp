@@ -19,7 +19,7 @@ namespace sylva {
 namespace {
 
 const char* kBenchRenderUsage = R"(usage: sylva bench render [--scene S] [--frames N] [--width W] [--height H]
-                          [--camera NAME] [--device D] [--lod N] [--no-shadows] [--fly] [--edits]
+                          [--camera NAME] [--device D] [--lod N] [--no-shadows] [--wind-shadow-hz HZ] [--fly] [--edits]
                           [--species-edit] [--json]
 
 Renders N frames (default 30, after 3 warm-up frames) of SCENE (default scenes/forest.json) and
@@ -29,7 +29,9 @@ the camera. --edits renders N more frames while the tree nearest the camera is e
 and regrows in the background, and compares their frame times with the idle ones. --species-edit
 edits the scene's first species once (its first template's widths by 1.1) and renders frames until all
 of its trees have regrown and been swapped in, as the window does: the time to the last swap and the
-frame times meanwhile against the idle ones.
+frame times meanwhile against the idle ones. --wind-shadow-hz re-renders the shadow map HZ times a
+second of the wind's time (frames step 1/60 s) so that shadows follow a scene's wind; default 0: the
+rest pose's map.
 )";
 
 struct RenderTimes {
@@ -227,7 +229,7 @@ void printText(const RenderSetup& setup, const RenderSession& s, int frames, con
 
 int runBenchRender(int argc, char** argv)
 {
-    CliArgs args(argc, argv, {"scene", "frames", "width", "height", "camera", "device", "lod"},
+    CliArgs args(argc, argv, {"scene", "frames", "width", "height", "camera", "device", "lod", "wind-shadow-hz"},
                  {"validate", "no-shadows", "edits", "fly", "species-edit", "json", "help"});
     if (args.flag("help"))
         return printHelp(kBenchRenderUsage);

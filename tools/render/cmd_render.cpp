@@ -17,13 +17,17 @@ namespace sylva {
 namespace {
 
 const char* kRenderUsage = R"(usage: sylva render SCENE -o OUT.png [--width W] [--height H] [--camera NAME]
-                    [--frames N] [--time-step DT] [--device D] [--validate] [--no-shadows] [--json]
+                    [--frames N] [--time-step DT] [--device D] [--validate] [--no-shadows]
+                    [--wind-shadow-hz HZ] [--json]
 
 Renders SCENE headless (no window needed; Mesa's lavapipe works) into an opaque PNG.
   --width, --height   image size in pixels (default 1280 x 720)
   --camera NAME       one of the scene's cameras (default: its first, or a view framing the scene)
   --frames N          render N frames and save the last (default 1); frames advance by --time-step
-  --time-step DT      seconds per frame (default 1/60); time never comes from the clock
+  --time-step DT      seconds per frame (default 1/60); time never comes from the clock. The scene's
+                      wind moves with it
+  --wind-shadow-hz HZ with wind, re-render the shadow map HZ times a second of that time so shadows
+                      follow the sway (default 0: shadows of the trees at rest)
   --device D          lavapipe, a 0-based device index (digits only), or a name substring (any case);
                       default: the best GPU
   --lod N             draw every tree at one level of detail: 0 full, 1 reduced, 2 impostor
@@ -52,7 +56,7 @@ struct RenderOutcome {
 // Parses the options: nothing to go on, else the exit code (help printed, or a usage error).
 std::optional<int> parseRequest(int argc, char** argv, RenderRequest& r)
 {
-    CliArgs args(argc, argv, {"o", "output", "width", "height", "camera", "frames", "time-step", "device", "lod"},
+    CliArgs args(argc, argv, {"o", "output", "width", "height", "camera", "frames", "time-step", "device", "lod", "wind-shadow-hz"},
                  {"validate", "no-shadows", "json", "help"});
     if (args.flag("help"))
         return printHelp(kRenderUsage);

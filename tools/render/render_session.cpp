@@ -15,6 +15,7 @@ bool parseRenderSetup(CliArgs& args, RenderSetup& setup)
     setup.validate = args.flag("validate");
     setup.shadows = !args.flag("no-shadows");
     setup.forcedLod = int(args.integer("lod", -1, 0, 2));
+    setup.windShadowHz = int(args.integer("wind-shadow-hz", 0, 0, 240));
     return args.ok();
 }
 
@@ -48,6 +49,7 @@ int openRenderSession(const RenderSetup& setup, RenderSession& s)
     std::fprintf(stderr, "device: %s (%s)\n", s.device.name.c_str(), s.device.driver.c_str());
     engine::RendererOptions rendererOptions;
     rendererOptions.framesInFlight = 1;
+    rendererOptions.windShadowHz = float(setup.windShadowHz);
     s.renderer = std::make_unique<engine::Renderer>(s.device, rendererOptions);
     uploadScene(s.grown, *s.renderer);
     engine::Lighting lighting = sceneLighting(s.grown);

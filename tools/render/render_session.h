@@ -22,9 +22,11 @@ struct RenderSetup {
     bool validate = false;
     bool shadows = true;
     int forcedLod = -1; // --lod: draw every tree at this level (0 full, 1 reduced, 2 impostor)
+    int windShadowHz = 0; // --wind-shadow-hz: shadows follow the wind's sway this often (0: rest pose)
 };
 
-// Reads --width, --height, --camera, --device, --validate, --no-shadows and --lod; false on a bad value.
+// Reads --width, --height, --camera, --device, --validate, --no-shadows, --lod and --wind-shadow-hz;
+// false on a bad value.
 bool parseRenderSetup(CliArgs& args, RenderSetup& setup);
 
 struct RenderSession {
