@@ -80,13 +80,17 @@ std::string LiveForest::apply(const scene::Command& command, bool replaceLast)
 {
     if (frozen_)
         return refuse("exporting: edits wait until the export is written");
+    // Wind and sky change how the scene is drawn, no tree or tuft: nothing to re-expand or re-place (a
+    // slider's every step would otherwise start a rescan). The window reads them from the document.
+    const bool drawnOnly = std::holds_alternative<scene::SetWind>(command) || std::holds_alternative<scene::SetSky>(command);
     if (replaceLast && lastReplaceable_ && canUndo()) {
         scene::HistoryStep undone = history_.undo(grown_.scene);
         if (!undone.ok)
             return refuse(undone.error.reason);
         notify(scene::ScriptStep::Kind::Undo);
         lastReplaceable_ = false;
-        changed(undone.touched, undone.wholeScene);
+        if (!lastDrawnOnly_)
+            changed(undone.touched, undone.wholeScene);
     }
     // Predictions and propagations grow in over a fraction of a second (docs/sketch-model.md).
     const auto* sketchEdit = std::get_if<scene::SketchEdit>(&command);
@@ -96,10 +100,11 @@ std::string LiveForest::apply(const scene::Command& command, bool replaceLast)
     if (!r.ok)
         return refuse(r.error.reason, r.error.pointer);
     lastReplaceable_ = true;
+    lastDrawnOnly_ = drawnOnly;
     notify(scene::ScriptStep::Kind::Apply, &command);
     if (growFrom && indexOf(sketchEdit->tree))
         scheduleGrowIn(sketchEdit->tree, *growFrom);
-    else
+    else if (!drawnOnly)
         changed(r.touched, r.wholeScene);
     return {};
 }

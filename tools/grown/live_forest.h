@@ -173,6 +173,7 @@ private:
     scene::Terrain shownTerrain_; // the ground the renderer draws
     scene::EditHistory history_;
     bool lastReplaceable_ = false;
+    bool lastDrawnOnly_ = false;    // the last command applied was setWind or setSky (nothing regrows)
     StepListener listener_;
     RefusedListener refused_;
     // Tells refused_ (with the JSON pointer of what was refused, if any) and returns `message`.
