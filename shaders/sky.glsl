@@ -1,3 +1,5 @@
+#include "sky_model.glsl"
+
 // The sky's radiance toward a direction (sky.vert.glsl, sky.frag.glsl): the horizon-to-zenith gradient,
 // the sun's glow and, scaled by `disc`, its disc.
 vec3 skyRadiance(vec3 dir, float disc)

@@ -10,6 +10,7 @@
 #include "growth/sketch/sketch_tree.h"
 #include "look.h"
 #include "understory_layer.h"
+#include "weather.h"
 
 #include <array>
 #include <cstdint>
@@ -267,6 +268,10 @@ struct Scene {
     std::vector<UnderstoryLayer> understory; // ground cover (understory_layer.h); empty: none
     std::vector<Stroke> paint; // brush strokes, applied in order
     std::optional<double> season; // look.h: [0, 3], 0 spring .. 3 winter; none: summer (1). Never growth
+    // How the scene is drawn (weather.h), never how it grows: none means no wind, and the sun along
+    // `light` with the fixed gradient sky.
+    std::optional<Wind> wind;
+    std::optional<Sky> sky;
     bool operator==(const Scene&) const = default;
 };
 
