@@ -4,6 +4,8 @@ add_library(sylva_growth STATIC
   two_line.cpp
   tree_spec.cpp
   grower.cpp
+  pipe_model.cpp
+  branch_form.cpp
   leaves.cpp
   bark_mesher.cpp
   tree_builder.cpp

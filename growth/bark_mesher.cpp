@@ -40,6 +40,104 @@ const RingTable& ringTable()
 
 int8_t snorm8(float x) { return int8_t(std::lround(std::clamp(x, -1.0f, 1.0f) * 127.0f)); }
 
+// Root flare and branch collars (docs/growth_model.md, "Pipe model, flare and collars").
+constexpr float kFlareHeightRadii = 4.0f; // the flare rises 4 base radii, within [0.5, 1] m
+constexpr float kFlareMinHeight = 0.5f;
+constexpr float kFlareMaxHeight = 1.0f;
+constexpr float kFlareValley = 0.2f;      // the flare between two buttresses, relative to on one
+constexpr int kFlareSides = 24;           // a flared trunk gets at least this many sides
+constexpr float kFlareStops[] = {0.06f, 0.15f, 0.28f, 0.45f, 0.7f, 1.0f}; // extra rings, fractions of its height
+constexpr float kCollar = 0.3f;           // a collar swells a branch's base by 30% ...
+constexpr float kCollarExit = 1.1f;       // ... up to where it leaves its parent's bark (parent radii) ...
+constexpr float kCollarLength = 2.5f;     // ... fading over this many of its own base radii beyond
+constexpr float kCollarMinRadius = 0.008f;// thinner branches get none (too small to see, rings to pay)
+constexpr float kMinStopGap = 0.04f;      // rings closer than this (in internode fractions) merge
+constexpr int kMaxStops = 16;             // rings per internode at most
+
+// The swellings of one branch's tube: the main trunk's flare, a branch's collar.
+struct TubeShape {
+    float flare = 0;        // extra radius at the foot on a buttress, relative
+    float flareHeight = 0;  // metres of arc it rises
+    float lobes = 0;        // buttresses around the trunk
+    float phase = 0;        // their azimuth, radians
+    float collar = 0;       // extra radius at the base, relative
+    float collarExit = 0;   // arc where the collar starts to fade ...
+    float collarEnd = 0;    // ... and where it is gone
+    float stops[8] = {};    // arcs that get a ring of their own
+    int stopCount = 0;
+};
+
+TubeShape tubeShape(const Skeleton& sk, const Branch& br)
+{
+    TubeShape t;
+    const Node* n = sk.begin(br);
+    const float r0 = n[0].radius;
+    if (br.parent < 0 && br.trunk && sk.flare > 0) {
+        t.flare = sk.flare;
+        t.flareHeight = std::clamp(kFlareHeightRadii * r0, kFlareMinHeight, kFlareMaxHeight);
+        t.lobes = float(4 + int(br.seed % 3));
+        t.phase = float((br.seed >> 8) % 1024u) * (2.0f * kPi / 1024.0f);
+        for (float f : kFlareStops)
+            t.stops[t.stopCount++] = f * t.flareHeight;
+    } else if (br.parent >= 0 && size_t(br.parent) < sk.branches.size() && r0 >= kCollarMinRadius) {
+        const Branch& pb = sk.branches[size_t(br.parent)];
+        const float pr = sk.nodes[pb.firstNode + std::min<uint32_t>(br.attachNode, pb.nodeCount - 1u)].radius;
+        t.collar = std::clamp(pr / r0 - 1.0f, 0.0f, kCollar); // no collar where a fork splits evenly
+        if (t.collar > 0) {
+            t.collarExit = kCollarExit * pr;
+            t.collarEnd = t.collarExit + kCollarLength * r0;
+            t.stops[t.stopCount++] = t.collarExit;
+            t.stops[t.stopCount++] = t.collarEnd;
+        }
+    }
+    return t;
+}
+
+// The ring positions of internode j, as fractions u in [0, 1) of it, ascending: its `sub` even
+// subdivisions and the shape's stops that fall inside. Returns how many.
+int internodeStops(const Node* n, uint32_t j, int sub, const TubeShape& shape, float* u)
+{
+    int count = 0;
+    for (int k = 0; k < sub; ++k)
+        u[count++] = float(k) / float(sub);
+    const float a = n[j].arc, len = n[j + 1].arc - n[j].arc;
+    for (int i = 0; i < shape.stopCount && count < kMaxStops && len > 0; ++i) {
+        float f = (shape.stops[i] - a) / len;
+        if (f > kMinStopGap && f < 1.0f - kMinStopGap)
+            u[count++] = f;
+    }
+    std::sort(u, u + count);
+    int kept = 1;
+    for (int i = 1; i < count; ++i)
+        if (u[i] - u[kept - 1] >= kMinStopGap)
+            u[kept++] = u[i];
+    return kept;
+}
+
+// Radius factor of the flare at height h above the foot (1 + f(h) * lobe) and its slope, for
+// the side whose ring direction has angle theta.
+struct Swell {
+    float factor;
+    float slope; // d factor / d arc
+};
+
+Swell swellAt(const TubeShape& s, float arc, float theta)
+{
+    Swell w{1.0f, 0.0f};
+    if (s.flare > 0 && arc < s.flareHeight) {
+        float x = 1.0f - arc / s.flareHeight;
+        float c = 0.5f + 0.5f * std::cos(s.lobes * theta + s.phase);
+        float lobe = kFlareValley + (1.0f - kFlareValley) * c * c;
+        w.factor += s.flare * x * x * lobe;
+        w.slope = -2.0f * s.flare * x * lobe / s.flareHeight;
+    }
+    if (s.collar > 0 && arc < s.collarEnd) {
+        float x = arc <= s.collarExit ? 1.0f : 1.0f - (arc - s.collarExit) / (s.collarEnd - s.collarExit);
+        w.factor *= 1.0f + s.collar * x * x;
+    }
+    return w;
+}
+
 
 } // namespace
 
@@ -76,15 +174,19 @@ void BarkMesher::mesh(const Skeleton& skeleton, const BarkMeshOptions& options, 
             prev = d;
         }
         t[last] = prev;
+        const TubeShape shape = tubeShape(skeleton, br);
         uint32_t rings = 1;
+        float stops[kMaxStops];
         for (uint32_t j = 0; j < last; ++j) {
             float turn = std::acos(std::clamp(glm::dot(t[j], t[j + 1]), -1.0f, 1.0f));
             int s = 1 + std::min(options.maxSubdivisions - 1, int(turn / options.maxTurn));
             sub[j] = uint8_t(s);
-            rings += uint32_t(s);
+            rings += uint32_t(internodeStops(n, j, s, shape, stops));
         }
         int sides = int(std::ceil(2.0f * kPi * n[0].radius / options.sideLength));
         sides = std::clamp(sides, options.minSides, options.maxSides);
+        if (shape.flare > 0) // buttresses need sides enough to be round
+            sides = std::max(sides, std::min(kFlareSides, kMaxSides));
         lay.sides = uint16_t(sides);
         lay.rings = uint16_t(rings);
         vertexCount += rings * uint32_t(sides + 1) + 1u;
@@ -110,16 +212,25 @@ void BarkMesher::mesh(const Skeleton& skeleton, const BarkMeshOptions& options, 
         BarkVertex* v = out.vertices.data() + lay.firstVertex;
         glm::vec3 frame = transport(n[0].normal, t[0]);
 
+        const TubeShape shape = tubeShape(skeleton, br);
+        const bool shaped = shape.flare > 0 || shape.collar > 0;
         auto emitRing = [&](glm::vec3 centre, glm::vec3 tangent, float radius, float arc) {
             frame = transport(frame, tangent);
             glm::vec3 binormal = glm::cross(tangent, frame);
             float vc = arc * vScale;
             for (int k = 0; k <= sides; ++k) {
                 glm::vec3 d = dirs[k].x * frame + dirs[k].y * binormal;
-                v->position = centre + radius * d;
-                v->normal[0] = snorm8(d.x);
-                v->normal[1] = snorm8(d.y);
-                v->normal[2] = snorm8(d.z);
+                glm::vec3 normal = d;
+                float r = radius;
+                if (shaped) {
+                    Swell w = swellAt(shape, arc, 2.0f * kPi * float(k) / float(sides));
+                    r *= w.factor;
+                    normal = glm::normalize(d - (radius * w.slope) * tangent); // a widening foot faces up
+                }
+                v->position = centre + r * d;
+                v->normal[0] = snorm8(normal.x);
+                v->normal[1] = snorm8(normal.y);
+                v->normal[2] = snorm8(normal.z);
                 v->normal[3] = 0;
                 v->uv = {float(k) / float(sides), vc};
                 ++v;
@@ -127,8 +238,9 @@ void BarkMesher::mesh(const Skeleton& skeleton, const BarkMeshOptions& options, 
         };
 
         const uint32_t last = br.nodeCount - 1u;
+        float stops[kMaxStops];
         for (uint32_t j = 0; j < last; ++j) {
-            const int s = sub[j];
+            const int s = internodeStops(n, j, sub[j], shape, stops);
             emitRing(n[j].position, t[j], n[j].radius, n[j].arc);
             if (s > 1) {
                 // Extra rings on the cubic Hermite curve through the internode's end points.
@@ -136,7 +248,7 @@ void BarkMesher::mesh(const Skeleton& skeleton, const BarkMeshOptions& options, 
                 float len = glm::length(p1 - p0);
                 glm::vec3 m0 = t[j] * len, m1 = t[j + 1] * len;
                 for (int k = 1; k < s; ++k) {
-                    float u = float(k) / float(s);
+                    float u = stops[k];
                     float u2 = u * u, u3 = u2 * u;
                     glm::vec3 p = (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * m0 + (-2 * u3 + 3 * u2) * p1 +
                                   (u3 - u2) * m1;

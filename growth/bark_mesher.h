@@ -4,8 +4,11 @@
 // extra rings on a Hermite curve through its nodes (ring count by curvature); a branch's side count
 // follows its base radius (thin twigs get three sides). Each ring has sides + 1 vertices (the seam is
 // duplicated for uv) and a branch ends in a one-vertex cone, so no triangle is degenerate.
-// A trunk-only branch with S internodes that turn less than maxTurn and R sides therefore has exactly
-// (S + 1) * (R + 1) + 1 vertices and (S * R * 2 + R) triangles.
+// A trunk-only branch with S internodes that turn less than maxTurn and R sides and no flare
+// (Skeleton::flare 0) therefore has exactly (S + 1) * (R + 1) + 1 vertices and (S * R * 2 + R) triangles.
+// The main trunk's foot flares into buttresses (Skeleton::flare; extra rings over its bottom 0.5-1 m,
+// at least 24 sides) and a branch at least 8 mm thick swells into a collar where it leaves its parent
+// (two extra rings): docs/growth_model.md, "Pipe model, flare and collars".
 //
 // Output is built counts -> prefix offsets -> fill, into buffers reused across trees.
 #pragma once

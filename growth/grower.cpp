@@ -3,7 +3,9 @@
 // rules of docs/growth_model.md. Comments marked (ours) are choices the paper leaves open.
 #include "grower.h"
 
+#include "branch_form.h"
 #include "frame_math.h"
+#include "pipe_model.h"
 
 #include <glm/geometric.hpp>
 
@@ -126,7 +128,6 @@ void TreeGrower::reset(const TreeSpec& spec)
             h += spec_.volumes[size_t(k)].height;
         stackHeight_[i] = h;
     }
-    skeleton_.trunkBaseRadius = stackHeight_[0] / 80.0f; // Kim 2013: r1 = H / 80
 
     // The main trunk grows from the root volume's bottom centre along its axis.
     const Volume& root = spec_.volumes[0];
@@ -217,9 +218,10 @@ void TreeGrower::plan(int b)
             float hi = base + 0.95f * v.height;
             for (int i = 0; i < count; ++i) {
                 BudDraw bud = drawBud(rng, p, i, azimuth);
+                TrunkBud tb = trunkBud(p, i, count, bud.u, azimuth); // growth/branch_form.h: whorls
                 // Child indices are spaced per stack volume so editing one volume's bud count keeps the
                 // seeds of the branches in the others.
-                plans_.push_back({lerp(lo, hi, (float(i) + bud.u) / float(count)), azimuth, bud.angleJitter,
+                plans_.push_back({lerp(lo, hi, tb.fraction), tb.azimuth, bud.angleJitter,
                                   uint32_t(stackIndex) * kChildIndexStride + uint32_t(i)});
             }
             base += v.height;
@@ -571,27 +573,7 @@ void TreeGrower::computeRadii()
         computeGrownRadii();
         return;
     }
-    // Pipe model: every tip carries weight 1 and a node carries the tips beyond it; r = r_tip sqrt(w),
-    // so r_parent^2 = sum of r_child^2. Children follow their parents in creation order, so one
-    // backward pass sees every child before its parent.
-    std::vector<Node>& nodes = skeleton_.nodes;
-    for (const Branch& br : skeleton_.branches)
-        for (uint32_t j = 0; j < br.nodeCount; ++j)
-            nodes[br.firstNode + j].radius = 0.0f;
-    for (size_t b = skeleton_.branches.size(); b-- > 0;) {
-        const Branch& br = skeleton_.branches[b];
-        Node* n = nodes.data() + br.firstNode;
-        n[br.nodeCount - 1].radius += 1.0f;
-        for (uint32_t j = br.nodeCount - 1; j-- > 0;)
-            n[j].radius += n[j + 1].radius;
-        if (br.parent >= 0)
-            nodes[skeleton_.branches[size_t(br.parent)].firstNode + br.attachNode].radius += n[0].radius;
-    }
-    float baseWeight = nodes[0].radius;
-    float tipRadius = skeleton_.trunkBaseRadius / std::sqrt(baseWeight);
-    for (const Branch& br : skeleton_.branches)
-        for (uint32_t j = 0; j < br.nodeCount; ++j)
-            nodes[br.firstNode + j].radius = tipRadius * std::sqrt(nodes[br.firstNode + j].radius);
+    pipeRadii(skeleton_, spec_); // growth/pipe_model.h
 }
 
 void TreeGrower::computeGrownRadii()

@@ -28,8 +28,8 @@ public:
     // computes the pipe-model radii. Returns the skeleton, valid until the next reset().
     const Skeleton& grow(int maxSteps = -1);
 
-    // Pipe-model radii (r_parent^2 = sum r_child^2, tips equal, trunk base r1 = H / 80) of the
-    // skeleton as grown so far. grow() calls it. With seed branches (TreeSpec::seeds) those come first
+    // Pipe-model radii (growth/pipe_model.h: r_parent^e = sum r_child^e from the twig radius up) of
+    // the skeleton as grown so far. grow() calls it. With seed branches (TreeSpec::seeds) those come first
     // in the skeleton, keep their radii, and the grown branches' tips are sized by their hosts.
     void computeRadii();
 

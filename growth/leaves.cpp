@@ -17,66 +17,146 @@ namespace {
 
 constexpr uint64_t kLeafStream = 0x1eaf;
 constexpr float kPi = 3.14159265358979f;
-constexpr float kOuterFraction = 0.7f; // leaves sit on the outer 70% of a terminal branch
-constexpr float kInnerShade = 0.55f;   // brightness of a leaf on the volume's axis, 1 at its wall
-constexpr float kCosTilt = 0.6967067f; // a leaf's stalk-to-tip axis is 0.8 rad from its branch:
-constexpr float kSinTilt = 0.7173561f; // cos(0.8), sin(0.8)
+constexpr float kLeafGain = 1.2f;        // leaves per tree: 1.2 * perBranch per terminal branch
+constexpr float kTerminalStart = 0.1f;   // a terminal branch is leafy beyond 10% of its length ...
+constexpr float kInnerStart = 0.3f;      // ... a second-to-last order branch beyond 30%
+constexpr float kInnerShade = 0.55f;     // brightness of a leaf on the volume's axis, 1 at its wall
+constexpr float kTilt = 0.8f;            // radians from the branch to the stalk
+constexpr float kLightPull = 0.35f;      // how far a stalk turns from its tilt toward the light
+constexpr float kUpLight = 0.6f;         // the light a leaf turns to: this much up, the rest outward
+constexpr float kBaseSize = 1.2f;        // leaf size at the leafy part's inner end ...
+constexpr float kTipSize = 0.8f;         // ... and at the tip, times leaves.size
+constexpr float kSizeJitter = 0.1f;      // +- relative, per leaf
+constexpr float kAzimuthJitter = 0.25f;  // radians, +- per leaf node
+constexpr float kHueShift = 0.5f;        // warm/cool shift per leaf, relative to its brightness jitter
+
+// Where a leafy branch's leaves begin, by its height above the tips (0 terminal, 1 the order below).
+float leafyStart(uint8_t height, float total)
+{
+    return total * (height == 0 ? kTerminalStart : kInnerStart);
+}
+
+// The point at `arc` along branch nodes n (count nodes), with the internode index it falls in.
+struct BranchPoint {
+    glm::vec3 position;
+    uint32_t internode;
+};
+
+BranchPoint pointAt(const Node* n, uint32_t count, float arc)
+{
+    uint32_t j = 0;
+    while (j + 2 < count && n[j + 1].arc < arc)
+        ++j;
+    float span = n[j + 1].arc - n[j].arc;
+    float t = span > 0 ? std::clamp((arc - n[j].arc) / span, 0.0f, 1.0f) : 0.0f;
+    return {n[j].position + t * (n[j + 1].position - n[j].position), j};
+}
+
+// The direction a leaf at p turns to: up, and out of its volume's axis.
+glm::vec3 lightFor(const Volume& v, glm::vec3 p)
+{
+    AxialCoords c = axialCoords(v, p);
+    glm::vec3 out = p - (v.cb + v.axis * (c.s * v.height));
+    out.y = 0;
+    float ol = glm::length(out);
+    glm::vec3 light = glm::vec3(0, kUpLight, 0) + (ol > 1e-4f ? (1.0f - kUpLight) / ol * out : glm::vec3(0));
+    return glm::normalize(light);
+}
+
+// The card frame of a leaf whose stalk leaves a branch (unit tangent) toward `side`.
+glm::vec4 leafOrientation(glm::vec3 tangent, glm::vec3 side, glm::vec3 light)
+{
+    glm::vec3 y = glm::normalize(std::cos(kTilt) * tangent + std::sin(kTilt) * side + kLightPull * light);
+    glm::vec3 zGuess = light - glm::dot(light, y) * y; // the blade faces the light as far as the stalk allows
+    float zl = glm::length(zGuess);
+    glm::vec3 z = zl > 1e-4f ? zGuess / zl : detail::perpendicular(y);
+    return quatFromBasis(glm::cross(y, z), y, z);
+}
+
+uint32_t leafColor(const Volume& volume, glm::vec3 p, float shade, float variation)
+{
+    const LeafParams& lp = volume.params.leaves;
+    // Leaves deep inside the crown get less sky: darken them toward the volume's axis (a cheap, baked
+    // ambient occlusion; ours).
+    AxialCoords c = axialCoords(volume, p);
+    float outer = std::clamp(c.radial / std::max(radiusAt(volume, std::clamp(c.s, 0.0f, 1.0f)), 1e-3f), 0.0f, 1.0f);
+    float depth = kInnerShade + (1.0f - kInnerShade) * outer;
+    float hue = kHueShift * lp.colorJitter * (2.0f * variation - 1.0f); // > 0 warmer, < 0 bluer
+    glm::vec3 tint(1.0f + hue, 1.0f, 1.0f - hue);
+    uint32_t v = uint32_t(std::lround(variation * 255.0f));
+    return (packColor(lp.color * tint * (shade * depth)) & 0x00ffffffu) | (v << 24);
+}
 
 } // namespace
 
-void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<LeafInstance>& out)
+void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<LeafInstance>& out, size_t firstBranch)
 {
     out.clear();
-    for (const Branch& br : skeleton.branches) {
-        if (br.childCount != 0 || br.level == 0 || br.nodeCount < 2)
+    const size_t count = skeleton.branches.size();
+    // Height above the tips: 0 for a branch without children, else 1 + its children's highest.
+    // Children come after their parents, so one backward pass sees them all.
+    std::vector<uint8_t> height(count, 0);
+    for (size_t b = count; b-- > 0;) {
+        const int p = skeleton.branches[b].parent;
+        if (p >= 0 && size_t(p) < b)
+            height[size_t(p)] = uint8_t(std::max<int>(height[size_t(p)], std::min(height[b] + 1, 2)));
+    }
+    auto leafy = [&](size_t b) {
+        const Branch& br = skeleton.branches[b];
+        return b >= firstBranch && br.level >= 1 && br.nodeCount >= 2 && br.volume >= 0 && height[b] <= 1 &&
+               spec.volumes[size_t(br.volume)].params.leaves.perBranch > 0;
+    };
+
+    // Per volume: the leaves it carries and the leafy length they spread over.
+    std::vector<float> leafyLength(spec.volumes.size(), 0.0f), leaves(spec.volumes.size(), 0.0f);
+    for (size_t b = 0; b < count; ++b) {
+        if (!leafy(b))
             continue;
+        const Branch& br = skeleton.branches[b];
+        const float total = skeleton.begin(br)[br.nodeCount - 1].arc;
+        leafyLength[size_t(br.volume)] += total - leafyStart(height[b], total);
+        if (height[b] == 0)
+            leaves[size_t(br.volume)] += kLeafGain * float(spec.volumes[size_t(br.volume)].params.leaves.perBranch);
+    }
+
+    for (size_t b = 0; b < count; ++b) {
+        if (!leafy(b))
+            continue;
+        const Branch& br = skeleton.branches[b];
         const Volume& volume = spec.volumes[size_t(br.volume)];
         const LeafParams& lp = volume.params.leaves;
-        if (lp.perBranch <= 0)
+        if (!(leaves[size_t(br.volume)] > 0) || !(leafyLength[size_t(br.volume)] > 0))
             continue;
         const Node* n = skeleton.begin(br);
         const float total = n[br.nodeCount - 1].arc;
+        const float start = leafyStart(height[b], total);
+        const float spacing = float(lp.perNode) * leafyLength[size_t(br.volume)] / leaves[size_t(br.volume)];
         Pcg32 rng(hash64(br.seed, kLeafStream));
-        uint32_t j = 0, frameOf = UINT32_MAX;
-        glm::vec3 tangent(0), e1(0), e2(0);
-        for (int i = 0; i < lp.perBranch; ++i) {
-            float u = rng.uniform();
-            float azimuth = rng.uniform(0.0f, 2.0f * kPi);
-            float scale = rng.uniform(0.8f, 1.2f);
-            float shade = 1.0f + lp.colorJitter * rng.uniform(-1.0f, 1.0f);
-            float arc = total * (1.0f - kOuterFraction + kOuterFraction * (float(i) + u) / float(lp.perBranch));
-            while (j + 2 < br.nodeCount && n[j + 1].arc < arc)
-                ++j;
-            if (frameOf != j) {
-                tangent = glm::normalize(n[j + 1].position - n[j].position);
-                e1 = detail::perpendicular(tangent);
-                e2 = glm::cross(tangent, e1);
-                frameOf = j;
+        float azimuth = rng.uniform(0.0f, 2.0f * kPi);
+        // Leaf nodes from the tip inward, the first a random part of a spacing from it.
+        for (float arc = total - spacing * rng.uniform(0.1f, 0.9f); arc >= start; arc -= spacing) {
+            BranchPoint bp = pointAt(n, br.nodeCount, arc);
+            const Node& a = n[bp.internode];
+            const Node& c = n[bp.internode + 1];
+            glm::vec3 tangent = glm::normalize(c.position - a.position);
+            glm::vec3 e1 = detail::transport(a.normal, tangent);
+            glm::vec3 e2 = glm::cross(tangent, e1);
+            glm::vec3 light = lightFor(volume, bp.position);
+            const float along = total > start ? (arc - start) / (total - start) : 1.0f;
+            azimuth += lp.divergence + kAzimuthJitter * rng.uniform(-1.0f, 1.0f);
+            for (int k = 0; k < lp.perNode; ++k) {
+                float az = azimuth + 2.0f * kPi * float(k) / float(lp.perNode);
+                float scale = (kBaseSize + (kTipSize - kBaseSize) * along) * (1.0f + kSizeJitter * rng.uniform(-1.0f, 1.0f));
+                float shade = 1.0f + lp.colorJitter * rng.uniform(-1.0f, 1.0f);
+                float variation = rng.uniform();
+                glm::vec3 side = std::cos(az) * e1 + std::sin(az) * e2;
+                LeafInstance leaf;
+                leaf.position = bp.position;
+                leaf.size = lp.size * scale;
+                leaf.orientation = leafOrientation(tangent, side, light);
+                leaf.color = leafColor(volume, bp.position, shade, variation);
+                out.push_back(leaf);
             }
-            float span = n[j + 1].arc - n[j].arc;
-            float t = span > 0 ? std::clamp((arc - n[j].arc) / span, 0.0f, 1.0f) : 0.0f;
-            glm::vec3 p = n[j].position + t * (n[j + 1].position - n[j].position);
-
-            // The stalk leaves the branch at 0.8 rad toward a random side; the blade faces outward
-            // and up, like a leaf turned to the light.
-            glm::vec3 side = std::cos(azimuth) * e1 + std::sin(azimuth) * e2;
-            glm::vec3 y = kCosTilt * tangent + kSinTilt * side; // unit: tangent and side are orthonormal
-            glm::vec3 zGuess = glm::vec3(0, 1, 0) - y.y * y;
-            float zl = glm::length(zGuess);
-            glm::vec3 z = zl > 1e-4f ? zGuess / zl : detail::perpendicular(y);
-            glm::vec4 q = quatFromBasis(glm::cross(y, z), y, z);
-
-            LeafInstance leaf;
-            leaf.position = p;
-            leaf.size = lp.size * scale;
-            leaf.orientation = q;
-            // Leaves deep inside the crown get less sky: darken them toward the volume's axis (a cheap,
-            // baked ambient occlusion; ours).
-            AxialCoords c = axialCoords(volume, p);
-            float outer = std::clamp(c.radial / std::max(radiusAt(volume, std::clamp(c.s, 0.0f, 1.0f)), 1e-3f), 0.0f, 1.0f);
-            float shadeDepth = kInnerShade + (1.0f - kInnerShade) * outer;
-            leaf.color = packColor(lp.color * shade * shadeDepth);
-            out.push_back(leaf);
         }
     }
 }

@@ -1,4 +1,4 @@
-// Leaf placement: instances on the outer 70% of terminal branches (docs/growth_model.md, "Leaves").
+// Leaf placement along the last two branch orders (docs/growth_model.md, "Leaves").
 #pragma once
 
 #include "skeleton.h"
@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -17,14 +18,24 @@ struct LeafInstance {
     glm::vec3 position;    // where the stalk meets the branch, tree-local metres
     float size;            // length of the blade in metres (the card is size x size)
     glm::vec4 orientation; // unit quaternion (x, y, z, w) taking the card frame to tree space
-    uint32_t color;        // linear RGBA8, R in the low byte, alpha 255
+    uint32_t color;        // linear RGB8, R in the low byte; the high byte is the leaf's own
+                           // variation value in [0, 255] (a renderer may tint by it; 255 for leaves
+                           // without one), never an opacity
 };
 static_assert(sizeof(LeafInstance) == 36);
 
-// Appends the leaves of `skeleton` to `out` (cleared first, capacity kept). A terminal branch (no
-// children, level >= 1, at least one internode) gets its volume's leaves.perBranch leaves at
-// stratified positions over its outer 70%; each branch draws from its own stream
-// hash64(branch seed, 0x1eaf), so leaves never perturb growth.
-void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<LeafInstance>& out);
+// Appends the leaves of `skeleton` to `out` (cleared first, capacity kept), on branches from
+// `firstBranch` on (a sketched tree's grown branches follow its seed branches).
+//
+// Leafy branches are the last two orders: a branch of level >= 1 with at least one internode whose
+// children (if any) have no children. Per volume the leaf count is 1.2 * leaves.perBranch per terminal
+// branch, spread evenly over the leafy branches' outer parts (a terminal branch's outer 90%, a
+// second-to-last one's outer 70%), from each tip inward. Leaf nodes carry leaves.perNode leaves evenly
+// around the branch, each node turned leaves.divergence from the last (phyllotaxis); sizes shrink from
+// 1.2 to 0.8 times leaves.size toward the tip; stalks and blades turn toward the light (up and out of
+// the crown). Each branch draws from its own stream hash64(branch seed, 0x1eaf), so leaves never
+// perturb growth.
+void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<LeafInstance>& out,
+                 size_t firstBranch = 0);
 
 } // namespace growth

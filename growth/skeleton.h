@@ -40,7 +40,8 @@ struct Skeleton {
     std::vector<Node> nodes;      // branch b owns nodes[b.firstNode, b.firstNode + b.maxNodes)
     int steps = 0;                // growth steps taken
     bool budgetReached = false;   // the branch budget stopped growth
-    float trunkBaseRadius = 0;    // r1 = H / 80, H the main stack's height
+    float trunkBaseRadius = 0;    // the main trunk's radius at its base (growth/pipe_model.h)
+    float flare = 0;              // root flare of the main trunk, a fraction of its base radius (bark mesher)
 
     // Nodes of branch b that exist so far.
     const Node* begin(const Branch& b) const { return nodes.data() + b.firstNode; }

@@ -1,5 +1,6 @@
 #include "tree_builder.h"
 
+#include "branch_form.h"
 #include "sketch/grow_in.h"
 #include "sketch/sketch_mesh.h"
 
@@ -43,6 +44,7 @@ void TreeBuilder::build(const TreeSpec& spec, TreeResult& out, const BuildOption
     }
     grower_.reset(spec);
     out.skeleton = grower_.grow(options.maxSteps);
+    droopBranches(out.skeleton, grower_.spec()); // growth/branch_form.h
     mesher_.mesh(out.skeleton, options.mesh, out.bark);
     out.predictedVertices = out.predictedIndices = 0;
     out.leafBlade.clear();
@@ -59,11 +61,15 @@ void TreeBuilder::addGrown(const TreeSpec& spec, TreeResult& out, const BuildOpt
     grower_.reset(spec);
     const Skeleton& g = grower_.grow(options.maxSteps);
 
-    // The grown branches alone for the bark mesher and the leaves (neither looks at parents).
+    // The grown branches alone for the bark mesher, without parents (their indices count the seed
+    // branches; a grown branch gets no collar on a sketched one). Leaves look at children, so they
+    // take the whole skeleton.
     grown_.branches.assign(g.branches.begin() + std::ptrdiff_t(seeds), g.branches.end());
+    for (Branch& br : grown_.branches)
+        br.parent = -1;
     grown_.nodes = g.nodes;
     mesher_.mesh(grown_, options.mesh, grownBark_);
-    placeLeaves(grown_, grower_.spec(), grownLeaves_);
+    placeLeaves(g, grower_.spec(), grownLeaves_, seeds);
 
     // Skeleton: the sketch's branches, then the grown ones. Parent indices are the same in both
     // numberings; the grown nodes move to the end of the sketch's.

@@ -29,7 +29,19 @@ struct LeafParams {
     float size = 0.12f;                        // leaf length in metres, (0, 5]
     glm::vec3 color = {0.23f, 0.45f, 0.12f};   // linear RGB in [0, 1]
     float colorJitter = 0.15f;                 // relative brightness jitter per leaf, [0, 1]
+    int perNode = 1;                           // leaves per leaf node, [1, 8] (growth/leaves.h)
+    float divergence = 2.399828f;              // 137.5 deg: azimuth from one leaf node to the next
     bool operator==(const LeafParams&) const = default;
+};
+
+// Bark form and branching habit (growth/pipe_model.h, growth/branch_form.h).
+struct FormParams {
+    float pipeExponent = 2.2f; // r_parent^e = sum r_child^e, [1.5, 3.5]
+    float twigRadius = 0.006f; // metres at a shoot's tip, (0, 0.05]
+    float flare = 0.6f;        // root flare (root volume only): extra radius at the trunk's foot, [0, 3]
+    int whorl = 0;             // trunk branches per whorl, [0, 12]; 0 or 1: no whorls
+    float droop = 0.0f;        // per metre, [0, 2]: sag of the lower branches toward their tips
+    bool operator==(const FormParams&) const = default;
 };
 
 // Every growth parameter a volume carries, with its default (docs/growth_model.md; scenes/README.md lists them).
@@ -54,6 +66,7 @@ struct VolumeParams {
     float forceA0 = 1.0f;             // a0 > 0
     float forceA1 = 1.0f;             // a1 >= 0
     LeafParams leaves;
+    FormParams form;
     bool operator==(const VolumeParams&) const = default;
 };
 

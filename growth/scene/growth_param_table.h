@@ -45,8 +45,15 @@ enum class ParamField : uint32_t {
     LeavesSize = 1u << 19,
     LeavesColor = 1u << 20,
     LeavesColorJitter = 1u << 21,
+    LeavesPerNode = 1u << 22,
+    LeavesDivergence = 1u << 23,
+    FormPipeExponent = 1u << 24,
+    FormTwigRadius = 1u << 25,
+    FormFlare = 1u << 26,
+    FormWhorl = 1u << 27,
+    FormDroop = 1u << 28,
 };
-inline constexpr size_t kGrowthParamCount = 22;
+inline constexpr size_t kGrowthParamCount = 29;
 inline constexpr uint32_t kAllParamFields = (1u << kGrowthParamCount) - 1;
 
 constexpr uint32_t operator|(ParamField a, ParamField b) { return uint32_t(a) | uint32_t(b); }

@@ -61,7 +61,19 @@ struct Leaves {
     double size = 0.12;              // metres
     Vec3 color = {0.23, 0.45, 0.12}; // linear RGB
     double colorJitter = 0.15;       // relative brightness
+    int perNode = 1;                 // leaves at each leaf node: 1 alternate or spiral, 2 opposite, more a whorl or spray
+    double divergence = 137.5;       // degrees from one leaf node to the next (137.5 spiral, 180 alternate, 90 decussate)
     bool operator==(const Leaves&) const = default;
+};
+
+// Bark form and branching habit (docs/growth_model.md, "Pipe model, flare and collars").
+struct Form {
+    double pipeExponent = 2.2; // Leonardo's rule: r_parent^e = sum of r_child^e
+    double twigRadius = 0.006; // metres, the bark radius at a shoot's tip
+    double flare = 0.6;        // root flare: extra radius at the trunk's foot, a fraction of its radius there
+    int whorl = 0;             // trunk branches per whorl (conifers); 0 or 1: one at a time, spiralling
+    double droop = 0;          // per metre: how far the lower branches sag toward their tips
+    bool operator==(const Form&) const = default;
 };
 
 struct GrowthParams {
@@ -77,6 +89,7 @@ struct GrowthParams {
     int maxLevel = 3;
     Forces forces;
     Leaves leaves;
+    Form form;
     bool operator==(const GrowthParams&) const = default;
 };
 

@@ -6,6 +6,8 @@ add_executable(growth_tests
   shape_test.cpp
   bark_mesher_test.cpp
   leaves_test.cpp
+  pipe_model_test.cpp
+  branch_form_test.cpp
   determinism_test.cpp
   seed_branch_test.cpp
   stream_test.cpp

@@ -35,11 +35,14 @@ void expectValidMesh(const TreeResult& r)
     }
 }
 
-// The one-volume tree without branches: a bare trunk, whose mesh counts follow from its ring count.
+// The one-volume tree without branches and without root flare: a bare trunk, whose mesh counts follow
+// from its ring count. Its twig radius makes it about 0.25 m thick at the base (growth/pipe_model.h).
 TreeResult trunkOnlyTree()
 {
     TreeSpec spec = oneVolumeTree(3);
     spec.volumes[0].params.firstBuds = {0, 0};
+    spec.volumes[0].params.form.flare = 0;
+    spec.volumes[0].params.form.twigRadius = 0.05f;
     TreeResult r;
     TreeBuilder().build(spec, r);
     return r;
@@ -66,9 +69,9 @@ TEST(BarkMesher, TrunkOnlyTreeHasExactCounts)
     const Branch& trunk = r.skeleton.branches[0];
     const uint32_t S = trunk.nodeCount - 1u;
     EXPECT_EQ(S, 12u);
-    // Pipe model with one tip: the radius is r1 = H / 80 all along; sides = ceil(2 pi r / 0.03).
-    const uint32_t unclamped = uint32_t(std::ceil(2.0 * 3.14159265358979 * (10.0 / 80.0) / 0.03));
-    ASSERT_EQ(unclamped, 27u);
+    // Pipe model with one tip: sides = ceil(2 pi r / 0.03) at the base radius.
+    const uint32_t unclamped = uint32_t(std::ceil(2.0 * 3.14159265358979 * r.skeleton.nodes[trunk.firstNode].radius / 0.03));
+    ASSERT_GT(unclamped, 16u);
     const uint32_t R = 16; // clamped to maxSides
     EXPECT_EQ(r.bark.vertices.size(), (S + 1) * (R + 1) + 1);
     EXPECT_EQ(r.bark.triangleCount(), S * R * 2 + R);

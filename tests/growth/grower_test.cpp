@@ -181,7 +181,7 @@ TEST(Grower, PipeModelRadiiTaperFromTheTrunkBase)
 {
     TreeSpec spec = oneVolumeTree(2);
     Skeleton sk = growSkeleton(spec);
-    EXPECT_FLOAT_EQ(sk.nodes[0].radius, 10.0f / 80.0f); // r1 = H / 80
+    EXPECT_FLOAT_EQ(sk.trunkBaseRadius, sk.nodes[0].radius); // tests/growth/pipe_model_test.cpp has the rule
     for (const Branch& b : sk.branches)
         for (const Node* n = sk.begin(b) + 1; n < sk.end(b); ++n)
             ASSERT_LE(n->radius, (n - 1)->radius + 1e-6f);

@@ -149,13 +149,14 @@ TEST(Shape, ADefaultTreeHasAFewHundredBranchesAndThousandsOfLeaves)
     EXPECT_GT(tree.skeleton.branches.size(), 150u);
     EXPECT_LT(tree.skeleton.branches.size(), 1500u);
 
-    // Every terminal branch carries perBranch leaves: thousands of them.
-    EXPECT_EQ(tree.leaves.size(), size_t(lp.perBranch) * terminalBranches(tree.skeleton));
+    // About 1.2 perBranch leaves per terminal branch (growth/leaves.h): thousands of them.
+    EXPECT_NEAR(double(tree.leaves.size()) / double(lp.perBranch * terminalBranches(tree.skeleton)), 1.2, 0.1);
     EXPECT_GE(tree.leaves.size(), 2000u);
     EXPECT_LT(tree.leaves.size(), 20000u);
 
     // They hang in the crown: inside the volume (but for the last internodes' overshoot) and above the
-    // bare trunk, spread over its height, each with the volume's size give or take 20%.
+    // bare trunk, spread over its height, each with the volume's size give or take 32% (1.2 to 0.8
+    // toward the tips, +-10%).
     size_t outside = 0;
     float lowest = v.height, highest = 0;
     for (const LeafInstance& leaf : tree.leaves) {
@@ -164,8 +165,8 @@ TEST(Shape, ADefaultTreeHasAFewHundredBranchesAndThousandsOfLeaves)
         AxialCoords c = axialCoords(v, leaf.position);
         lowest = std::min(lowest, c.s * v.height);
         highest = std::max(highest, c.s * v.height);
-        ASSERT_GE(leaf.size, 0.8f * lp.size - 1e-6f);
-        ASSERT_LE(leaf.size, 1.2f * lp.size + 1e-6f);
+        ASSERT_GE(leaf.size, 0.72f * lp.size - 1e-6f);
+        ASSERT_LE(leaf.size, 1.32f * lp.size + 1e-6f);
         for (int k = 0; k < 3; ++k) {
             ASSERT_GE(leaf.position[k], tree.boundsMin[k]);
             ASSERT_LE(leaf.position[k], tree.boundsMax[k]);

@@ -92,8 +92,9 @@ public:
                     positions_.push_back(card.corners[c]);
                     normals_.push_back(card.normal);
                     uvs_.push_back({kLeafCardUv[c][0], kLeafCardUv[c][1]});
-                    for (int channel = 0; channel < 4; ++channel)
+                    for (int channel = 0; channel < 3; ++channel)
                         colors_.push_back(uint8_t(leaf.color >> (8 * channel)));
+                    colors_.push_back(255); // the high byte is a variation value, not an opacity
                 }
                 indices_.insert(indices_.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
             }
