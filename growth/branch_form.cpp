@@ -13,6 +13,7 @@ namespace {
 
 constexpr float kPi = 3.14159265358979f;
 constexpr float kWhorlJitter = 0.12f; // a bud's height within its whorl: +-6% of the whorl spacing
+constexpr float kLeaderAim = 3.0f;    // a whorled trunk's pull toward its top: ten times the usual
 
 } // namespace
 
@@ -29,6 +30,8 @@ TrunkBud trunkBud(const VolumeParams& params, int i, int count, float u, float a
     const float fraction = (float(w) + 0.5f + kWhorlJitter * (u - 0.5f)) / float(whorls);
     return {std::clamp(fraction, 0.0f, 1.0f), azimuth + turn};
 }
+
+float trunkAim(const VolumeParams& params, float usual) { return params.form.whorl > 1 ? kLeaderAim : usual; }
 
 void droopBranches(Skeleton& skeleton, const TreeSpec& spec)
 {

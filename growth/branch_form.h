@@ -19,6 +19,10 @@ struct TrunkBud {
 };
 TrunkBud trunkBud(const VolumeParams& params, int i, int count, float u, float azimuth);
 
+// The pull of a trunk toward its stack's top centre in a volume: `usual` (the grower's), or, for a
+// whorled trunk (form.whorl > 1), a leader's pull strong enough that the trunk grows straight.
+float trunkAim(const VolumeParams& params, float usual);
+
 // Lets the branches of volumes with form.droop > 0 sag: a node at arc a along a branch of target length
 // L drops droop * (1 - s) * a^2 / L metres, s the branch's attach height as a fraction of its volume
 // (low branches sag most), and carries its children with it. Trunks do not sag themselves. Normals are

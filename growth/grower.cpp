@@ -449,7 +449,7 @@ TreeGrower::Grew TreeGrower::growInternode(int b)
             top = stackNext_[size_t(top)];
         glm::vec3 aim = spec_.volumes[size_t(top)].ct - pi;
         float al = glm::length(aim);
-        dir = glm::normalize(toward + (al > 1e-6f ? kTrunkAim * aim / al : glm::vec3(0)));
+        dir = glm::normalize(toward + (al > 1e-6f ? trunkAim(p, kTrunkAim) * aim / al : glm::vec3(0))); // branch_form.h
     } else {
         dir = glm::normalize(toward + l * (p.gravitropism * kUp + p.phototropism * spec_.lightDirection));
     }

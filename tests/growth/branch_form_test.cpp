@@ -128,3 +128,17 @@ TEST(Droop, LowerBranchesSagMoreAndCarryTheirChildren)
     EXPECT_GT(lowSag, 0.3f);
     EXPECT_GT(lowSag, 2.0f * highSag);
 }
+
+TEST(Whorls, AWhorledTrunkGrowsAsAStraightLeader)
+{
+    auto widestWander = [](const TreeSpec& spec) {
+        const Skeleton sk = growSkeleton(spec);
+        float wander = 0;
+        for (const Node* n = sk.begin(sk.branches[0]); n < sk.end(sk.branches[0]); ++n)
+            wander = std::max(wander, axialCoords(spec.volumes[0], n->position).radial);
+        return wander;
+    };
+    const float leader = widestWander(coniferSpec(4, 0)), spiral = widestWander(coniferSpec(0, 0));
+    EXPECT_LT(leader, 0.1f);
+    EXPECT_LT(leader, 0.5f * spiral);
+}
