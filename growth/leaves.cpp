@@ -17,7 +17,6 @@ namespace {
 
 constexpr uint64_t kLeafStream = 0x1eaf;
 constexpr float kPi = 3.14159265358979f;
-constexpr float kLeafGain = 1.2f;        // leaves per tree: 1.2 * perBranch per terminal branch
 constexpr float kTerminalStart = 0.1f;   // a terminal branch is leafy beyond 10% of its length ...
 constexpr float kInnerStart = 0.3f;      // ... a second-to-last order branch beyond 30%
 constexpr float kInnerShade = 0.55f;     // brightness of a leaf on the volume's axis, 1 at its wall

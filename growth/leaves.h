@@ -24,6 +24,16 @@ struct LeafInstance {
 };
 static_assert(sizeof(LeafInstance) == 36);
 
+// Leaves per tree: kLeafGain * leaves.perBranch per terminal branch (see placeLeaves).
+inline constexpr float kLeafGain = 1.2f;
+
+// At most this many leaves per branch of a volume, on average over a tree (placeLeaves rounds each
+// leafy branch up by at most one leaf node): what the work estimate budgets.
+inline constexpr uint64_t leafBoundPerBranch(int perBranch, int perNode)
+{
+    return uint64_t(kLeafGain * float(perBranch < 0 ? 0 : perBranch)) + 1u + uint64_t(perNode < 1 ? 1 : perNode);
+}
+
 // Appends the leaves of `skeleton` to `out` (cleared first, capacity kept), on branches from
 // `firstBranch` on (a sketched tree's grown branches follow its seed branches).
 //

@@ -156,7 +156,7 @@ void addLevels(Counts& c, const Levels& l, const TreeShape& t, uint64_t budgetLe
 {
     uint64_t leavesPerBranch = 0;
     for (const GrowthParams* p : t.volumes)
-        leavesPerBranch = std::max(leavesPerBranch, uint64_t(std::max(0, p->leaves.perBranch)));
+        leavesPerBranch = std::max(leavesPerBranch, growth::leafBoundPerBranch(p->leaves.perBranch, p->leaves.perNode));
     const double sidesPerRoot = 2.0 * 3.14159265358979 * (t.height / 80.0) / double(growth::BarkMeshOptions{}.sideLength);
     Bark wide, thin;
     uint64_t left = budgetLeft;

@@ -118,8 +118,8 @@ TEST(WorkEstimate, AMillionTreesOfSixteenVolumesAreTooMuchToExpand)
       "scatter": [{"count": 1000000, "firstId": 0, "minDistance": 1, "species": {"tall": 1}}]})");
     const scene::WorkEstimate e = scene::estimateWork(s);
     EXPECT_EQ(messages(scene::checkWork(e, scene::WorkUse::Expand, "big.json")),
-              std::vector<std::string>{"big.json: /scatter/0: this scatter takes up to 3.5 GiB to expand; a scene may "
-                                       "take at most 2.0 GiB (the whole scene takes up to 3.5 GiB)"});
+              std::vector<std::string>{"big.json: /scatter/0: this scatter takes up to 3.9 GiB to expand; a scene may "
+                                       "take at most 2.0 GiB (the whole scene takes up to 3.9 GiB)"});
 }
 
 TEST(WorkEstimate, ExcludedIdsAreNotCounted)
