@@ -50,7 +50,7 @@ constexpr float kFlareStops[] = {0.06f, 0.15f, 0.28f, 0.45f, 0.7f, 1.0f}; // ext
 constexpr float kCollar = 0.3f;           // a collar swells a branch's base by 30% ...
 constexpr float kCollarExit = 1.1f;       // ... up to where it leaves its parent's bark (parent radii) ...
 constexpr float kCollarLength = 2.5f;     // ... fading over this many of its own base radii beyond
-constexpr float kCollarMinRadius = 0.008f;// thinner branches get none (too small to see, rings to pay)
+constexpr float kCollarMinRadius = 0.02f; // thinner branches get none (too small to see, rings to pay)
 constexpr float kMinStopGap = 0.04f;      // rings closer than this (in internode fractions) merge
 constexpr int kMaxStops = 16;             // rings per internode at most
 
@@ -100,6 +100,8 @@ int internodeStops(const Node* n, uint32_t j, int sub, const TubeShape& shape, f
     int count = 0;
     for (int k = 0; k < sub; ++k)
         u[count++] = float(k) / float(sub);
+    if (shape.stopCount == 0)
+        return count;
     const float a = n[j].arc, len = n[j + 1].arc - n[j].arc;
     for (int i = 0; i < shape.stopCount && count < kMaxStops && len > 0; ++i) {
         float f = (shape.stops[i] - a) / len;

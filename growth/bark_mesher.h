@@ -7,7 +7,7 @@
 // A trunk-only branch with S internodes that turn less than maxTurn and R sides and no flare
 // (Skeleton::flare 0) therefore has exactly (S + 1) * (R + 1) + 1 vertices and (S * R * 2 + R) triangles.
 // The main trunk's foot flares into buttresses (Skeleton::flare; extra rings over its bottom 0.5-1 m,
-// at least 24 sides) and a branch at least 8 mm thick swells into a collar where it leaves its parent
+// at least 24 sides) and a branch at least 2 cm thick swells into a collar where it leaves its parent
 // (two extra rings): docs/growth_model.md, "Pipe model, flare and collars".
 //
 // Output is built counts -> prefix offsets -> fill, into buffers reused across trees.

@@ -51,10 +51,9 @@ BranchPoint pointAt(const Node* n, uint32_t count, float arc)
     return {n[j].position + t * (n[j + 1].position - n[j].position), j};
 }
 
-// The direction a leaf at p turns to: up, and out of its volume's axis.
-glm::vec3 lightFor(const Volume& v, glm::vec3 p)
+// The direction a leaf at p (axial coordinates c) turns to: up, and out of its volume's axis.
+glm::vec3 lightFor(const Volume& v, glm::vec3 p, AxialCoords c)
 {
-    AxialCoords c = axialCoords(v, p);
     glm::vec3 out = p - (v.cb + v.axis * (c.s * v.height));
     out.y = 0;
     float ol = glm::length(out);
@@ -72,12 +71,11 @@ glm::vec4 leafOrientation(glm::vec3 tangent, glm::vec3 side, glm::vec3 light)
     return quatFromBasis(glm::cross(y, z), y, z);
 }
 
-uint32_t leafColor(const Volume& volume, glm::vec3 p, float shade, float variation)
+uint32_t leafColor(const Volume& volume, AxialCoords c, float shade, float variation)
 {
     const LeafParams& lp = volume.params.leaves;
     // Leaves deep inside the crown get less sky: darken them toward the volume's axis (a cheap, baked
     // ambient occlusion; ours).
-    AxialCoords c = axialCoords(volume, p);
     float outer = std::clamp(c.radial / std::max(radiusAt(volume, std::clamp(c.s, 0.0f, 1.0f)), 1e-3f), 0.0f, 1.0f);
     float depth = kInnerShade + (1.0f - kInnerShade) * outer;
     float hue = kHueShift * lp.colorJitter * (2.0f * variation - 1.0f); // > 0 warmer, < 0 bluer
@@ -140,7 +138,8 @@ void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<Lea
             glm::vec3 tangent = glm::normalize(c.position - a.position);
             glm::vec3 e1 = detail::transport(a.normal, tangent);
             glm::vec3 e2 = glm::cross(tangent, e1);
-            glm::vec3 light = lightFor(volume, bp.position);
+            const AxialCoords ac = axialCoords(volume, bp.position);
+            glm::vec3 light = lightFor(volume, bp.position, ac);
             const float along = total > start ? (arc - start) / (total - start) : 1.0f;
             azimuth += lp.divergence + kAzimuthJitter * rng.uniform(-1.0f, 1.0f);
             for (int k = 0; k < lp.perNode; ++k) {
@@ -153,7 +152,7 @@ void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<Lea
                 leaf.position = bp.position;
                 leaf.size = lp.size * scale;
                 leaf.orientation = leafOrientation(tangent, side, light);
-                leaf.color = leafColor(volume, bp.position, shade, variation);
+                leaf.color = leafColor(volume, ac, shade, variation);
                 out.push_back(leaf);
             }
         }

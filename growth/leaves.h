@@ -25,7 +25,7 @@ struct LeafInstance {
 static_assert(sizeof(LeafInstance) == 36);
 
 // Leaves per tree: kLeafGain * leaves.perBranch per terminal branch (see placeLeaves).
-inline constexpr float kLeafGain = 1.2f;
+inline constexpr float kLeafGain = 1.0f;
 
 // At most this many leaves per branch of a volume, on average over a tree (placeLeaves rounds each
 // leafy branch up by at most one leaf node): what the work estimate budgets.
@@ -38,7 +38,7 @@ inline constexpr uint64_t leafBoundPerBranch(int perBranch, int perNode)
 // `firstBranch` on (a sketched tree's grown branches follow its seed branches).
 //
 // Leafy branches are the last two orders: a branch of level >= 1 with at least one internode whose
-// children (if any) have no children. Per volume the leaf count is 1.2 * leaves.perBranch per terminal
+// children (if any) have no children. Per volume the leaf count is kLeafGain * leaves.perBranch per terminal
 // branch, spread evenly over the leafy branches' outer parts (a terminal branch's outer 90%, a
 // second-to-last one's outer 70%), from each tip inward. Leaf nodes carry leaves.perNode leaves evenly
 // around the branch, each node turned leaves.divergence from the last (phyllotaxis); sizes shrink from

@@ -36,8 +36,8 @@ struct LeafParams {
 
 // Bark form and branching habit (growth/pipe_model.h, growth/branch_form.h).
 struct FormParams {
-    float pipeExponent = 2.2f; // r_parent^e = sum r_child^e, [1.5, 3.5]
-    float twigRadius = 0.006f; // metres at a shoot's tip, (0, 0.05]
+    float pipeExponent = 2.0f; // r_parent^e = sum r_child^e, [1.5, 3.5]
+    float twigRadius = 0.004f; // metres at a shoot's tip, (0, 0.05]
     float flare = 0.6f;        // root flare (root volume only): extra radius at the trunk's foot, [0, 3]
     int whorl = 0;             // trunk branches per whorl, [0, 12]; 0 or 1: no whorls
     float droop = 0.0f;        // per metre, [0, 2]: sag of the lower branches toward their tips

@@ -68,8 +68,8 @@ struct Leaves {
 
 // Bark form and branching habit (docs/growth_model.md, "Pipe model, flare and collars").
 struct Form {
-    double pipeExponent = 2.2; // Leonardo's rule: r_parent^e = sum of r_child^e
-    double twigRadius = 0.006; // metres, the bark radius at a shoot's tip
+    double pipeExponent = 2.0; // Leonardo's rule: r_parent^e = sum of r_child^e
+    double twigRadius = 0.004; // metres, the bark radius at a shoot's tip
     double flare = 0.6;        // root flare: extra radius at the trunk's foot, a fraction of its radius there
     int whorl = 0;             // trunk branches per whorl (conifers); 0 or 1: one at a time, spiralling
     double droop = 0;          // per metre: how far the lower branches sag toward their tips

@@ -140,7 +140,7 @@ std::vector<size_t> shuffledOrder(size_t n, uint64_t seed)
 
 // The pinned hash of the reference tree. It changes only when growth or meshing changes on purpose:
 // then update it in the same commit and say why (docs/growth_model.md: pinned defaults).
-constexpr uint64_t kPinnedOneVolumeHash = 0x05c16a49ca29ce4aull; // issue 15: pipe model, flare, leaves along two orders
+constexpr uint64_t kPinnedOneVolumeHash = 0x161c274207c6c2c3ull; // issue 15: pipe model, flare, leaves along two orders
 
 TEST(Determinism, OneVolumeTreeHasThePinnedHash)
 {

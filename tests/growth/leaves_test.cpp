@@ -99,7 +99,7 @@ TEST(Leaves, TheCountScalesWithPerBranch)
         std::vector<LeafInstance> leaves;
         placeLeaves(sk, spec, leaves);
         const double perTerminal = double(leaves.size()) / double(terminalBranches(sk));
-        EXPECT_NEAR(perTerminal / perBranch, 1.2, 0.15) << perBranch;
+        EXPECT_NEAR(perTerminal / perBranch, kLeafGain, 0.15) << perBranch;
     }
     TreeSpec none = oneVolumeTree(2);
     none.volumes[0].params.leaves.perBranch = 0;
@@ -116,7 +116,7 @@ TEST(Leaves, SizesShrinkTowardTheTip)
     const TreeSpec spec = oneBranchSpec(lp);
     std::vector<LeafInstance> leaves;
     placeLeaves(oneBranchSkeleton(), spec, leaves);
-    ASSERT_NEAR(double(leaves.size()), 1.2 * 40, 2.0);
+    ASSERT_NEAR(double(leaves.size()), kLeafGain * 40, 2.0);
     double inner = 0, outer = 0;
     int innerCount = 0, outerCount = 0;
     for (const LeafInstance& l : leaves) {

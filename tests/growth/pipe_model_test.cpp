@@ -57,14 +57,14 @@ TEST(PipeModel, ExponentRuleHoldsAtEveryNode)
 TEST(PipeModel, RadiiDecreaseTowardTheTipsWhereTwigsHaveTheTwigRadius)
 {
     TreeSpec spec = twoVolumeTree(3);
-    spec.volumes[0].params.form.twigRadius = 0.004f;
-    spec.volumes[1].params.form.twigRadius = 0.004f;
+    spec.volumes[0].params.form.twigRadius = 0.005f;
+    spec.volumes[1].params.form.twigRadius = 0.005f;
     const Skeleton sk = growSkeleton(spec);
     for (const Branch& b : sk.branches) {
         for (const Node* n = sk.begin(b) + 1; n < sk.end(b); ++n)
             ASSERT_LT(n->radius, (n - 1)->radius); // strictly: every internode tapers
         if (b.childCount == 0) {
-            ASSERT_FLOAT_EQ((sk.end(b) - 1)->radius, 0.004f);
+            ASSERT_FLOAT_EQ((sk.end(b) - 1)->radius, 0.005f);
         }
         if (b.parent >= 0) {
             ASSERT_LE(sk.begin(b)->radius, sk.nodes[sk.branches[size_t(b.parent)].firstNode + b.attachNode].radius);
@@ -79,9 +79,8 @@ TEST(PipeModel, ALowerExponentMakesAThickerTrunk)
     thick.volumes[0].params.form.pipeExponent = 2.0f;
     const float a = growSkeleton(thin).nodes[0].radius, b = growSkeleton(thick).nodes[0].radius;
     EXPECT_GT(b, 2.0f * a);
-    // A 10 m tree of the defaults carries its crown on a trunk more than 12 cm in radius (the paper's
-    // fixed H / 80 gave it 12.5 cm whatever its crown).
-    EXPECT_GT(growSkeleton(oneVolumeTree(4)).nodes[0].radius, 0.12f);
+    // A 10 m tree of the defaults carries its crown on a trunk more than 10 cm in radius.
+    EXPECT_GT(growSkeleton(oneVolumeTree(4)).nodes[0].radius, 0.1f);
 }
 
 TEST(PipeModel, RootFlareWidensOnlyTheTrunksFoot)

@@ -149,8 +149,8 @@ TEST(Shape, ADefaultTreeHasAFewHundredBranchesAndThousandsOfLeaves)
     EXPECT_GT(tree.skeleton.branches.size(), 150u);
     EXPECT_LT(tree.skeleton.branches.size(), 1500u);
 
-    // About 1.2 perBranch leaves per terminal branch (growth/leaves.h): thousands of them.
-    EXPECT_NEAR(double(tree.leaves.size()) / double(lp.perBranch * terminalBranches(tree.skeleton)), 1.2, 0.1);
+    // About kLeafGain * perBranch leaves per terminal branch (growth/leaves.h): thousands of them.
+    EXPECT_NEAR(double(tree.leaves.size()) / double(lp.perBranch * terminalBranches(tree.skeleton)), kLeafGain, 0.1);
     EXPECT_GE(tree.leaves.size(), 2000u);
     EXPECT_LT(tree.leaves.size(), 20000u);
 
