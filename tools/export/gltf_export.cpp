@@ -129,7 +129,8 @@ public:
                 if (engine::leafShed(t.look, hash, season_))
                     continue;
                 const uint8_t color[4] = {seasonChannel(leaf.color, 0, t.look, hash), seasonChannel(leaf.color, 1, t.look, hash),
-                                          seasonChannel(leaf.color, 2, t.look, hash), uint8_t(leaf.color >> 24)};
+                                          seasonChannel(leaf.color, 2, t.look, hash),
+                                          255}; // the high byte is a variation value, not an opacity
                 LeafCard card = leafCard(leaf);
                 uint32_t first = uint32_t(positions_.size());
                 for (int c = 0; c < 4; ++c) {
