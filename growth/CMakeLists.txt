@@ -1,6 +1,8 @@
 # growth: the tree growth library. Plain C++ and GLM (and oneTBB for the forest grower): never Vulkan, GLFW or ImGui.
 add_library(sylva_growth STATIC
   volume.cpp
+  coverage_raster.cpp
+  crown_fill.cpp
   two_line.cpp
   tree_spec.cpp
   grower.cpp

@@ -28,6 +28,7 @@ add_library(sylva_app STATIC
   export/grown_export.cpp
   export/cmd_export.cpp
   inspect/cmd_inspect.cpp
+  inspect/inspect_fill.cpp
   fit/silhouette.cpp
   fit/volume_fit.cpp
   fit/cmd_fit.cpp

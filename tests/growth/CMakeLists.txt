@@ -11,6 +11,7 @@ add_executable(growth_tests
   determinism_test.cpp
   seed_branch_test.cpp
   stream_test.cpp
+  crown_fill_test.cpp
 )
 target_link_libraries(growth_tests PRIVATE sylva_growth TBB::tbb GTest::gtest_main)
 # growth's own FP contract, so tests that recompute geometry agree with the library bit for bit.

@@ -2,6 +2,7 @@
 // what other tools and the tests read trees through.
 #include "cli/cli_args.h"
 #include "cli/command_table.h"
+#include "inspect/inspect_fill.h"
 
 #include "growth/sketch/branch_info.h"
 #include "growth/sketch/shape_ratio.h"
@@ -20,6 +21,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 const char* kInspectUsage = R"(usage: sylva inspect SCENE [--tree ID] --json
+       sylva inspect SCENE --fill [--tree ID] [--json]
 
 Prints every branch of SCENE's explicit trees (or of tree ID alone, scattered trees too) as one JSON
 object: {"trees": [{"id", "kind" ("sketched" or "grown"), "branchCount", "triangles", "leaves",
@@ -28,6 +30,13 @@ object: {"trees": [{"id", "kind" ("sketched" or "grown"), "branchCount", "triang
 "sightAzimuth" (degrees from the first view's sight vector around the parent) and "drawnLength"; a
 sketched tree with volumes adds "grownBranches" (the branches its volumes grew on the sketch's).
 Positions are normalized arc lengths on the parent, lengths and radii metres, angles degrees.
+
+--fill measures how each tree fills its growth volumes instead: orthographic silhouettes of its bark
+and leaf blades at 10 cm per pixel from azimuths 0, 45, 90 and 135 degrees (tree-local). Per volume:
+fill (the share of its outline above the bare trunk covered), gaps (1 - fill) and the least covered
+0.5 m slice along its axis; per tree: spill (the share of the silhouette outside every volume). Text,
+or with --json {"file", "trees": [{"id", "pixel", "spill", "volumes": [{"volume", "name", "fill",
+"gaps", "minSlice", "minSliceIndex", "slices"}], "views": [{"azimuth", "spill", "volumes"}]}]}.
 )";
 
 Json vec(glm::dvec3 v) { return Json::array({v.x, v.y, v.z}); }
@@ -79,16 +88,27 @@ Json treeJson(const scene::ExpandedTree& t, const growth::TreeResult& r)
     return o;
 }
 
+// The names an explicit tree gives its volumes (empty strings where it gives none).
+std::vector<std::string> volumeNames(const scene::Scene& s, uint32_t id)
+{
+    std::vector<std::string> names;
+    for (const scene::Tree& t : s.trees)
+        if (t.id == id)
+            for (const scene::Volume& v : t.volumes)
+                names.push_back(v.name.value_or(""));
+    return names;
+}
+
 } // namespace
 
 int runInspect(int argc, char** argv)
 {
-    CliArgs args(argc, argv, {"tree"}, {"json", "help"});
+    CliArgs args(argc, argv, {"tree"}, {"json", "fill", "help"});
     if (args.flag("help"))
         return printHelp(kInspectUsage);
     int64_t treeId = args.integer("tree", -1, 0, UINT32_MAX);
-    if (!args.ok() || args.positional().size() != 1 || !args.flag("json"))
-        return usageError("inspect", !args.ok() ? args.error() : args.positional().size() != 1 ? "expected one SCENE" : "--json is required (the only output)",
+    if (!args.ok() || args.positional().size() != 1 || !(args.flag("json") || args.flag("fill")))
+        return usageError("inspect", !args.ok() ? args.error() : args.positional().size() != 1 ? "expected one SCENE" : "--json or --fill is required",
                           kInspectUsage);
     scene::LoadResult loaded = scene::loadScene(args.positional()[0]);
     for (const scene::LoadError& e : loaded.errors)
@@ -101,7 +121,9 @@ int runInspect(int argc, char** argv)
     else
         for (const scene::Tree& t : loaded.scene->trees)
             ids.push_back(t.id);
+    const bool fill = args.flag("fill");
     Json trees = Json::array();
+    std::string text;
     growth::TreeBuilder builder;
     growth::TreeResult result;
     for (uint32_t id : ids) {
@@ -111,7 +133,20 @@ int runInspect(int argc, char** argv)
         if (!e.errors.empty() || e.trees.empty())
             return 2;
         builder.build(e.trees[0].spec, result);
-        trees.push_back(treeJson(e.trees[0], result));
+        if (!fill) {
+            trees.push_back(treeJson(e.trees[0], result));
+            continue;
+        }
+        growth::CrownFill f = growth::measureCrownFill(growth::fillGeometryOf(result, builder.grower().spec()));
+        std::vector<std::string> names = volumeNames(*loaded.scene, id);
+        if (args.flag("json"))
+            trees.push_back(fillJson(id, f, names));
+        else
+            text += fillText(id, f, names);
+    }
+    if (fill && !args.flag("json")) {
+        std::fputs(text.c_str(), stdout);
+        return 0;
     }
     Json out{{"file", args.positional()[0]}, {"trees", std::move(trees)}};
     std::printf("%s\n", out.dump(1).c_str());

@@ -1,0 +1,84 @@
+#include "inspect_fill.h"
+
+#include <cstdio>
+
+namespace sylva {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json volumeJson(size_t index, const growth::VolumeFill& f, const std::vector<std::string>& names)
+{
+    Json o = Json::object();
+    o["volume"] = index;
+    if (index < names.size() && !names[index].empty())
+        o["name"] = names[index];
+    o["fill"] = f.fill;
+    o["gaps"] = 1.0 - f.fill;
+    o["minSlice"] = f.minSlice;
+    o["minSliceIndex"] = f.minSliceIndex;
+    o["slices"] = f.slices;
+    return o;
+}
+
+std::string percent(double x)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f%%", 100.0 * x);
+    return buf;
+}
+
+} // namespace
+
+Json fillJson(uint32_t id, const growth::CrownFill& fill, const std::vector<std::string>& names)
+{
+    Json o = Json::object();
+    o["id"] = id;
+    o["pixel"] = fill.pixel;
+    o["spill"] = fill.spill;
+    Json volumes = Json::array();
+    for (size_t i = 0; i < fill.mean.size(); ++i)
+        volumes.push_back(volumeJson(i, fill.mean[i], names));
+    o["volumes"] = std::move(volumes);
+    Json views = Json::array();
+    for (const growth::ViewFill& v : fill.views) {
+        Json vj = Json::object();
+        vj["azimuth"] = v.azimuth;
+        vj["spill"] = v.spill;
+        vj["silhouettePixels"] = v.silhouettePixels;
+        Json vols = Json::array();
+        for (size_t i = 0; i < v.volumes.size(); ++i)
+            vols.push_back(volumeJson(i, v.volumes[i], names));
+        vj["volumes"] = std::move(vols);
+        views.push_back(std::move(vj));
+    }
+    o["views"] = std::move(views);
+    return o;
+}
+
+std::string fillText(uint32_t id, const growth::CrownFill& fill, const std::vector<std::string>& names)
+{
+    char buf[256];
+    std::string out;
+    std::snprintf(buf, sizeof buf, "tree %u (%.2f m pixels): spill %s (", id, fill.pixel, percent(fill.spill).c_str());
+    out += buf;
+    for (size_t k = 0; k < fill.views.size(); ++k)
+        out += (k ? ", " : "") + std::to_string(int(fill.views[k].azimuth)) + "°: " + percent(fill.views[k].spill);
+    out += ")\n";
+    for (size_t i = 0; i < fill.mean.size(); ++i) {
+        const growth::VolumeFill& m = fill.mean[i];
+        std::string name = i < names.size() && !names[i].empty() ? " \"" + names[i] + "\"" : "";
+        std::snprintf(buf, sizeof buf, "  volume %zu%s: fill %s, gaps %s, least slice %s (slice %d of %d)", i, name.c_str(),
+                      percent(m.fill).c_str(), percent(1.0 - m.fill).c_str(), percent(m.minSlice).c_str(),
+                      m.minSliceIndex + 1, m.slices);
+        out += buf;
+        out += "\n    per view fill / least slice:";
+        for (const growth::ViewFill& v : fill.views)
+            out += " " + std::to_string(int(v.azimuth)) + "°: " + percent(v.volumes[i].fill) + " / " + percent(v.volumes[i].minSlice);
+        out += "\n";
+    }
+    return out;
+}
+
+} // namespace sylva
