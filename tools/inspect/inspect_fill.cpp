@@ -63,19 +63,23 @@ std::string fillText(uint32_t id, const growth::CrownFill& fill, const std::vect
     std::string out;
     std::snprintf(buf, sizeof buf, "tree %u (%.2f m pixels): spill %s (", id, fill.pixel, percent(fill.spill).c_str());
     out += buf;
-    for (size_t k = 0; k < fill.views.size(); ++k)
-        out += (k ? ", " : "") + std::to_string(int(fill.views[k].azimuth)) + "°: " + percent(fill.views[k].spill);
+    for (size_t k = 0; k < fill.views.size(); ++k) {
+        std::snprintf(buf, sizeof buf, "%s%d°: %s", k ? ", " : "", int(fill.views[k].azimuth), percent(fill.views[k].spill).c_str());
+        out += buf;
+    }
     out += ")\n";
     for (size_t i = 0; i < fill.mean.size(); ++i) {
         const growth::VolumeFill& m = fill.mean[i];
-        std::string name = i < names.size() && !names[i].empty() ? " \"" + names[i] + "\"" : "";
-        std::snprintf(buf, sizeof buf, "  volume %zu%s: fill %s, gaps %s, least slice %s (slice %d of %d)", i, name.c_str(),
-                      percent(m.fill).c_str(), percent(1.0 - m.fill).c_str(), percent(m.minSlice).c_str(),
-                      m.minSliceIndex + 1, m.slices);
+        const char* name = i < names.size() ? names[i].c_str() : "";
+        std::snprintf(buf, sizeof buf, "  volume %zu%s%s%s: fill %s, gaps %s, least slice %s (slice %d of %d)\n    per view fill / least slice:",
+                      i, *name ? " \"" : "", name, *name ? "\"" : "", percent(m.fill).c_str(), percent(1.0 - m.fill).c_str(),
+                      percent(m.minSlice).c_str(), m.minSliceIndex + 1, m.slices);
         out += buf;
-        out += "\n    per view fill / least slice:";
-        for (const growth::ViewFill& v : fill.views)
-            out += " " + std::to_string(int(v.azimuth)) + "°: " + percent(v.volumes[i].fill) + " / " + percent(v.volumes[i].minSlice);
+        for (const growth::ViewFill& v : fill.views) {
+            std::snprintf(buf, sizeof buf, " %d°: %s / %s", int(v.azimuth), percent(v.volumes[i].fill).c_str(),
+                          percent(v.volumes[i].minSlice).c_str());
+            out += buf;
+        }
         out += "\n";
     }
     return out;
