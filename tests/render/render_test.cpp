@@ -38,7 +38,8 @@ std::string sourcePath(const std::string& relative) { return std::string(SYLVA_S
 
 // The scene at scenePath grown, uploaded and drawn from its first camera at kWidth x kHeight. A scene
 // that does not grow or has no camera fails the test and gives an empty image (never a crash).
-RgbaImage renderScene(const std::string& scenePath, int threads = 0, bool shadows = true, int forcedLod = -1)
+RgbaImage renderScene(const std::string& scenePath, int threads = 0, bool shadows = true, int forcedLod = -1,
+                      double time = 0)
 {
     GrownScene grown;
     std::vector<std::string> errors;
@@ -62,6 +63,7 @@ RgbaImage renderScene(const std::string& scenePath, int threads = 0, bool shadow
     lighting.shadows = shadows;
     renderer.setLighting(lighting);
     renderer.forceLod(forcedLod);
+    renderer.setTime(time); // the wind's animation time, seconds
     engine::OffscreenTarget target(gVulkan->device, kWidth, kHeight);
     target.renderFrame(renderer, *camera, true);
     RgbaImage image;
@@ -75,6 +77,7 @@ struct GoldenCase {
     const char* name;
     const char* scene;
     sylva::testing::Tolerance tolerance;
+    double time = 0; // the animation time drawn (the wind's), seconds
 };
 
 class Golden : public ::testing::TestWithParam<GoldenCase> {};
@@ -83,7 +86,7 @@ TEST_P(Golden, MatchesItsGoldenImage)
 {
     const GoldenCase& c = GetParam();
     uint32_t errorsBefore = engine::validationErrorCount();
-    RgbaImage actual = renderScene(c.scene);
+    RgbaImage actual = renderScene(c.scene, 0, true, -1, c.time);
     EXPECT_EQ(engine::validationErrorCount(), errorsBefore) << "validation errors while rendering " << c.scene;
 
     std::string golden = sourcePath(std::string("tests/golden/") + c.name + ".png");
@@ -134,7 +137,10 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
                                            GoldenCase{"look_poplar", "tests/scenes/look_poplar.json", {2, 0.0005}},
                                            GoldenCase{"season_spring", "tests/scenes/season_spring.json", {2, 0.001}},
                                            GoldenCase{"season_autumn", "tests/scenes/season_autumn.json", {2, 0.001}},
-                                           GoldenCase{"season_winter", "tests/scenes/season_winter.json", {2, 0.001}}),
+                                           GoldenCase{"season_winter", "tests/scenes/season_winter.json", {2, 0.001}},
+                                           GoldenCase{"windy", "tests/scenes/render_windy.json", {2, 0.001}, 1.5},
+                                           GoldenCase{"sky_morning", "tests/scenes/sky_morning.json", {2, 0.001}},
+                                           GoldenCase{"sky_evening", "tests/scenes/sky_evening.json", {2, 0.001}}),
                          [](const ::testing::TestParamInfo<GoldenCase>& p) { return std::string(p.param.name); });
 
 TEST(Render, TheSameSceneTwiceIsBitIdentical)
