@@ -45,6 +45,11 @@ void spreadLeaves(std::span<const LeafCard> leaves, LeafCard* out)
     }
 }
 
+// The sloppy simplifier's grid error is a target, not a bound: at kReducedBarkError the pipe model's
+// thicker bark lost a branch tip of 1.4 times the bound (tests/render/lod_test.cpp). Half of it keeps
+// the extent within the bound; four fifths does too, with fewer triangles.
+constexpr float kQuickGridError = kReducedBarkError * 0.8f;
+
 SimplifiedBark quickSimplifiedBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices)
 {
     SimplifiedBark out;
@@ -52,7 +57,7 @@ SimplifiedBark quickSimplifiedBark(std::span<const MeshVertex> vertices, std::sp
         return out;
     out.reduced.resize(indices.size());
     size_t n = meshopt_simplifySloppy(out.reduced.data(), indices.data(), indices.size(), &vertices[0].position.x,
-                                      vertices.size(), sizeof(MeshVertex), 0, kReducedBarkError, nullptr);
+                                      vertices.size(), sizeof(MeshVertex), 0, kQuickGridError, nullptr);
     out.reduced.resize(n);
     return out;
 }

@@ -32,13 +32,13 @@ expect twenty-scatters-grow-message grep -qx "$tmp/twenty.json: /scatter/0/count
 check twenty-scatters-render 2 "$sylva" render "$tmp/twenty.json" -o "$tmp/twenty.png"
 expect twenty-scatters-render-no-image test ! -e "$tmp/twenty.png"
 
-# A million trees of sixteen stacked volumes each (before: validate took 3.5 GB and 40 s to expand them).
+# A million trees of sixteen stacked volumes each (before the work budget: validate took 3.5 GB and 40 s to expand them; a volume now holds the form fields, so the estimate is 3.9 GiB).
 templates=$(printf '{"height": 2, "bottomWidth": 3, "topWidth": 2},%.0s' {1..16})
 printf '{"format": "sylva-scene", "version": 1, "terrain": {"size": [100000, 100000]},
   "species": [{"name": "tall", "stackCount": 16, "volumes": [%s]}],
   "scatter": [{"count": 1000000, "firstId": 0, "minDistance": 1, "species": {"tall": 1}}]}\n' "${templates%,}" >"$tmp/tall.json"
 check tall-validate 2 "$sylva" validate "$tmp/tall.json"
-expect tall-validate-message cmp -s "$tmp/out" <(echo "$tmp/tall.json: /scatter/0: this scatter takes up to 3.5 GiB to expand; a scene may take at most 2.0 GiB (the whole scene takes up to 3.5 GiB)")
+expect tall-validate-message cmp -s "$tmp/out" <(echo "$tmp/tall.json: /scatter/0: this scatter takes up to 3.9 GiB to expand; a scene may take at most 2.0 GiB (the whole scene takes up to 3.9 GiB)")
 
 # One tree with the largest branch budget and bud counts (before: 4 GB and half a minute).
 bushy() {

@@ -70,7 +70,7 @@ uint32_t summerColor(const growth::LeafInstance& leaf)
                           float((leaf.color >> 16) & 0xff) / 255.0f);
     const glm::vec3 c = engine::leafSeasonColor(grown, engine::TreeLook::Broadleaf, engine::leafHash(leaf.position),
                                                 engine::seasonState(1.0f));
-    uint32_t packed = leaf.color & 0xff000000u;
+    uint32_t packed = 0xff000000u; // opaque: the grown colour's high byte is a variation value
     for (int channel = 0; channel < 3; ++channel)
         packed |= uint32_t(std::lround(std::clamp(c[channel], 0.0f, 1.0f) * 255.0f)) << (8 * channel);
     return packed;
