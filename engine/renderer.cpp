@@ -46,7 +46,7 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
     VkDevice dev = device_.device;
 
     VkDescriptorSetLayoutBinding bindings[] = {
-        {shader::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kAllGraphics, nullptr},
+        {shader::kBindingFrame, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kAllGraphics, nullptr},
         {shader::kBindingInstances, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
         {shader::kBindingLeaves, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
         {shader::kBindingBarkTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
@@ -71,8 +71,7 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
     // Sets: per frame slot one for the main pass and one for the shadow pass, then one for impostor
     // captures.
     const uint32_t setCount = 2 * options_.framesInFlight + 1;
-    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, setCount},
-                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * setCount},
+    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4 * setCount},
                                     {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4 * setCount}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = setCount;
@@ -148,13 +147,13 @@ Renderer::Renderer(const Device& device, const RendererOptions& options) : devic
 
     slots_.resize(options_.framesInFlight);
     for (SlotBuffers& s : slots_) {
-        s.uniforms = createBuffer(device_, sizeof(shader::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+        s.uniforms = createBuffer(device_, sizeof(shader::FrameUniforms), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                   MemoryUse::Upload);
         ensureHostBuffer(device_, s.instances, sizeof(shader::TreeInstance), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
         ensureHostBuffer(device_, s.barkCommands, sizeof(VkDrawIndexedIndirectCommand), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
         ensureHostBuffer(device_, s.leafCommands, sizeof(VkDrawIndexedIndirectCommand), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     }
-    captureUniforms_ = createBuffer(device_, sizeof(shader::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+    captureUniforms_ = createBuffer(device_, sizeof(shader::FrameUniforms), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                     MemoryUse::Upload);
     // Two capture instances: a tree's level 1 (a quarter of the leaves, twice as large), and ground
     // cover's every leaf at its size (a tuft has few leaves; thinning them would change its shape).
@@ -253,7 +252,7 @@ void Renderer::writeDescriptors(uint32_t set, const Buffer& uniforms, const Buff
         const VkDescriptorBufferInfo* buffer;
         const VkDescriptorImageInfo* image;
     } bindings[] = {
-        {shader::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &frame, nullptr},
+        {shader::kBindingFrame, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &frame, nullptr},
         {shader::kBindingInstances, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &inst, nullptr},
         {shader::kBindingLeaves, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &leaves, nullptr},
         {shader::kBindingMeshes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &meshInfo, nullptr},

@@ -3,7 +3,11 @@
 // point in the sun's clip space, the fog) is computed per vertex and interpolated.
 #include "interop.h"
 
-layout(set = 0, binding = kBindingFrame) uniform Frame { FrameUniforms frame; };
+// The frame's constants are a storage buffer, not a uniform buffer, and no branch may depend on push
+// constants alone: lavapipe (Mesa 22.3) specialises a shader on uniform-buffer and push-constant
+// values that decide a branch, compiles the variant again at every bind and never frees it
+// (docs/renderer.md, "Shader variants on lavapipe"). Storage-buffer loads are not specialised.
+layout(std430, set = 0, binding = kBindingFrame) readonly buffer Frame { FrameUniforms frame; };
 layout(set = 0, binding = kBindingShadowMap) uniform sampler2DShadow shadowMap;
 layout(push_constant) uniform Push { DrawConstants draw; };
 

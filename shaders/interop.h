@@ -15,7 +15,7 @@ using uint = uint32_t;
 #define SYLVA_CONST const uint
 #endif
 
-SYLVA_CONST kBindingFrame = 0;         // uniform FrameUniforms
+SYLVA_CONST kBindingFrame = 0;         // storage FrameUniforms (shaders/common.glsl says why not uniform)
 SYLVA_CONST kBindingInstances = 1;     // storage TreeInstance[]: one per drawn tree
 SYLVA_CONST kBindingLeaves = 2;        // storage uint[]: leaves, kLeafWords words each
                                        // 3: free (leaves were textured; shaders/leaf_blade.glsl)
@@ -41,7 +41,7 @@ SYLVA_CONST kLeafModeAxis = 0;         // leaves turn about their stalk axis tow
 SYLVA_CONST kLeafModeFacing = 1;       // leaves face the camera (screen-aligned)
 SYLVA_CONST kLeafModeCard = 2;         // leaves keep their grown 3D orientation
 
-// Per frame. std140: only vec4 and mat4 members.
+// Per frame, a read-only storage buffer (std430; only vec4 and mat4 members, so std140 would match).
 struct FrameUniforms {
     mat4 viewProj;
     mat4 inverseViewProj;

@@ -21,11 +21,12 @@ const float kTwoPi = 6.2831853;
 
 // Whether this pass moves with the wind: the main pass, and the shadow pass when it follows the sway.
 // Impostor captures keep the rest pose (the card itself sways).
+// One comparison that reads the frame's storage buffer, so that lavapipe never specialises the shader
+// on the pass (shaders/common.glsl).
 bool windOn()
 {
-    if (frame.wind.z <= 0.0 || draw.pass == kPassCapture)
-        return false;
-    return draw.pass != kPassShadow || frame.gusts.w > 0.5;
+    float follows = draw.pass == kPassCapture ? 0.0 : draw.pass == kPassShadow ? frame.gusts.w : 1.0;
+    return frame.wind.z * follows > 0.0;
 }
 
 struct WindTree {

@@ -33,6 +33,7 @@ add_library(sylva_app STATIC
   fit/volume_fit.cpp
   fit/cmd_fit.cpp
   bench/bench_stats.cpp
+  bench/process_usage.cpp
   bench/bench_scene.cpp
   bench/bench_grow.cpp
   bench/bench_forest.cpp

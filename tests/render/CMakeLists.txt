@@ -24,3 +24,9 @@ add_test(NAME render.wind_same_in_two_processes
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR} -DFRAMES=4 -DTIME_STEP=0.45
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/same_in_two_processes.cmake)
 set_tests_properties(render.wind_same_in_two_processes PROPERTIES LABELS "vulkan;no-sanitizer" TIMEOUT 120)
+
+# Frames cost no memory: a windy render holds as much after 400 frames as after 2 (the shader rule in
+# shaders/common.glsl).
+add_test(NAME render.frame_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/frame_memory_test.sh $<TARGET_FILE:sylva>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(render.frame_memory PROPERTIES LABELS "vulkan;no-sanitizer" TIMEOUT 300)

@@ -3,6 +3,7 @@
 // then grown by growth::ForestGrower on all cores), and their simplified bark levels after.
 #include "bench/bench_scene.h"
 #include "bench/bench_stats.h"
+#include "bench/process_usage.h"
 #include "cli/command_table.h"
 
 #include "engine/lod.h"
@@ -15,7 +16,6 @@
 #include <nlohmann/json.hpp>
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/parallel_for.h>
-#include <sys/resource.h>
 
 #include <cstdio>
 #include <thread>
@@ -37,13 +37,6 @@ then N warm runs (default 10). --threads N (default: every core) limits oneTBB.
   --json   {"trees", "median_ms", "p95_ms", "lod_ms", "lod_p95_ms", "quick_lod_ms", "cold_ms", "cold_lod_ms",
             "cold_page_faults", "apply_ms", "expand_ms", "grow_ms", "triangles", "threads", "runs"}
 )";
-
-long minorFaults()
-{
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return u.ru_minflt;
-}
 
 struct Figures {
     int runs = 10, threads = 0;
@@ -172,12 +165,12 @@ int runBenchBrush(int argc, char** argv)
     growth::ForestOptions options;
     options.threads = f.threads;
     std::vector<growth::TreeResult> results;
-    const long faults = minorFaults();
+    const long faults = minorPageFaults();
     for (int r = 0; r <= f.runs; ++r) {
         if (!run(doc, before, stroke, grower, results, options, f))
             return 1;
         if (r == 0)
-            f.coldFaults = minorFaults() - faults;
+            f.coldFaults = minorPageFaults() - faults;
     }
     print(f, args.flag("json"));
     return 0;

@@ -2,6 +2,7 @@
 // cold build (fresh memory: its page faults are reported with it); warm runs and the phases follow.
 #include "bench/bench_scene.h"
 #include "bench/bench_stats.h"
+#include "bench/process_usage.h"
 #include "cli/command_table.h"
 
 #include "growth/forest_grower.h"
@@ -9,7 +10,6 @@
 #include "growth/scene/scene_load.h"
 
 #include <nlohmann/json.hpp>
-#include <sys/resource.h>
 
 #include <cmath>
 #include <cstdio>
@@ -27,13 +27,6 @@ phases alone on one thread (growth, bark meshing, leaves), as medians.
   --json   {"seconds", "tree_count", "triangles", "bytes_per_tree", "seconds_1_thread",
             "seconds_2_threads", "page_faults", "growth_ms", "meshing_ms", "leaves_ms", ...}
 )";
-
-long minorFaults()
-{
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return u.ru_minflt;
-}
 
 template <class T>
 size_t capacityBytes(const std::vector<T>& v)
@@ -88,11 +81,11 @@ void measure(const std::vector<growth::TreeSpec>& specs, ForestFigures& f)
     growth::ForestOptions options;
     options.threads = f.threads;
     std::vector<growth::TreeResult> results;
-    const long faultsBefore = minorFaults();
+    const long faultsBefore = minorPageFaults();
     auto t0 = BenchClock::now();
     grower.grow(specs, results, options);
     f.coldSeconds = secondsSince(t0);
-    f.pageFaults = minorFaults() - faultsBefore;
+    f.pageFaults = minorPageFaults() - faultsBefore;
     f.trees = specs.size();
     for (const growth::TreeResult& r : results) {
         growth::TreeStats st = growth::statsOf(r);

@@ -3,6 +3,7 @@
 #include "render/render_session.h"
 
 #include "bench/bench_stats.h"
+#include "bench/process_usage.h"
 
 #include "engine/textures/texture_gen.h"
 #include "growth/scene/atomic_file.h"
@@ -33,7 +34,7 @@ Renders SCENE headless (no window needed; Mesa's lavapipe works) into an opaque 
   --lod N             draw every tree at one level of detail: 0 full, 1 reduced, 2 impostor
                       (default: chosen per tree from its size on screen)
   --validate          run under the Khronos validation layer; validation errors make it fail
-  --json              print {"device", "frame_ms", "draw_calls", "triangles", "validation_errors", ...}
+  --json              print {"device", "frame_ms", "draw_calls", "triangles", "validation_errors", "peak_rss_kib", ...}
 )";
 
 struct RenderRequest {
@@ -106,6 +107,7 @@ void printOutcome(const RenderRequest& r, const RenderOutcome& o)
     out["trees"] = o.trees;
     out["grow_seconds"] = o.growSeconds;
     out["validation_errors"] = o.validationErrors;
+    out["peak_rss_kib"] = peakResidentKiB(); // the process so far: growth, device, every frame
     std::printf("%s\n", out.dump(2).c_str());
 }
 
