@@ -11,6 +11,7 @@ add_library(sylva_app STATIC
   cli/command_table.cpp
   cli/grow_report.cpp
   cli/cmd_grow.cpp
+  cli/tile_option.cpp
   cli/cmd_validate.cpp
   cli/cmd_replay.cpp
   cli/cmd_species.cpp

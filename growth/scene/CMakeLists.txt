@@ -25,6 +25,7 @@ add_library(sylva_scene STATIC
   understory.cpp
   understory_json.cpp
   expand.cpp
+  tile.cpp
   edit_command.cpp
   terrain_commands.cpp
   look_commands.cpp

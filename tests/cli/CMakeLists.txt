@@ -36,3 +36,7 @@ set_tests_properties(cli.flags PROPERTIES TIMEOUT 300 LABELS "no-sanitizer")
 add_test(NAME cli.work_limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/work_limits_test.sh $<TARGET_FILE:sylva>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.work_limits PROPERTIES TIMEOUT 120 LABELS "no-sanitizer")
+# Tiles (docs/tiles.md): the trees of all tiles are exactly the whole scene's; tiled exports.
+add_test(NAME cli.tiles COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tile_test.sh $<TARGET_FILE:sylva>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.tiles PROPERTIES TIMEOUT 300)

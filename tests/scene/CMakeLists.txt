@@ -16,6 +16,7 @@ add_executable(scene_tests
   work_estimate_test.cpp
   recovery_file_test.cpp
   weather_test.cpp
+  tile_test.cpp
 )
 target_link_libraries(scene_tests PRIVATE sylva_scene GTest::gtest_main)
 # The tests find the shipped scenes and the bad fixtures through the source folder.

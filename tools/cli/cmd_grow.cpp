@@ -3,6 +3,7 @@
 #include "cli/cli_args.h"
 #include "cli/command_table.h"
 #include "cli/grow_report.h"
+#include "cli/tile_option.h"
 
 #include "grown/grown_scene.h"
 
@@ -12,11 +13,15 @@ namespace sylva {
 
 namespace {
 
-const char* kGrowUsage = R"(usage: sylva grow SCENE [--tree ID] [--threads N] [--steps K] [--json | --summary]
+const char* kGrowUsage = R"(usage: sylva grow SCENE [--tree ID] [--tile I/N | --tile X0,Z0,X1,Z1] [--threads N] [--steps K]
+                  [--json | --summary]
 
 Grows every tree of SCENE (or only tree ID) and prints, per tree: id, species, branches, internodes,
 leaves, vertices, triangles, a 64-bit hash of the result and the milliseconds it took.
   --tree ID     grow only the tree with this id
+  --tile I/N    grow only the trees whose bases stand in tile I (0 to N-1) of the terrain cut into N
+                (docs/tiles.md); the tiles of any N together hold every tree exactly once
+  --tile X0,Z0,X1,Z1  grow only the trees whose bases stand in [X0, X1) x [Z0, Z1), metres
   --threads N   worker threads (default: all cores)
   --steps K     stop growth after K steps (growth animation frames)
   --json        print one JSON object: {"trees": [{"id", "branches", "internodes", "leaves",
@@ -31,7 +36,7 @@ scene beyond the work budget (scenes/README.md, "Limits") is refused before anyt
 
 int runGrow(int argc, char** argv)
 {
-    CliArgs args(argc, argv, {"tree", "threads", "steps"}, {"json", "summary", "help"});
+    CliArgs args(argc, argv, {"tree", "tile", "threads", "steps"}, {"json", "summary", "help"});
     if (args.flag("help")) {
         std::fputs(kGrowUsage, stdout);
         return 0;
@@ -39,9 +44,11 @@ int runGrow(int argc, char** argv)
     int64_t treeId = args.integer("tree", -1, 0, UINT32_MAX);
     int threads = int(args.integer("threads", 0, 1, 1024));
     int steps = int(args.integer("steps", -1, 0, 1000000));
-    if (!args.ok() || args.positional().size() != 1) {
-        std::fprintf(stderr, "sylva grow: %s\n\n%s", args.ok() ? "expected one SCENE" : args.error().c_str(),
-                     kGrowUsage);
+    std::optional<scene::TileChoice> tile;
+    std::string tileError;
+    if (!args.ok() || !readTileOption(args, tile, tileError) || args.positional().size() != 1) {
+        const std::string problem = !args.ok() ? args.error() : !tileError.empty() ? tileError : "expected one SCENE";
+        std::fprintf(stderr, "sylva grow: %s\n\n%s", problem.c_str(), kGrowUsage);
         return 2;
     }
     const std::string& path = args.positional()[0];
@@ -52,6 +59,7 @@ int runGrow(int argc, char** argv)
     options.threads = threads;
     options.steps = steps;
     options.onlyTree = treeId;
+    options.tile = tile;
     options.keepResults = false; // each tree is summarized and its mesh dropped: memory holds one per thread
     if (!growScene(path, options, grown, errors)) {
         for (const std::string& e : errors)

@@ -5,6 +5,7 @@
 #include "cli/command_table.h"
 #include "export/gltf_export.h"
 #include "cli/grow_report.h"
+#include "cli/tile_option.h"
 #include "grown/grown_scene.h"
 #include "grown/terrain_mesh.h"
 
@@ -20,14 +21,18 @@ namespace sylva {
 
 namespace {
 
-const char* kExportUsage = R"(usage: sylva export SCENE -o OUT.glb|OUT.gltf [--tree ID] [--lod N] [--no-leaves]
-                    [--no-instancing] [--terrain] [--threads N] [--json]
+const char* kExportUsage = R"(usage: sylva export SCENE -o OUT.glb|OUT.gltf [--tree ID] [--tile I/N | --tile X0,Z0,X1,Z1]
+                    [--lod N] [--no-leaves] [--no-instancing] [--terrain] [--threads N] [--json]
 
 Grows the trees of SCENE and writes them as glTF 2.0: binary (.glb) or text with the data embedded
 (.gltf). Each distinct tree mesh is written once; trees sharing one (species variants) are placed with
 EXT_mesh_gpu_instancing. Bark and leaf textures are embedded as PNG.
   -o, --output OUT  the file to write (replaced atomically; never left half-written)
   --tree ID         export only the tree with this id
+  --tile I/N        export only the trees whose bases stand in tile I (0 to N-1) of the terrain cut
+                    into N, and with --terrain only that part of the terrain (docs/tiles.md); a tile
+                    without trees or terrain writes nothing and exits 0
+  --tile X0,Z0,X1,Z1  the same for the rectangle [X0, X1) x [Z0, Z1), metres
   --lod N           level of detail; 0 (full detail) is the only level so far
   --no-leaves       bark only
   --no-instancing   one plain node per tree, for readers without EXT_mesh_gpu_instancing
@@ -76,7 +81,7 @@ int runExport(int argc, char** argv)
     for (std::string& s : storage)
         rewritten.push_back(s.data());
 
-    CliArgs args(int(rewritten.size()), rewritten.data(), {"output", "tree", "lod", "threads"},
+    CliArgs args(int(rewritten.size()), rewritten.data(), {"output", "tree", "tile", "lod", "threads"},
                  {"no-leaves", "no-instancing", "terrain", "json", "help"});
     if (args.flag("help")) {
         std::fputs(kExportUsage, stdout);
@@ -85,8 +90,12 @@ int runExport(int argc, char** argv)
     int64_t treeId = args.integer("tree", -1, 0, UINT32_MAX);
     int64_t lod = args.integer("lod", 0, 0, 1000);
     int threads = int(args.integer("threads", 0, 1, 1024));
+    std::optional<scene::TileChoice> tile;
+    std::string tileError;
     if (!args.ok())
         return usageError(args.error());
+    if (!readTileOption(args, tile, tileError))
+        return usageError(tileError);
     if (args.positional().size() != 1)
         return usageError("expected one SCENE");
     std::optional<std::string> output = args.value("output");
@@ -112,20 +121,34 @@ int runExport(int argc, char** argv)
     auto t0 = std::chrono::steady_clock::now();
     GrownScene grown;
     std::vector<std::string> errors;
-    if (!growScene(path, {.threads = threads, .onlyTree = treeId, .progress = true, .onProgress = {}}, grown, errors)) {
+    if (!growScene(path, {.threads = threads, .onlyTree = treeId, .tile = tile, .progress = true, .onProgress = {}}, grown,
+                   errors)) {
         for (const std::string& e : errors)
             std::fprintf(stderr, "%s\n", e.c_str());
         return 2;
     }
-    if (grown.trees.empty()) {
+    // A tile's part of the terrain; none when the tile's rectangle misses it.
+    TerrainMeshOptions terrainOptions;
+    if (tile)
+        terrainOptions.region = scene::clipToTerrain(scene::resolveTile(*tile, grown.scene.terrain), grown.scene.terrain);
+    const bool terrainMissed = terrainOptions.region && !(terrainOptions.region->x0 < terrainOptions.region->x1 &&
+                                                          terrainOptions.region->z0 < terrainOptions.region->z1);
+    const bool withTerrain = args.flag("terrain") && !terrainMissed;
+    if (grown.trees.empty() && tile && !withTerrain) {
+        // One job of a tiled bake: an empty tile is not an error (docs/tiles.md).
+        std::fprintf(stderr, "sylva export: %s: tile %s holds no trees: nothing written\n", path.c_str(),
+                     args.value("tile")->c_str());
+        return 0;
+    }
+    if (grown.trees.empty() && !tile) {
         std::fprintf(stderr, "sylva export: %s: nothing to export: the scene has no trees\n", path.c_str());
         return 2;
     }
 
     TerrainMesh terrain;
-    if (args.flag("terrain"))
-        terrain = makeTerrainMesh(grown.scene);
-    ExportInput input = makeExportInput(grown, args.flag("terrain") ? &terrain : nullptr);
+    if (withTerrain)
+        terrain = makeTerrainMesh(grown.scene, terrainOptions);
+    ExportInput input = makeExportInput(grown, withTerrain ? &terrain : nullptr);
     ExportOptions options;
     options.format = format;
     options.leaves = !args.flag("no-leaves");

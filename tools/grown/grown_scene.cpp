@@ -41,6 +41,10 @@ bool growScene(const std::string& path, const GrowSceneOptions& options, GrownSc
     out.path = path;
     out.scene = std::move(*loaded.scene);
     out.trees = std::move(expanded.trees);
+    if (options.tile) {
+        const scene::TileRect tile = scene::resolveTile(*options.tile, out.scene.terrain);
+        std::erase_if(out.trees, [&](const scene::ExpandedTree& t) { return !tile.contains(t.position.x, t.position.z); });
+    }
     if (options.onlyTree >= 0) {
         std::erase_if(out.trees, [&](const scene::ExpandedTree& t) { return t.id != uint64_t(options.onlyTree); });
         if (out.trees.empty()) {

@@ -4,9 +4,11 @@
 
 #include "growth/scene/expand.h"
 #include "growth/scene/scene.h"
+#include "growth/scene/tile.h"
 #include "growth/tree_builder.h"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,8 @@ struct GrowSceneOptions {
     int threads = 0;         // 0: all cores
     int steps = -1;          // stop growth after this many steps (negative: full growth)
     int64_t onlyTree = -1;   // grow only the tree with this id
+    // Grow only the trees whose bases stand in this tile (sylva grow/export --tile; docs/tiles.md).
+    std::optional<scene::TileChoice> tile;
     bool progress = true;    // a progress bar on stderr when it is a terminal
     // Keep every grown result (render, view, export); false: summarize each and drop its mesh, so memory
     // holds one tree per thread (sylva grow). The scene's work estimate is checked against the budget

@@ -18,21 +18,27 @@ TerrainMesh makeTerrainMesh(const scene::Scene& scene, const TerrainMeshOptions&
         double cells = std::ceil(size / double(options.cellSize));
         return int(std::clamp(cells, 1.0, double(options.maxCells)));
     };
+    const scene::TileRect area = options.region.value_or(scene::TileRect{-sizeX / 2, -sizeZ / 2, sizeX / 2, sizeZ / 2});
+    assert(area.x0 < area.x1 && area.z0 < area.z1);
+    // Grid line k of `cells` from lo to hi; the last is hi itself, so that neighbouring tiles meet exactly.
+    auto gridLine = [](double lo, double hi, size_t k, int cells) {
+        return float(k == size_t(cells) ? hi : lo + (hi - lo) * double(k) / double(cells));
+    };
     TerrainMesh mesh;
-    mesh.cellsX = cellsFor(sizeX);
-    mesh.cellsZ = cellsFor(sizeZ);
+    mesh.cellsX = cellsFor(area.x1 - area.x0);
+    mesh.cellsZ = cellsFor(area.z1 - area.z0);
     const std::shared_ptr<const scene::TerrainField> field = scene::terrainField(scene);
-    const float stepX = float(sizeX / mesh.cellsX), stepZ = float(sizeZ / mesh.cellsZ);
+    const float stepX = float((area.x1 - area.x0) / mesh.cellsX), stepZ = float((area.z1 - area.z0) / mesh.cellsZ);
     auto height = [&](float x, float z) { return field->height(x, z); };
 
     const size_t columns = size_t(mesh.cellsX) + 1, rows = size_t(mesh.cellsZ) + 1;
     mesh.positions.reserve(columns * rows);
     mesh.normals.reserve(columns * rows);
     for (size_t j = 0; j < rows; ++j) {
-        // Computed from the index, not accumulated, so the far edge lands exactly on +size / 2.
-        float z = float(-sizeZ / 2 + sizeZ * double(j) / double(mesh.cellsZ));
+        // Computed from the index, not accumulated, so the far edge lands exactly on the area's.
+        float z = gridLine(area.z0, area.z1, j, mesh.cellsZ);
         for (size_t i = 0; i < columns; ++i) {
-            float x = float(-sizeX / 2 + sizeX * double(i) / double(mesh.cellsX));
+            float x = gridLine(area.x0, area.x1, i, mesh.cellsX);
             mesh.positions.push_back({x, height(x, z), z});
             // The field is defined beyond the rectangle, so edge normals use central differences too.
             float dx = (height(x + stepX, z) - height(x - stepX, z)) / (2 * stepX);

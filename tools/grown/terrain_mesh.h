@@ -2,10 +2,12 @@
 #pragma once
 
 #include "growth/scene/scene.h"
+#include "growth/scene/tile.h"
 
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace sylva {
@@ -21,10 +23,13 @@ struct TerrainMesh {
 struct TerrainMeshOptions {
     float cellSize = 1.0f; // target cell edge in metres, > 0
     int maxCells = 512;    // cells per side at most, [1, 4096]: a huge terrain gets coarser cells
+    // Only this part of the terrain rectangle (a tile's, clipToTerrain; not empty). Tiles that share an
+    // edge share its vertices exactly when they have the same extent along it, as a grid's do.
+    std::optional<scene::TileRect> region;
 };
 
 // Samples the terrain's height field (scene::terrainField: its noise and edits) over the terrain
-// rectangle (centred on the origin, edges included): cells per side = clamp(ceil(size / cellSize), 1,
+// rectangle (centred on the origin, edges included), or over options.region: cells per side = clamp(ceil(size / cellSize), 1,
 // maxCells), evenly spaced. Every triangle has a positive area in its x-z projection, so none is
 // degenerate. Pure; thread-safe.
 TerrainMesh makeTerrainMesh(const scene::Scene& scene, const TerrainMeshOptions& options = {});
