@@ -23,15 +23,21 @@ uint64_t hashBytes(const void* data, size_t size, uint64_t seed)
     return mix64(h ^ mix64(tail ^ (uint64_t(size) << 56)));
 }
 
-uint64_t hashTree(const TreeResult& r)
+uint64_t hashSkeleton(const Skeleton& skeleton)
 {
     uint64_t h = 0x5719a0000000001ull;
-    for (const Branch& b : r.skeleton.branches) {
+    for (const Branch& b : skeleton.branches) {
         const uint32_t words[] = {uint32_t(b.parent), uint32_t(b.volume), b.order, b.level, b.nodeCount,
                                   b.attachNode};
         h = hashBytes(words, sizeof(words), h);
-        h = hashBytes(r.skeleton.begin(b), sizeof(Node) * b.nodeCount, h);
+        h = hashBytes(skeleton.begin(b), sizeof(Node) * b.nodeCount, h);
     }
+    return h;
+}
+
+uint64_t hashTree(const TreeResult& r)
+{
+    uint64_t h = hashSkeleton(r.skeleton);
     h = hashBytes(r.bark.vertices.data(), r.bark.vertices.size() * sizeof(BarkVertex), h);
     h = hashBytes(r.bark.indices.data(), r.bark.indices.size() * sizeof(uint32_t), h);
     h = hashBytes(r.leaves.data(), r.leaves.size() * sizeof(LeafInstance), h);

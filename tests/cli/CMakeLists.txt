@@ -40,3 +40,7 @@ set_tests_properties(cli.work_limits PROPERTIES TIMEOUT 120 LABELS "no-sanitizer
 add_test(NAME cli.tiles COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tile_test.sh $<TARGET_FILE:sylva>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.tiles PROPERTIES TIMEOUT 300)
+# The skeleton hashes of the shipped scenes (tests/scenes/skeleton_hashes.txt): moved by growth only.
+add_test(NAME cli.skeleton_hashes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/skeleton_hash_test.sh $<TARGET_FILE:sylva>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.skeleton_hashes PROPERTIES TIMEOUT 300)

@@ -147,6 +147,26 @@ TEST(Determinism, OneVolumeTreeHasThePinnedHash)
     EXPECT_EQ(hashOf(oneVolumeTree(7)), kPinnedOneVolumeHash) << std::hex << hashOf(oneVolumeTree(7));
 }
 
+// The skeleton hash covers branches and nodes only: a change to the bark or the leaves (what a new
+// mesh format changes) moves the tree's hash and leaves the skeleton's; a moved node moves both.
+TEST(Determinism, TheSkeletonHashIgnoresTheMeshFormats)
+{
+    TreeBuilder builder;
+    TreeResult r;
+    builder.build(twoVolumeTree(5), r);
+    const uint64_t tree = hashTree(r), skeleton = hashSkeleton(r.skeleton);
+    ASSERT_FALSE(r.bark.vertices.empty());
+    ASSERT_FALSE(r.leaves.empty());
+    r.bark.vertices[0].position.x += 0.001f;
+    r.leaves.pop_back();
+    EXPECT_NE(hashTree(r), tree);
+    EXPECT_EQ(hashSkeleton(r.skeleton), skeleton);
+    const Branch& trunk = r.skeleton.branches[0];
+    ASSERT_GE(trunk.nodeCount, 2);
+    r.skeleton.nodes[trunk.firstNode + 1].position.y += 0.001f;
+    EXPECT_NE(hashSkeleton(r.skeleton), skeleton);
+}
+
 TEST(Determinism, AnotherSeedGivesAnotherTree)
 {
     EXPECT_NE(hashOf(oneVolumeTree(7)), hashOf(oneVolumeTree(8)));

@@ -25,7 +25,7 @@ leaves, vertices, triangles, a 64-bit hash of the result and the milliseconds it
   --threads N   worker threads (default: all cores)
   --steps K     stop growth after K steps (growth animation frames)
   --json        print one JSON object: {"trees": [{"id", "branches", "internodes", "leaves",
-                "vertices", "triangles", "hash", ...}], "seconds": ...}
+                "vertices", "triangles", "hash", "skeleton_hash", ...}], "seconds": ...}
   --summary     print the totals line only
 Trees that share a species variant are grown once and reported with that template's figures. Each
 tree's mesh is dropped once it is counted, so memory holds one tree per thread whatever the count; a
@@ -75,6 +75,7 @@ int runGrow(int argc, char** argv)
         reports[i].species = trees[i].species;
         reports[i].stats = summary.stats;
         reports[i].hash = summary.hash;
+        reports[i].skeletonHash = summary.skeletonHash;
         reports[i].milliseconds = 1000.0 * grown.seconds[grown.resultOfTree[i]];
         reports[i].variant = trees[i].variant;
     }

@@ -70,6 +70,7 @@ void printTreeJson(const std::vector<TreeReport>& trees, double seconds, int thr
         t["vertices"] = r.stats.vertices;
         t["triangles"] = r.stats.triangles;
         t["hash"] = hexHash(r.hash);
+        t["skeleton_hash"] = hexHash(r.skeletonHash);
         t["ms"] = r.milliseconds;
         t["variant"] = r.variant;
         t["budgetReached"] = r.stats.budgetReached;

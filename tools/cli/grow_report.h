@@ -15,6 +15,7 @@ struct TreeReport {
     std::string species;
     growth::TreeStats stats;
     uint64_t hash = 0;
+    uint64_t skeletonHash = 0;
     double milliseconds = 0; // time to grow, mesh and leaf this tree (shared templates: once)
     int variant = -1;
 };
@@ -24,7 +25,7 @@ void printTreeTable(const std::vector<TreeReport>& trees, double seconds, int th
 // Totals only.
 void printTreeSummary(const std::vector<TreeReport>& trees, double seconds, int threads);
 // {"trees": [{"id", "species", "branches", "internodes", "leaves", "vertices", "triangles", "hash",
-//  "ms", "budgetReached"}...], "seconds", "threads", totals}
+//  "skeleton_hash", "ms", "budgetReached"}...], "seconds", "threads", totals}
 void printTreeJson(const std::vector<TreeReport>& trees, double seconds, int threads);
 
 // "0x" and 16 hex digits.

@@ -81,7 +81,7 @@ bool growScene(const std::string& path, const GrowSceneOptions& options, GrownSc
         out.summaries.resize(specs.size());
         out.seconds.resize(specs.size());
         growth::ForestGrower().growEach(specs, forest, [&](size_t i, const growth::TreeResult& r, double seconds) {
-            out.summaries[i] = {growth::statsOf(r), growth::hashTree(r)};
+            out.summaries[i] = {growth::statsOf(r), growth::hashTree(r), growth::hashSkeleton(r.skeleton)};
             out.seconds[i] = seconds;
         });
     }

@@ -17,7 +17,8 @@ namespace sylva {
 // What `sylva grow` reports of one grown result, when the result itself is not kept.
 struct ResultSummary {
     growth::TreeStats stats;
-    uint64_t hash = 0; // growth::hashTree
+    uint64_t hash = 0;         // growth::hashTree
+    uint64_t skeletonHash = 0; // growth::hashSkeleton: moved by growth only, never by a mesh format
 };
 
 struct GrownScene {
