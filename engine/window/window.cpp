@@ -263,6 +263,11 @@ void Window::beginUi()
     ImGui::NewFrame();
 }
 
+void Window::waitIdle() const
+{
+    VK_CHECK(vkDeviceWaitIdle(device_.device));
+}
+
 void Window::endFrame(Frame& frame, bool drawUi, std::vector<uint8_t>* screenshot)
 {
     VkCommandBuffer cmd = frame.cmd;

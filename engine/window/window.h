@@ -57,6 +57,8 @@ public:
     // Optionally copies the rendered scene (before the UI) for a screenshot, draws the UI, submits and
     // presents. When `screenshot` is given it receives RGBA8 pixels (alpha 255) after the GPU finished.
     void endFrame(Frame& frame, bool drawUi, std::vector<uint8_t>* screenshot = nullptr);
+    // Blocks until the device has finished everything submitted (to time a frame's completion).
+    void waitIdle() const;
 
     uint32_t width() const { return swapchain_.width; }
     uint32_t height() const { return swapchain_.height; }

@@ -24,6 +24,9 @@ sky_fraction() { # the share of sky-blue pixels in the image's upper half
 expect_clean_exit
 expect pose-printed jq -e '.camera.position | length == 3' "$tmp/out.json"
 expect frames-drawn jq -e '.frames > 10' "$tmp/out.json"
+# The time to a finished picture (every tree at its final level of detail), printed and reported.
+expect ready-printed grep -Eq '^ready in [0-9]+[.][0-9]{2} s: every tree at its final level of detail' "$tmp/err.log"
+expect ready-reported jq -e '.ready_seconds > 0 and .ready_seconds < 600' "$tmp/out.json"
 expect click-selects-the-tree jq -e '.selected == 0' "$tmp/out.json"
 # The scene's camera: moving forward is along (target - position); turning right is toward its right.
 cam=$(jq -c '.cameras[0]' scenes/paper/fig3_two_line.json)

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -113,6 +114,7 @@ void printReport(const ViewReport& r, uint32_t validationErrors)
                      {"yaw", r.yaw},
                      {"pitch", r.pitch}};
     out["frames"] = r.frames;
+    out["ready_seconds"] = r.readySeconds;
     out["selected"] = r.selectedId ? nlohmann::ordered_json(*r.selectedId) : nlohmann::ordered_json();
     out["regrown"] = r.regrown;
     out["drawn_volumes"] = r.tools.drawnVolumes;
@@ -139,6 +141,7 @@ void printReport(const ViewReport& r, uint32_t validationErrors)
 
 int runView(int argc, char** argv)
 {
+    const auto started = std::chrono::steady_clock::now(); // for the "ready in" line (ViewApp::reportReady)
     CliArgs args(argc, argv,
                  {"device", "camera", "width", "height", "screenshot-dir", "save", "export", "reference", "command-log",
                   "recover"},
@@ -156,6 +159,7 @@ int runView(int argc, char** argv)
         return 2;
     }
     ViewOptions options;
+    options.started = started;
     options.scene = args.positional().empty() ? findDataFile("scenes/forest.json") : args.positional()[0];
     options.camera = args.value("camera").value_or("");
     options.savePath = args.value("save").value_or(options.scene);
@@ -198,12 +202,19 @@ int runView(int argc, char** argv)
         engine::Renderer renderer(window.device(), rendererOptions);
         GrownScene grown;
         std::vector<std::string> errors;
+        auto since = [](std::chrono::steady_clock::time_point t) {
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+        };
+        const auto growStart = std::chrono::steady_clock::now();
         if (!growWithProgress(window, renderer, options.scene, grown, errors)) {
             for (const std::string& e : errors)
                 std::fprintf(stderr, "%s\n", e.c_str());
             return 2;
         }
+        options.growSeconds = since(growStart);
+        const auto uploadStart = std::chrono::steady_clock::now();
         uploadScene(grown, renderer);
+        options.uploadSeconds = since(uploadStart);
         ViewApp app(window, renderer, grown, options, recovery);
         app.run();
         report = app.report();

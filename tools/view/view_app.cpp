@@ -66,6 +66,7 @@ ViewReport ViewApp::report() const
     r.yaw = camera_.yaw();
     r.pitch = camera_.pitch();
     r.frames = frames_;
+    r.readySeconds = readySeconds_;
     if (selected_)
         r.selectedId = grown_.trees[*selected_].id;
     r.regrown = live_.swaps();
@@ -126,7 +127,21 @@ void ViewApp::frame()
         saveScreenshot(pixels);
     recovery_.flush();
     tellAutosaveErrors();
-    ++frames_;
+    if (++frames_ == 1)
+        reportReady();
+}
+
+// The first frame: every tree is at its final level of detail (the scene was grown, its levels built and
+// its impostors captured before it), so the time to it finishing is the time to a finished picture.
+void ViewApp::reportReady()
+{
+    window_.waitIdle();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - options_.started).count();
+    readySeconds_ = seconds;
+    std::fprintf(stderr, "ready in %.2f s: every tree at its final level of detail (growth %.2f s, levels and upload %.2f s, "
+                         "window and first frame %.2f s)\n",
+                 seconds, options_.growSeconds, options_.uploadSeconds,
+                 seconds - options_.growSeconds - options_.uploadSeconds);
 }
 
 // Keys go through the table; held keys (flying) add to the frame's movement.

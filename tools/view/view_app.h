@@ -28,6 +28,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <chrono>
 #include <optional>
 #include <string>
 
@@ -43,6 +44,10 @@ struct ViewOptions {
     std::string commandLog;     // where the command log is written (on exit and Ctrl+S), empty for none
     bool showUi = true;
     RecoverMode recover = RecoverMode::Ask; // what to do with a crashed window's edits (--recover)
+    // When `sylva view` started, and how long growing and uploading the scene took: the first frame
+    // prints the time to a picture with every tree at its final level of detail.
+    std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+    double growSeconds = 0, uploadSeconds = 0;
 };
 
 // What the session did, printed as JSON on exit (tests read it).
@@ -50,6 +55,7 @@ struct ViewReport {
     engine::Camera camera;
     float yaw = 0, pitch = 0;
     int frames = 0;
+    double readySeconds = 0; // from the start of `sylva view` to the first frame finished, every tree at its final level
     std::optional<uint32_t> selectedId;
     uint64_t regrown = 0;
     ToolReport tools;
@@ -114,6 +120,7 @@ private:
     void restore();
     void refused(const std::string& message);
     void tellAutosaveErrors();
+    void reportReady();
 
     engine::Window& window_;
     engine::Renderer& renderer_;
@@ -152,6 +159,7 @@ private:
     bool screenshotRequested_ = false;
     int screenshots_ = 0;
     int frames_ = 0;
+    double readySeconds_ = 0; // ViewReport::readySeconds
     double lastTime_ = 0, frameMs_ = 0;
     double animationTime_ = 0; // the wind's clock: the sum of frame times
     engine::FrameStats stats_;
