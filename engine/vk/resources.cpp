@@ -19,13 +19,15 @@ uint32_t findMemoryType(const Device& device, uint32_t typeBits, VkMemoryPropert
     throw VulkanError("no Vulkan memory type fits the resource");
 }
 
-// Memory for a buffer or an image with these requirements.
+// Memory for a buffer or an image with these requirements; `flags` receives its type's properties.
 VkDeviceMemory allocateMemory(const Device& device, const VkMemoryRequirements& req, VkMemoryPropertyFlags required,
-                              VkMemoryPropertyFlags preferred)
+                              VkMemoryPropertyFlags preferred, VkMemoryPropertyFlags* flags = nullptr)
 {
     VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     alloc.allocationSize = req.size;
     alloc.memoryTypeIndex = findMemoryType(device, req.memoryTypeBits, required, preferred);
+    if (flags)
+        *flags = device.memory.memoryTypes[alloc.memoryTypeIndex].propertyFlags;
     VkDeviceMemory memory;
     VK_CHECK(vkAllocateMemory(device.device, &alloc, nullptr, &memory));
     return memory;
@@ -56,9 +58,13 @@ Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags 
         preferred = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
         break;
     }
-    b.memory = allocateMemory(device, req, required, preferred);
+    VkMemoryPropertyFlags flags = 0;
+    b.memory = allocateMemory(device, req, required, preferred, &flags);
     VK_CHECK(vkBindBufferMemory(device.device, b.buffer, b.memory, 0));
-    if (use != MemoryUse::Device)
+    // Device-local memory that the host sees too (lavapipe's, an integrated GPU's) is mapped as well, so
+    // uploadBuffer fills a fresh arena with one copy instead of a staging buffer and a transfer.
+    constexpr VkMemoryPropertyFlags kHostWritable = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    if (use != MemoryUse::Device || (flags & kHostWritable) == kHostWritable)
         VK_CHECK(vkMapMemory(device.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
     return b;
 }

@@ -15,11 +15,11 @@ struct Buffer {
     VkBuffer buffer = VK_NULL_HANDLE;
     VkDeviceMemory memory = VK_NULL_HANDLE;
     VkDeviceSize size = 0;
-    void* mapped = nullptr; // host-visible buffers stay mapped for their lifetime
+    void* mapped = nullptr; // host-visible buffers (and host-visible device-local ones) stay mapped for their lifetime
 };
 
 enum class MemoryUse {
-    Device,   // device-local; filled through uploads
+    Device,   // device-local; filled through uploads (mapped too when the host sees that memory)
     Upload,   // host-visible and coherent: staging, per-frame uniforms
     Readback, // host-visible, cached where possible: image readback
 };
@@ -27,7 +27,9 @@ enum class MemoryUse {
 Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use);
 void destroyBuffer(const Device& device, Buffer& buffer);
 
-// Copies `size` bytes into `dst` at `offset` through a staging buffer, waiting for the copy.
+// Copies `size` bytes into `dst` at `offset`: straight into a mapped buffer (host-visible memory, device-
+// local ones included; the caller makes sure the device is not using that range), otherwise through a
+// staging buffer, waiting for the copy.
 void uploadBuffer(const Device& device, const Buffer& dst, VkDeviceSize offset, const void* data, VkDeviceSize size);
 
 struct GpuImage {

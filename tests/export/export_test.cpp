@@ -62,7 +62,7 @@ TEST(TerrainMesh, GridCountsWindingAndNormals)
     s.terrain.size = {10, 6};
     s.terrain.height = 2;
     s.terrain.featureSize = 5;
-    sylva::TerrainMesh mesh = sylva::makeTerrainMesh(s, {.cellSize = 0.5f, .maxCells = 512});
+    sylva::TerrainMesh mesh = sylva::makeTerrainMesh(s, {.cellSize = 0.5f, .maxCells = 512, .region = {}});
     EXPECT_EQ(mesh.cellsX, 20);
     EXPECT_EQ(mesh.cellsZ, 12);
     ASSERT_EQ(mesh.positions.size(), 21u * 13u);
@@ -87,7 +87,7 @@ TEST(TerrainMesh, HugeTerrainIsCappedAndFlatTerrainIsFlat)
 {
     scene::Scene s;
     s.terrain.size = {100000, 50};
-    sylva::TerrainMesh mesh = sylva::makeTerrainMesh(s, {.cellSize = 1.0f, .maxCells = 64});
+    sylva::TerrainMesh mesh = sylva::makeTerrainMesh(s, {.cellSize = 1.0f, .maxCells = 64, .region = {}});
     EXPECT_EQ(mesh.cellsX, 64);
     EXPECT_EQ(mesh.cellsZ, 50);
     for (const glm::vec3& p : mesh.positions)

@@ -13,7 +13,7 @@ std::unique_ptr<Grown> growScene(const std::filesystem::path& path, int64_t tree
 {
     auto grown = std::make_unique<Grown>();
     std::vector<std::string> errors;
-    bool ok = sylva::growScene(path.string(), {.onlyTree = treeId, .progress = false, .onProgress = {}}, *grown, errors);
+    bool ok = sylva::growScene(path.string(), {.onlyTree = treeId, .tile = {}, .progress = false, .onProgress = {}}, *grown, errors);
     EXPECT_TRUE(ok) << path << (errors.empty() ? "" : ": " + errors[0]);
     grown->terrain = sylva::makeTerrainMesh(grown->scene);
     return grown;
