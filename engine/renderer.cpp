@@ -14,6 +14,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -423,6 +424,28 @@ void Renderer::buildCoverTiles()
     }
 }
 
+// New, empty arenas for a whole rebuild (setTreeMeshes; the GPU is idle), with headroom for regrown
+// trees: updateTreeMesh appends, and replaced ranges are reclaimed at the next rebuild.
+void Renderer::replaceArenas(size_t vertexBytes, size_t indexBytes, size_t leafBytes, size_t meshCount)
+{
+    for (Buffer* b : {&barkVertices_, &barkIndices_, &leafCards_, &meshInfos_})
+        destroyBuffer(device_, *b);
+    for (PendingUpload& p : pendingUploads_)
+        destroyBuffer(device_, p.staging);
+    pendingUploads_.clear();
+    for (RetiredArena& r : retiredArenas_)
+        destroyBuffer(device_, r.buffer);
+    retiredArenas_.clear();
+    setsStale_.clear(); // setInstances rewrites every main set
+    // Half as much again, and at least dozens of big trees' worth.
+    auto headroom = [](size_t bytes) { return bytes + bytes / 2 + (32u << 20); };
+    barkVertices_ = makeArena(device_, headroom(vertexBytes), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    barkIndices_ = makeArena(device_, headroom(indexBytes), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    leafCards_ = makeArena(device_, headroom(leafBytes), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    // Room for meshes added live (addTreeMesh): twice as many again, and some.
+    meshInfos_ = makeArena(device_, (2 * meshCount + 256) * sizeof(shader::MeshInfo), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+}
+
 void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
 {
     VK_CHECK(vkDeviceWaitIdle(device_.device));
@@ -450,11 +473,20 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
     // The leaf quads' indices, after the bark's: room for regrown trees twice the largest one's leaves.
     quadFirstIndex_ = uint32_t(indexCount);
     quadCapacity_ = uint32_t(std::max<size_t>(2 * maxLeaves, 4096));
-    std::vector<std::byte> vertices(vertexCount * sizeof(MeshVertex));
-    std::vector<uint32_t> indices;
-    indices.reserve(indexCount + 6 * size_t(quadCapacity_));
-    std::vector<LeafCard> leaves(leafCount);
+    const size_t totalIndices = indexCount + 6 * size_t(quadCapacity_);
     std::vector<shader::MeshInfo> infos(std::max<size_t>(meshes.size(), 1));
+    replaceArenas(vertexCount * sizeof(MeshVertex), totalIndices * sizeof(uint32_t), leafCount * sizeof(LeafCard),
+                  infos.size());
+    // Vertices and leaves are written once, straight into their arenas where those are mapped (lavapipe,
+    // integrated GPUs), else into arrays uploaded after.
+    std::vector<std::byte> stagedVertices;
+    std::vector<LeafCard> stagedLeaves;
+    std::byte* vertices = barkVertices_.mapped ? static_cast<std::byte*>(barkVertices_.mapped)
+                                               : (stagedVertices.resize(vertexCount * sizeof(MeshVertex)), stagedVertices.data());
+    LeafCard* leaves = leafCards_.mapped ? static_cast<LeafCard*>(leafCards_.mapped)
+                                         : (stagedLeaves.resize(leafCount), stagedLeaves.data());
+    std::vector<uint32_t> indices;
+    indices.reserve(totalIndices);
     meshes_.clear();
     size_t v = 0, l = 0;
     for (size_t m = 0; m < meshes.size(); ++m) {
@@ -466,8 +498,8 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
             meshes_.back().castsShadows = coverMeshes_[m - treeMeshCount_].castsShadows;
         }
         if (!d.vertices.empty())
-            std::memcpy(vertices.data() + v * sizeof(MeshVertex), d.vertices.data(), d.vertices.size_bytes());
-        spreadLeaves(d.leaves, leaves.data() + l);
+            std::memcpy(vertices + v * sizeof(MeshVertex), d.vertices.data(), d.vertices.size_bytes());
+        spreadLeaves(d.leaves, leaves + l);
         v += d.vertices.size();
         l += d.leaves.size();
     }
@@ -508,30 +540,14 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
         infos[m] = meshInfo(meshes_[m]);
     }
 
-    for (Buffer* b : {&barkVertices_, &barkIndices_, &leafCards_, &meshInfos_})
-        destroyBuffer(device_, *b);
-    for (PendingUpload& p : pendingUploads_)
-        destroyBuffer(device_, p.staging);
-    pendingUploads_.clear();
-    for (RetiredArena& r : retiredArenas_) // the GPU is idle
-        destroyBuffer(device_, r.buffer);
-    retiredArenas_.clear();
-    setsStale_.clear(); // setInstances below rewrites every main set
-    // Headroom for regrown trees (updateTreeMesh appends; replaced ranges are reclaimed at the next
-    // rebuild): half as much again, and at least dozens of big trees' worth.
-    auto headroom = [](size_t bytes) { return bytes + bytes / 2 + (32u << 20); };
-    barkVertices_ = makeArena(device_, headroom(vertices.size()), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    barkIndices_ = makeArena(device_, headroom(indices.size() * sizeof(uint32_t)), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    leafCards_ = makeArena(device_, headroom(leaves.size() * sizeof(LeafCard)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    assert(indices.size() == totalIndices);
     vertexUsed_ = vertexCount;
     indexUsed_ = indices.size(); // the quads included
     leafUsed_ = leafCount;
     shadowsStale_ = false;
-    // Room for meshes added live (addTreeMesh): twice as many again, and some.
-    meshInfos_ = makeArena(device_, (2 * infos.size() + 256) * sizeof(shader::MeshInfo), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-    uploadBuffer(device_, barkVertices_, 0, vertices.data(), vertices.size());
+    uploadBuffer(device_, barkVertices_, 0, stagedVertices.data(), stagedVertices.size()); // empty when written in place
     uploadBuffer(device_, barkIndices_, 0, indices.data(), indices.size() * sizeof(uint32_t));
-    uploadBuffer(device_, leafCards_, 0, leaves.data(), leaves.size() * sizeof(LeafCard));
+    uploadBuffer(device_, leafCards_, 0, stagedLeaves.data(), stagedLeaves.size() * sizeof(LeafCard));
     uploadBuffer(device_, meshInfos_, 0, infos.data(), infos.size() * sizeof(shader::MeshInfo));
 
     // Every set naming the old arenas is rewritten: the main sets by setInstances, the capture set by

@@ -205,6 +205,8 @@ private:
     // Replaces the full arenas by larger ones holding the live ranges compacted plus room for `need`
     // more elements (vertices, indices, leaves), without waiting for the GPU (renderer_arenas.cpp).
     void growArenas(size_t needVertices, size_t needIndices, size_t needLeaves);
+    // New, empty arenas of these sizes plus headroom for a whole rebuild (setTreeMeshes; the GPU idle).
+    void replaceArenas(size_t vertexBytes, size_t indexBytes, size_t leafBytes, size_t meshCount);
     void retireArenas(); // one frame recorded: frees the old arenas no frame can read any more
 
     // The graphics pipelines, one per kind of draw and target (main, impostor capture, shadow map).
