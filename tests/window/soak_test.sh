@@ -10,7 +10,7 @@
 #   - after the warm-up (SOAK_WARMUP seconds: 40% of a short run, the first 5 minutes of a long one)
 #     memory grows by at most SOAK_GROWTH_PERCENT: in a long run the least-squares line through the
 #     samples, by at most 5%; in a short run the peak of the later half of the samples against the
-#     highest before it, by at most 20% (a check for gross leaks only, see below);
+#     highest before it, by at most 35% (a check for gross leaks only, see below);
 #   - the view exits 0 on Esc with no validation error;
 #   - replaying the command log on the scene gives the last Ctrl+S save byte for byte, and the log
 #     holds the edits of every round;
@@ -27,7 +27,7 @@ long=$((SOAK_SECONDS >= 600))
 export SOAK_SAMPLE=${SOAK_SAMPLE:-$((long ? 60 : 10))}
 export SOAK_WARMUP=${SOAK_WARMUP:-$((long ? 300 : SOAK_SECONDS * 2 / 5))}
 warmup=$SOAK_WARMUP
-growth=${SOAK_GROWTH_PERCENT:-$((long ? 5 : 20))}
+growth=${SOAK_GROWTH_PERCENT:-$((long ? 5 : 35))}
 export SOAK_ROUND="$here/soak_round.sh"
 # The scene beside its species presets, so that the saved copies in $tmp load too.
 mkdir -p "$tmp/species"
@@ -47,10 +47,11 @@ expect_clean_exit
 # run spans many teeth: the least-squares line through the samples after the warm-up may rise by at most
 # growth% (5) from the warm-up's end to the last sample. A short run spans about one tooth and cannot
 # tell a slow leak from the next tooth (a CI run saw the later peak 13% above the earlier half's and
-# 4.8% above the warm-up's): there the peak of the later half of the samples after the warm-up may be
-# at most growth% (20) above the highest sample before it. That catches a leak per frame or per regrown
-# tree (a frame's worth of leaked memory over 1,700 frames, or a mesh over 170 regrowths, is hundreds of
-# MB); the half-hour run is the one that catches a slow leak.
+# 4.8% above the warm-up's; with the heavier trees of the tree looks, three runs here saw +15.1%, +15.9%
+# and +19.6%, one tooth of 50-100 MB on about 300 MB): there the peak of the later half of the samples
+# after the warm-up may be at most growth% (35) above the highest sample before it. That catches a leak
+# per frame or per regrown tree: lavapipe's shader copies (docs/renderer.md) grew the view by 5 MB a
+# second, +200% over this window. The half-hour run is the one that catches a slow leak.
 echo "RSS (seconds, KiB):"
 awk '{ printf "  %5d s  %7d KiB\n", $1, $2 }' "$tmp/rss.txt"
 awk -v w="$warmup" '$1 >= w' "$tmp/rss.txt" >"$tmp/rss.after"
