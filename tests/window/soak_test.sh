@@ -8,9 +8,10 @@
 # docs/build.md has the half-hour run), sampling the view's resident memory (VmRSS) every
 # SOAK_SAMPLE seconds (default 10, or 60 for runs of 10 minutes and more). Then it checks:
 #   - after the warm-up (SOAK_WARMUP seconds: 40% of a short run, the first 5 minutes of a long one)
-#     memory grows by at most SOAK_GROWTH_PERCENT: in a long run the least-squares line through the
-#     samples, by at most 5%; in a short run the peak of the later half of the samples against the
-#     highest before it, by at most 35% (a check for gross leaks only, see below);
+#     memory grows little: in a long run the least-squares line through the samples by at most
+#     SOAK_GROWTH_PERCENT (default 5%); in a short run the peak of the later half of the samples by at
+#     most SOAK_GROWTH_MIB (default 96 MiB) above the highest before it (a check for gross leaks only,
+#     see below);
 #   - the view exits 0 on Esc with no validation error;
 #   - replaying the command log on the scene gives the last Ctrl+S save byte for byte, and the log
 #     holds the edits of every round;
@@ -27,7 +28,8 @@ long=$((SOAK_SECONDS >= 600))
 export SOAK_SAMPLE=${SOAK_SAMPLE:-$((long ? 60 : 10))}
 export SOAK_WARMUP=${SOAK_WARMUP:-$((long ? 300 : SOAK_SECONDS * 2 / 5))}
 warmup=$SOAK_WARMUP
-growth=${SOAK_GROWTH_PERCENT:-$((long ? 5 : 35))}
+growth=${SOAK_GROWTH_PERCENT:-5} # the long run's trend line, percent
+growth_mib=${SOAK_GROWTH_MIB:-96} # the short run's later peak over the earlier one, MiB
 export SOAK_ROUND="$here/soak_round.sh"
 # The scene beside its species presets, so that the saved copies in $tmp load too.
 mkdir -p "$tmp/species"
@@ -47,11 +49,12 @@ expect_clean_exit
 # run spans many teeth: the least-squares line through the samples after the warm-up may rise by at most
 # growth% (5) from the warm-up's end to the last sample. A short run spans about one tooth and cannot
 # tell a slow leak from the next tooth (a CI run saw the later peak 13% above the earlier half's and
-# 4.8% above the warm-up's; with the heavier trees of the tree looks, three runs here saw +15.1%, +15.9%
-# and +19.6%, one tooth of 50-100 MB on about 300 MB): there the peak of the later half of the samples
-# after the warm-up may be at most growth% (35) above the highest sample before it. That catches a leak
-# per frame or per regrown tree: lavapipe's shader copies (docs/renderer.md) grew the view by 5 MB a
-# second, +200% over this window. The half-hour run is the one that catches a slow leak.
+# 4.8% above the warm-up's; with the heavier trees of the tree looks, four runs here saw the later
+# peak 45, 47, 56 and 60 MiB above the earlier one): there the peak of the later half of the samples after
+# the warm-up may be at most growth_mib (96) MiB above the highest sample before it. A tooth is bounded
+# in MB (the arenas' headroom), not in percent. That catches a leak per frame or per regrown tree:
+# lavapipe's shader copies (docs/renderer.md) grew the view by 5 MB a second: the binary before the fix
+# fails here at +180 MiB (+29.6%, which a percent limit that lets the teeth through would miss). The half-hour run is the one that catches a slow leak.
 echo "RSS (seconds, KiB):"
 awk '{ printf "  %5d s  %7d KiB\n", $1, $2 }' "$tmp/rss.txt"
 awk -v w="$warmup" '$1 >= w' "$tmp/rss.txt" >"$tmp/rss.after"
@@ -68,13 +71,18 @@ if [ "$long" = 1 ]; then
     END { b = (n * sxy - sx * sy) / (n * sxx - sx * sx); a = (sy - b * sx) / n
           printf "%d %d\n", a + b * first, a + b * last }' "$tmp/rss.after")
 fi
-expect "rss-grows-at-most-${growth}%-after-${warmup}s" awk -v a="$early" -v b="$late" -v g="$growth" \
-  'BEGIN { exit !(a > 0 && b <= a * (1 + g / 100)) }'
+if [ "$long" = 1 ]; then
+  expect "rss-trend-grows-at-most-${growth}%-after-${warmup}s" awk -v a="$early" -v b="$late" -v g="$growth" \
+    'BEGIN { exit !(a > 0 && b <= a * (1 + g / 100)) }'
+else
+  expect "rss-later-peak-at-most-${growth_mib}MiB-above-after-${warmup}s" awk -v a="$early" -v b="$late" \
+    -v m="$growth_mib" 'BEGIN { exit !(a > 0 && b <= a + m * 1024) }'
+fi
 if [ "$long" = 1 ]; then
   echo -n "after the warm-up (${warmup} s): trend line from $early KiB to $late KiB ("
   awk -v a="$early" -v b="$late" 'BEGIN { if (a > 0) printf "%+.1f%%)\n", 100 * (b - a) / a }'
 else echo "after the warm-up (${warmup} s): peak $early KiB up to its sample $half, $late KiB in the" \
-  "$((samples - half)) after ($(awk -v a="$early" -v b="$late" 'BEGIN { if (a > 0) printf "%+.1f%%", 100 * (b - a) / a }'))"
+  "$((samples - half)) after ($(awk -v a="$early" -v b="$late" 'BEGIN { if (a > 0) printf "%+.0f MiB, %+.1f%%", (b - a) / 1024, 100 * (b - a) / a }'))"
 fi
 # The edits: every round's in the log, and the log replayed gives the last save.
 rounds=$(cat "$tmp/rounds" 2>/dev/null || echo 0)
