@@ -68,11 +68,12 @@ std::optional<TileChoice> parseRect(const std::vector<std::string_view>& parts, 
             return std::nullopt;
         }
     }
-    if (!(v[0] < v[2] && v[1] < v[3])) {
+    const TileRect rect{v[0], v[1], v[2], v[3]};
+    if (rect.empty()) {
         error = "the rectangle X0,Z0,X1,Z1 needs X0 < X1 and Z0 < Z1";
         return std::nullopt;
     }
-    return TileChoice{0, 0, {v[0], v[1], v[2], v[3]}};
+    return TileChoice{0, 0, rect};
 }
 
 } // namespace

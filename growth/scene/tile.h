@@ -16,6 +16,7 @@ namespace scene {
 struct TileRect {
     double x0 = 0, z0 = 0, x1 = 0, z1 = 0;
     bool contains(double x, double z) const { return x >= x0 && x < x1 && z >= z0 && z < z1; }
+    bool empty() const { return !(x0 < x1 && z0 < z1); } // also for NaN edges
     bool operator==(const TileRect&) const = default;
 };
 
@@ -32,7 +33,7 @@ TileGrid tileGrid(const Terrain& terrain, uint32_t count);
 // any count partition the plane: every tree, on the terrain or off it, falls in exactly one.
 TileRect gridTile(const Terrain& terrain, uint32_t index, uint32_t count);
 
-// The tile's part of the terrain rectangle (centred on the origin); empty (x0 >= x1) when none.
+// The tile's part of the terrain rectangle (centred on the origin); empty() when none.
 TileRect clipToTerrain(const TileRect& tile, const Terrain& terrain);
 
 // What --tile names, before the scene is read: tile `index` of `count` (count > 0), or `rect`.

@@ -131,9 +131,7 @@ int runExport(int argc, char** argv)
     TerrainMeshOptions terrainOptions;
     if (tile)
         terrainOptions.region = scene::clipToTerrain(scene::resolveTile(*tile, grown.scene.terrain), grown.scene.terrain);
-    const bool terrainMissed = terrainOptions.region && !(terrainOptions.region->x0 < terrainOptions.region->x1 &&
-                                                          terrainOptions.region->z0 < terrainOptions.region->z1);
-    const bool withTerrain = args.flag("terrain") && !terrainMissed;
+    const bool withTerrain = args.flag("terrain") && !(terrainOptions.region && terrainOptions.region->empty());
     if (grown.trees.empty() && tile && !withTerrain) {
         // One job of a tiled bake: an empty tile is not an error (docs/tiles.md).
         std::fprintf(stderr, "sylva export: %s: tile %s holds no trees: nothing written\n", path.c_str(),

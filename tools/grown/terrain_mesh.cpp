@@ -19,7 +19,7 @@ TerrainMesh makeTerrainMesh(const scene::Scene& scene, const TerrainMeshOptions&
         return int(std::clamp(cells, 1.0, double(options.maxCells)));
     };
     const scene::TileRect area = options.region.value_or(scene::TileRect{-sizeX / 2, -sizeZ / 2, sizeX / 2, sizeZ / 2});
-    assert(area.x0 < area.x1 && area.z0 < area.z1);
+    assert(!area.empty());
     // Grid line k of `cells` from lo to hi; the last is hi itself, so that neighbouring tiles meet exactly.
     auto gridLine = [](double lo, double hi, size_t k, int cells) {
         return float(k == size_t(cells) ? hi : lo + (hi - lo) * double(k) / double(cells));

@@ -22,6 +22,14 @@ Json volumeJson(size_t index, const growth::VolumeFill& f, const std::vector<std
     return o;
 }
 
+Json volumesJson(const std::vector<growth::VolumeFill>& fills, const std::vector<std::string>& names)
+{
+    Json volumes = Json::array();
+    for (size_t i = 0; i < fills.size(); ++i)
+        volumes.push_back(volumeJson(i, fills[i], names));
+    return volumes;
+}
+
 std::string percent(double x)
 {
     char buf[32];
@@ -37,20 +45,14 @@ Json fillJson(uint32_t id, const growth::CrownFill& fill, const std::vector<std:
     o["id"] = id;
     o["pixel"] = fill.pixel;
     o["spill"] = fill.spill;
-    Json volumes = Json::array();
-    for (size_t i = 0; i < fill.mean.size(); ++i)
-        volumes.push_back(volumeJson(i, fill.mean[i], names));
-    o["volumes"] = std::move(volumes);
+    o["volumes"] = volumesJson(fill.mean, names);
     Json views = Json::array();
     for (const growth::ViewFill& v : fill.views) {
         Json vj = Json::object();
         vj["azimuth"] = v.azimuth;
         vj["spill"] = v.spill;
         vj["silhouettePixels"] = v.silhouettePixels;
-        Json vols = Json::array();
-        for (size_t i = 0; i < v.volumes.size(); ++i)
-            vols.push_back(volumeJson(i, v.volumes[i], names));
-        vj["volumes"] = std::move(vols);
+        vj["volumes"] = volumesJson(v.volumes, names);
         views.push_back(std::move(vj));
     }
     o["views"] = std::move(views);
