@@ -152,12 +152,11 @@ void BarkMesher::mesh(const Skeleton& skeleton, const BarkMeshOptions& options, 
     subdivisions_.resize(skeleton.nodes.size());
 
     // Pass 1: counts. Tangents at the nodes average the adjacent internodes.
-    uint32_t vertexCount = 0, indexCount = 0;
+    uint32_t vertexCount = 0, tubeCount = 0;
     for (size_t b = 0; b < branchCount; ++b) {
         const Branch& br = skeleton.branches[b];
         BranchLayout& lay = layout_[b];
         lay.firstVertex = vertexCount;
-        lay.firstIndex = indexCount;
         lay.sides = 0;
         lay.rings = 0;
         if (br.nodeCount < 2)
@@ -192,11 +191,12 @@ void BarkMesher::mesh(const Skeleton& skeleton, const BarkMeshOptions& options, 
         lay.sides = uint16_t(sides);
         lay.rings = uint16_t(rings);
         vertexCount += rings * uint32_t(sides + 1) + 1u;
-        indexCount += (rings - 1u) * uint32_t(sides) * 6u + uint32_t(sides) * 3u;
+        tubeCount++;
     }
 
     out.vertices.resize(vertexCount);
-    out.indices.resize(indexCount);
+    out.tubes.resize(tubeCount);
+    BarkTube* tube = out.tubes.data();
 
     // Pass 2: fill each branch's slice.
     const RingTable& table = ringTable();
@@ -275,11 +275,27 @@ void BarkMesher::mesh(const Skeleton& skeleton, const BarkMeshOptions& options, 
         v->normal[3] = 0;
         v->uv = {0.5f, (n[last].arc + 2.0f * tipRadius) * vScale};
 
-        uint32_t* idx = out.indices.data() + lay.firstIndex;
-        const uint32_t stride = uint32_t(sides) + 1u;
-        uint32_t base = lay.firstVertex;
-        for (uint32_t r = 0; r + 1 < lay.rings; ++r, base += stride)
-            for (uint32_t k = 0; k < uint32_t(sides); ++k) {
+        *tube++ = {lay.firstVertex, lay.sides, lay.rings};
+    }
+}
+
+size_t triangleCount(std::span<const BarkTube> tubes)
+{
+    size_t n = 0;
+    for (const BarkTube& t : tubes)
+        n += t.triangleCount();
+    return n;
+}
+
+size_t BarkMesh::triangleCount() const { return growth::triangleCount(tubes); }
+
+void writeBarkIndices(std::span<const BarkTube> tubes, uint32_t* idx, uint32_t offset)
+{
+    for (const BarkTube& t : tubes) {
+        const uint32_t sides = t.sides, stride = sides + 1u;
+        uint32_t base = t.firstVertex + offset;
+        for (uint32_t r = 0; r + 1 < t.rings; ++r, base += stride)
+            for (uint32_t k = 0; k < sides; ++k) {
                 uint32_t a = base + k, c = a + stride;
                 idx[0] = a;
                 idx[1] = a + 1;
@@ -289,14 +305,27 @@ void BarkMesher::mesh(const Skeleton& skeleton, const BarkMeshOptions& options, 
                 idx[5] = c;
                 idx += 6;
             }
-        const uint32_t tip = lay.firstVertex + uint32_t(lay.rings) * stride;
-        for (uint32_t k = 0; k < uint32_t(sides); ++k) {
+        const uint32_t tip = base + stride;
+        for (uint32_t k = 0; k < sides; ++k) {
             idx[0] = base + k;
             idx[1] = base + k + 1;
             idx[2] = tip;
             idx += 3;
         }
     }
+}
+
+void barkIndices(const BarkMesh& mesh, std::vector<uint32_t>& out)
+{
+    out.resize(mesh.indexCount());
+    writeBarkIndices(mesh.tubes, out.data());
+}
+
+std::vector<uint32_t> barkIndices(const BarkMesh& mesh)
+{
+    std::vector<uint32_t> out;
+    barkIndices(mesh, out);
+    return out;
 }
 
 } // namespace growth

@@ -10,7 +10,8 @@
 // at least 24 sides) and a branch at least 2 cm thick swells into a collar where it leaves its parent
 // (two extra rings): docs/growth_model.md, "Pipe model, flare and collars".
 //
-// Output is built counts -> prefix offsets -> fill, into buffers reused across trees.
+// Output is built counts -> prefix offsets -> fill, into buffers reused across trees. The triangles
+// are implied by the tubes' grids (BarkTube): the mesher writes vertices only.
 #pragma once
 
 #include "skeleton.h"
@@ -19,6 +20,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace growth {
@@ -30,11 +32,33 @@ struct BarkVertex {
 };
 static_assert(sizeof(BarkVertex) == 24);
 
+// One branch's tube: `rings` rings of sides + 1 vertices from firstVertex (the seam doubled for uv),
+// then one tip vertex. Its triangles are implied by that grid (two a side between consecutive rings,
+// one a side from the last ring to the tip), so a mesh keeps no index buffer: writeBarkIndices writes
+// them where they are needed (an upload arena, an export, a simplifier).
+struct BarkTube {
+    uint32_t firstVertex;
+    uint16_t sides; // >= 3
+    uint16_t rings; // >= 2
+    uint32_t triangleCount() const { return uint32_t(sides) * (2u * (uint32_t(rings) - 1u) + 1u); }
+    uint32_t vertexCount() const { return uint32_t(rings) * (uint32_t(sides) + 1u) + 1u; }
+};
+static_assert(sizeof(BarkTube) == 8);
+
 struct BarkMesh {
     std::vector<BarkVertex> vertices;
-    std::vector<uint32_t> indices; // triangle list, counter-clockwise seen from outside
-    size_t triangleCount() const { return indices.size() / 3; }
+    std::vector<BarkTube> tubes; // in branch order; the tubes' vertex ranges follow each other
+    size_t triangleCount() const;
+    size_t indexCount() const { return 3 * triangleCount(); }
 };
+
+// Writes the triangle list of `tubes` (counter-clockwise seen from outside) to out: 3 *
+// triangleCount indices, in tube order, each plus `offset`.
+void writeBarkIndices(std::span<const BarkTube> tubes, uint32_t* out, uint32_t offset = 0);
+// The whole mesh's triangle list, into `out` (resized; its capacity is kept).
+void barkIndices(const BarkMesh& mesh, std::vector<uint32_t>& out);
+std::vector<uint32_t> barkIndices(const BarkMesh& mesh);
+size_t triangleCount(std::span<const BarkTube> tubes);
 
 struct BarkMeshOptions {
     float sideLength = 0.03f;   // target edge length around a ring, metres: sides = ceil(2 pi r / this)
@@ -53,7 +77,6 @@ public:
 private:
     struct BranchLayout {
         uint32_t firstVertex;
-        uint32_t firstIndex;
         uint16_t sides;
         uint16_t rings;
     };

@@ -263,7 +263,7 @@ CrownFill measureCrownFill(const FillGeometry& g, const FillOptions& options)
 
 FillGeometry fillGeometryOf(const TreeResult& result, const TreeSpec& grownSpec)
 {
-    return {result.bark.vertices, result.bark.indices, result.leaves, result.leafBlade, grownSpec.volumes};
+    return {result.bark.vertices, barkIndices(result.bark), result.leaves, result.leafBlade, grownSpec.volumes};
 }
 
 } // namespace growth

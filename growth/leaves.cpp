@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace growth {
 
@@ -116,18 +117,44 @@ void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<Lea
             leaves[size_t(br.volume)] += kLeafGain * float(spec.volumes[size_t(br.volume)].params.leaves.perBranch);
     }
 
+    // A leafy branch's run of leaf nodes: from `first` (a random part of a spacing from its tip) inward
+    // by `spacing` while at or beyond `start`.
+    struct Run {
+        float total, start, spacing;
+    };
+    auto runOf = [&](size_t b) -> std::optional<Run> {
+        const Branch& br = skeleton.branches[b];
+        if (!leafy(b) || !(leaves[size_t(br.volume)] > 0) || !(leafyLength[size_t(br.volume)] > 0))
+            return std::nullopt;
+        const float total = skeleton.begin(br)[br.nodeCount - 1].arc;
+        const int perNode = spec.volumes[size_t(br.volume)].params.leaves.perNode;
+        return Run{total, leafyStart(height[b], total),
+                   float(perNode) * leafyLength[size_t(br.volume)] / leaves[size_t(br.volume)]};
+    };
+
+    // Counts first (the same first two draws as below), so `out` is allocated once and exactly.
+    size_t leafCount = 0;
+    for (size_t b = 0; b < count; ++b)
+        if (std::optional<Run> run = runOf(b)) {
+            const Branch& br = skeleton.branches[b];
+            Pcg32 rng(hash64(br.seed, kLeafStream));
+            rng.uniform(); // the azimuth
+            size_t nodes = 0;
+            for (float arc = run->total - run->spacing * rng.uniform(0.1f, 0.9f); arc >= run->start; arc -= run->spacing)
+                nodes++;
+            leafCount += nodes * size_t(spec.volumes[size_t(br.volume)].params.leaves.perNode);
+        }
+    out.reserve(leafCount);
+
     for (size_t b = 0; b < count; ++b) {
-        if (!leafy(b))
+        const std::optional<Run> run = runOf(b);
+        if (!run)
             continue;
         const Branch& br = skeleton.branches[b];
         const Volume& volume = spec.volumes[size_t(br.volume)];
         const LeafParams& lp = volume.params.leaves;
-        if (!(leaves[size_t(br.volume)] > 0) || !(leafyLength[size_t(br.volume)] > 0))
-            continue;
         const Node* n = skeleton.begin(br);
-        const float total = n[br.nodeCount - 1].arc;
-        const float start = leafyStart(height[b], total);
-        const float spacing = float(lp.perNode) * leafyLength[size_t(br.volume)] / leaves[size_t(br.volume)];
+        const float total = run->total, start = run->start, spacing = run->spacing;
         Pcg32 rng(hash64(br.seed, kLeafStream));
         float azimuth = rng.uniform(0.0f, 2.0f * kPi);
         // Leaf nodes from the tip inward, the first a random part of a spacing from it.

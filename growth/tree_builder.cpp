@@ -46,7 +46,7 @@ void TreeBuilder::build(const TreeSpec& spec, TreeResult& out, const BuildOption
     out.skeleton = grower_.grow(options.maxSteps);
     droopBranches(out.skeleton, grower_.spec()); // growth/branch_form.h
     mesher_.mesh(out.skeleton, options.mesh, out.bark);
-    out.predictedVertices = out.predictedIndices = 0;
+    out.predictedVertices = out.predictedTubes = 0;
     out.leafBlade.clear();
     placeLeaves(out.skeleton, grower_.spec(), out.leaves);
     setBounds(out);
@@ -91,16 +91,16 @@ void TreeBuilder::addGrown(const TreeSpec& spec, TreeResult& out, const BuildOpt
     // Bark: sketched, grown, then the predicted tail (TreeResult::predictedVertices keeps its meaning).
     BarkMesh& bark = out.bark;
     const size_t firstPredictedVertex = bark.vertices.size() - out.predictedVertices;
-    const size_t firstPredictedIndex = bark.indices.size() - out.predictedIndices;
+    const size_t firstPredictedTube = bark.tubes.size() - out.predictedTubes;
     const uint32_t added = uint32_t(grownBark_.vertices.size());
-    for (size_t i = firstPredictedIndex; i < bark.indices.size(); ++i)
-        bark.indices[i] += added;
+    for (size_t i = firstPredictedTube; i < bark.tubes.size(); ++i)
+        bark.tubes[i].firstVertex += added;
     bark.vertices.insert(bark.vertices.begin() + std::ptrdiff_t(firstPredictedVertex), grownBark_.vertices.begin(),
                          grownBark_.vertices.end());
-    bark.indices.insert(bark.indices.begin() + std::ptrdiff_t(firstPredictedIndex), grownBark_.indices.begin(),
-                        grownBark_.indices.end());
-    for (size_t i = 0; i < grownBark_.indices.size(); ++i)
-        bark.indices[firstPredictedIndex + i] += uint32_t(firstPredictedVertex);
+    bark.tubes.insert(bark.tubes.begin() + std::ptrdiff_t(firstPredictedTube), grownBark_.tubes.begin(),
+                      grownBark_.tubes.end());
+    for (size_t i = 0; i < grownBark_.tubes.size(); ++i)
+        bark.tubes[firstPredictedTube + i].firstVertex += uint32_t(firstPredictedVertex);
 
     // Leaves: the sketch's, then the grown ones; bounds over everything (as the sketch mesher's own).
     out.leaves.insert(out.leaves.end(), grownLeaves_.begin(), grownLeaves_.end());

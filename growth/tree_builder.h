@@ -23,10 +23,10 @@ namespace growth {
 struct TreeResult {
     Skeleton skeleton;
     BarkMesh bark;
-    // A sketched tree's predicted branches are the last vertices and indices of `bark`, their normals'
+    // A sketched tree's predicted branches are the last vertices and tubes of `bark`, their normals'
     // w set to 127 (the renderer draws them light blue; export leaves them out). 0 for grown trees.
     uint32_t predictedVertices = 0;
-    uint32_t predictedIndices = 0;
+    uint32_t predictedTubes = 0;
     std::vector<LeafInstance> leaves;
     // The leaves' drawn blade (a sketched tree's SketchLeaves::blade, as floats: 16 half-widths from
     // stalk to tip in card units); empty for the procedural blade.

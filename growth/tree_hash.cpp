@@ -39,7 +39,10 @@ uint64_t hashTree(const TreeResult& r)
 {
     uint64_t h = hashSkeleton(r.skeleton);
     h = hashBytes(r.bark.vertices.data(), r.bark.vertices.size() * sizeof(BarkVertex), h);
-    h = hashBytes(r.bark.indices.data(), r.bark.indices.size() * sizeof(uint32_t), h);
+    // The implied triangle list, as the mesher once stored it: compact storage moves no hash.
+    thread_local std::vector<uint32_t> indices;
+    barkIndices(r.bark, indices);
+    h = hashBytes(indices.data(), indices.size() * sizeof(uint32_t), h);
     h = hashBytes(r.leaves.data(), r.leaves.size() * sizeof(LeafInstance), h);
     if (!r.leafBlade.empty()) // only a drawn blade: trees without one hash as before it existed
         h = hashBytes(r.leafBlade.data(), r.leafBlade.size() * sizeof(float), h);

@@ -212,7 +212,7 @@ TreeWork workOf(const Counts& c, bool sketched)
     w.vertices = add(c.vertices, mul(4, c.leaves));
     w.triangles = add(c.barkTriangles, mul(2, c.leaves));
     const uint64_t skeleton = add(mul(c.branches, sizeof(growth::Branch)), mul(c.nodes, sizeof(growth::Node)));
-    const uint64_t bark = add(mul(c.vertices, sizeof(growth::BarkVertex)), mul(c.barkTriangles, 3 * sizeof(uint32_t)));
+    const uint64_t bark = add(mul(c.vertices, sizeof(growth::BarkVertex)), mul(c.branches, sizeof(growth::BarkTube)));
     const uint64_t leaves = mul(c.leaves, sizeof(growth::LeafInstance));
     w.bytes = add(add(skeleton, bark), mul(kSlack, leaves));
     // The grower's skeleton, branch states and plans; the mesher's per-branch and per-node tables. A

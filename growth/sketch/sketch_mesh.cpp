@@ -75,12 +75,10 @@ void append(BarkMesh& to, const BarkMesh& from)
 {
     const uint32_t base = uint32_t(to.vertices.size());
     to.vertices.insert(to.vertices.end(), from.vertices.begin(), from.vertices.end());
-    const size_t first = to.indices.size();
-    to.indices.resize(first + from.indices.size());
-    uint32_t* dst = to.indices.data() + first;
-    const uint32_t* src = from.indices.data();
-    for (size_t i = 0; i < from.indices.size(); ++i)
-        dst[i] = src[i] + base;
+    for (growth::BarkTube t : from.tubes) {
+        t.firstVertex += base;
+        to.tubes.push_back(t);
+    }
 }
 
 } // namespace
@@ -152,7 +150,7 @@ SketchMeshStats SketchMesher::build(const SketchTree& tree, uint64_t seed, const
     std::vector<uint32_t> ordinaryChildren(n, 0);
     std::vector<int> parentOf(n, -1);
     const std::vector<int> index = indexById(tree);
-    size_t nodes = 0, vertices = 0, indices = 0;
+    size_t nodes = 0, vertices = 0, tubes = 0;
     glm::vec3 lo(INFINITY), hi(-INFINITY);
     for (size_t i = 0; i < n; ++i) {
         const SketchBranch& b = tree.branches[i];
@@ -164,7 +162,7 @@ SketchMeshStats SketchMesher::build(const SketchTree& tree, uint64_t seed, const
         hi = glm::max(hi, chunks[i]->hi);
         nodes += chunks[i]->nodes.size();
         vertices += chunks[i]->mesh.vertices.size();
-        indices += chunks[i]->mesh.indices.size();
+        tubes += chunks[i]->mesh.tubes.size();
     }
     growth::Skeleton& sk = out.skeleton;
     sk.branches.clear();
@@ -174,9 +172,9 @@ SketchMeshStats SketchMesher::build(const SketchTree& tree, uint64_t seed, const
     sk.branches.reserve(n);
     sk.nodes.reserve(nodes);
     out.bark.vertices.clear();
-    out.bark.indices.clear();
+    out.bark.tubes.clear();
     out.bark.vertices.reserve(vertices);
-    out.bark.indices.reserve(indices);
+    out.bark.tubes.reserve(tubes);
     out.leaves.clear();
     out.leafBlade.clear();
     if (tree.leaves)
@@ -212,13 +210,13 @@ SketchMeshStats SketchMesher::build(const SketchTree& tree, uint64_t seed, const
         out.leaves.insert(out.leaves.end(), c.leaves.begin(), c.leaves.end());
     }
     // Predictions last, flagged in the normal's w.
-    const size_t firstVertex = out.bark.vertices.size(), firstIndex = out.bark.indices.size();
+    const size_t firstVertex = out.bark.vertices.size(), firstTube = out.bark.tubes.size();
     for (const Chunk* c : predicted)
         append(out.bark, c->mesh);
     for (size_t v = firstVertex; v < out.bark.vertices.size(); ++v)
         out.bark.vertices[v].normal[3] = 127;
     out.predictedVertices = uint32_t(out.bark.vertices.size() - firstVertex);
-    out.predictedIndices = uint32_t(out.bark.indices.size() - firstIndex);
+    out.predictedTubes = uint32_t(out.bark.tubes.size() - firstTube);
     sk.trunkBaseRadius = sk.nodes.empty() ? 0.0f : sk.nodes[0].radius;
     // Bounds from the chunks' and the leaf cards' (a card's far corner is 1.118 sizes from its stalk).
     for (const LeafInstance& l : out.leaves) {

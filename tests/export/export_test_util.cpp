@@ -76,6 +76,15 @@ uint32_t summerColor(const growth::LeafInstance& leaf)
     return packed;
 }
 
+// The bark's triangle list without a sketched tree's predicted branches (the last tubes), as exported.
+std::vector<uint32_t> ordinaryBarkIndices(const growth::TreeResult& tree)
+{
+    const std::span<const growth::BarkTube> tubes(tree.bark.tubes.data(), tree.bark.tubes.size() - tree.predictedTubes);
+    std::vector<uint32_t> out(3 * growth::triangleCount(tubes));
+    growth::writeBarkIndices(tubes, out.data());
+    return out;
+}
+
 std::vector<glm::vec3> leafCorners(const growth::TreeResult& tree)
 {
     std::vector<glm::vec3> corners;
@@ -205,7 +214,7 @@ uint64_t expectedGeometryHash(const Grown& grown, bool leaves)
         for (size_t i = 0; i < tree.bark.vertices.size() - tree.predictedVertices; ++i)
             positions.push_back(tree.bark.vertices[i].position);
         h = hashVector(positions, h);
-        h = hashVector(std::vector<uint32_t>(tree.bark.indices.begin(), tree.bark.indices.end() - tree.predictedIndices), h);
+        h = hashVector(ordinaryBarkIndices(tree), h);
         if (leaves) {
             h = hashVector(leafCorners(tree), h);
             h = hashVector(leafIndices(tree.leaves.size()), h);
@@ -260,9 +269,10 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
         growth::TreeStats treeStats = growth::statsOf(tree);
         // A sketched tree's predicted branches (the bark's tail) are not exported.
         const size_t barkVertices = tree.bark.vertices.size() - tree.predictedVertices;
-        const std::vector<uint32_t> barkIndices(tree.bark.indices.begin(), tree.bark.indices.end() - tree.predictedIndices);
+        const std::vector<uint32_t> barkIndices = ordinaryBarkIndices(tree);
         expectedVertices += (options.leaves ? treeStats.vertices : tree.bark.vertices.size()) - tree.predictedVertices;
-        expectedTriangles += (options.leaves ? treeStats.triangles : tree.bark.triangleCount()) - tree.predictedIndices / 3;
+        expectedTriangles += (options.leaves ? treeStats.triangles : tree.bark.triangleCount()) -
+                             (tree.bark.triangleCount() - barkIndices.size() / 3);
 
         const tinygltf::Mesh* bark = findMesh(model, name + " bark");
         ASSERT_EQ(bark != nullptr, !barkIndices.empty()) << name;
@@ -492,7 +502,7 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
     std::set<std::vector<float>> drawnBlades;
     for (size_t k = 0; k < grown.results.size(); ++k) {
         const growth::TreeResult& tree = grown.results[k];
-        if (!tree.bark.indices.empty())
+        if (!tree.bark.tubes.empty())
             barkLooks.insert(std::min(uint32_t(templates[k].look), engine::kBarkLookCount - 1));
         if (!tree.leaves.empty() && tree.leafBlade.empty())
             leafLooks.insert(uint32_t(templates[k].look));

@@ -20,17 +20,27 @@ void expectValidMesh(const TreeResult& r)
 {
     const BarkMesh& m = r.bark;
     ASSERT_GT(m.vertices.size(), 0u);
-    ASSERT_EQ(m.indices.size() % 3, 0u);
-    for (uint32_t i : m.indices)
+    // The tubes' vertex ranges follow each other and cover every vertex.
+    uint32_t next = 0;
+    for (const BarkTube& t : m.tubes) {
+        ASSERT_EQ(t.firstVertex, next);
+        ASSERT_GE(t.sides, 3u);
+        ASSERT_GE(t.rings, 2u);
+        next += t.vertexCount();
+    }
+    ASSERT_EQ(next, m.vertices.size());
+    const std::vector<uint32_t> indices = barkIndices(m);
+    ASSERT_EQ(indices.size(), m.indexCount());
+    for (uint32_t i : indices)
         ASSERT_LT(i, m.vertices.size());
     for (const BarkVertex& v : m.vertices) {
         ASSERT_TRUE(std::isfinite(v.position.x) && std::isfinite(v.position.y) && std::isfinite(v.position.z));
         ASSERT_TRUE(std::isfinite(v.uv.x) && std::isfinite(v.uv.y));
         ASSERT_NEAR(glm::length(normalOf(v)), 1.0f, 0.03f);
     }
-    for (size_t t = 0; t < m.indices.size(); t += 3) {
-        glm::dvec3 a = m.vertices[m.indices[t]].position, b = m.vertices[m.indices[t + 1]].position,
-                   c = m.vertices[m.indices[t + 2]].position;
+    for (size_t t = 0; t < indices.size(); t += 3) {
+        glm::dvec3 a = m.vertices[indices[t]].position, b = m.vertices[indices[t + 1]].position,
+                   c = m.vertices[indices[t + 2]].position;
         ASSERT_GT(glm::length(glm::cross(b - a, c - a)), 0.0) << "degenerate triangle " << t / 3;
     }
 }

@@ -119,7 +119,7 @@ void expectSameTree(const TreeResult& expected, const TreeResult& actual, const 
     EXPECT_EQ(hashTree(actual), hashTree(expected)) << what;
     EXPECT_TRUE(sameSkeleton(actual.skeleton, expected.skeleton)) << what << ": skeleton";
     EXPECT_TRUE(sameBytes(actual.bark.vertices, expected.bark.vertices)) << what << ": bark vertices";
-    EXPECT_TRUE(sameBytes(actual.bark.indices, expected.bark.indices)) << what << ": bark indices";
+    EXPECT_TRUE(sameBytes(actual.bark.tubes, expected.bark.tubes)) << what << ": bark tubes";
     EXPECT_TRUE(sameBytes(actual.leaves, expected.leaves)) << what << ": leaves";
     EXPECT_EQ(std::memcmp(&actual.boundsMin, &expected.boundsMin, sizeof(glm::vec3)), 0) << what << ": bounds";
     EXPECT_EQ(std::memcmp(&actual.boundsMax, &expected.boundsMax, sizeof(glm::vec3)), 0) << what << ": bounds";

@@ -15,6 +15,7 @@ namespace {
 struct GrownMesh {
     growth::TreeResult tree;
     std::span<const engine::MeshVertex> vertices;
+    std::vector<uint32_t> indices; // the bark's implied triangle list
 };
 
 GrownMesh grow()
@@ -23,6 +24,7 @@ GrownMesh grow()
     growth::TreeBuilder builder;
     builder.build(growth::testing::twoVolumeTree(11), m.tree);
     m.vertices = {reinterpret_cast<const engine::MeshVertex*>(m.tree.bark.vertices.data()), m.tree.bark.vertices.size()};
+    m.indices = growth::barkIndices(m.tree.bark);
     return m;
 }
 
@@ -40,7 +42,7 @@ void usedBounds(std::span<const engine::MeshVertex> v, std::span<const uint32_t>
 TEST(SimplifiedBark, LevelsHaveFewerTrianglesAndKeepTheTreesExtent)
 {
     GrownMesh m = grow();
-    const std::vector<uint32_t>& full = m.tree.bark.indices;
+    const std::vector<uint32_t>& full = m.indices;
     ASSERT_GT(full.size(), 3000u);
     engine::SimplifiedBark s = engine::simplifiedBark(m.vertices, full);
     ASSERT_EQ(s.near.size() % 3, 0u);
@@ -71,7 +73,7 @@ TEST(SimplifiedBark, LevelsHaveFewerTrianglesAndKeepTheTreesExtent)
 TEST(SimplifiedBark, TheQuickLevelsForEditsKeepTheExtentWithoutANearLevel)
 {
     GrownMesh m = grow();
-    const std::vector<uint32_t>& full = m.tree.bark.indices;
+    const std::vector<uint32_t>& full = m.indices;
     engine::SimplifiedBark quick = engine::quickSimplifiedBark(m.vertices, full);
     EXPECT_TRUE(quick.near.empty()); // the renderer draws the full mesh instead
     ASSERT_EQ(quick.reduced.size() % 3, 0u);
@@ -98,8 +100,8 @@ TEST(SimplifiedBark, ATreeWithoutBarkHasNoLevels)
 TEST(SimplifiedBark, IsDeterministic)
 {
     GrownMesh m = grow();
-    engine::SimplifiedBark a = engine::simplifiedBark(m.vertices, m.tree.bark.indices);
-    engine::SimplifiedBark b = engine::simplifiedBark(m.vertices, m.tree.bark.indices);
+    engine::SimplifiedBark a = engine::simplifiedBark(m.vertices, m.indices);
+    engine::SimplifiedBark b = engine::simplifiedBark(m.vertices, m.indices);
     EXPECT_EQ(a.near, b.near);
     EXPECT_EQ(a.reduced, b.reduced);
 }

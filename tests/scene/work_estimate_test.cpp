@@ -198,7 +198,7 @@ void expectUpperBound(const scene::Scene& sc, const std::string& path)
                                      s.vertices,
                                      s.triangles,
                                      capacityBytes(result.skeleton.branches) + capacityBytes(result.skeleton.nodes) +
-                                         capacityBytes(result.bark.vertices) + capacityBytes(result.bark.indices) +
+                                         capacityBytes(result.bark.vertices) + capacityBytes(result.bark.tubes) +
                                          capacityBytes(result.leaves),
                                      0};
         std::vector<const scene::TreeWork*> bounds = {&e.perTree};

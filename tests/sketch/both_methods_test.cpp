@@ -138,7 +138,7 @@ TEST(BothMethods, AddingTheVolumeLeavesTheSketchedBranchesAlone)
     const growth::BarkMesh& mb = with.result.bark;
     ASSERT_GT(mb.vertices.size(), ma.vertices.size());
     EXPECT_EQ(0, std::memcmp(ma.vertices.data(), mb.vertices.data(), ma.vertices.size() * sizeof(growth::BarkVertex)));
-    EXPECT_EQ(0, std::memcmp(ma.indices.data(), mb.indices.data(), ma.indices.size() * sizeof(uint32_t)));
+    EXPECT_EQ(0, std::memcmp(ma.tubes.data(), mb.tubes.data(), ma.tubes.size() * sizeof(growth::BarkTube)));
     EXPECT_EQ(with.result.predictedVertices, 0u);
 }
 
@@ -314,21 +314,23 @@ TEST(BothMethods, PredictionsStayTheTailAndHostNothing)
     // The bark: the sketched ordinary branches, the grown ones, then the same predicted tail.
     const growth::BarkMesh& a = without.result.bark;
     const growth::BarkMesh& b = with.result.bark;
-    const uint32_t pv = without.result.predictedVertices, pi = without.result.predictedIndices;
+    const uint32_t pv = without.result.predictedVertices, pt = without.result.predictedTubes;
     ASSERT_EQ(with.result.predictedVertices, pv);
-    ASSERT_EQ(with.result.predictedIndices, pi);
+    ASSERT_EQ(with.result.predictedTubes, pt);
+    const size_t pi = 3 * growth::triangleCount(std::span(a.tubes).last(pt));
+    const std::vector<uint32_t> aIndices = growth::barkIndices(a), bIndices = growth::barkIndices(b);
     const size_t grownVertices = b.vertices.size() - a.vertices.size();
     ASSERT_GT(grownVertices, 0u);
-    const size_t ordinary = a.vertices.size() - pv, ordinaryIndices = a.indices.size() - pi;
+    const size_t ordinary = a.vertices.size() - pv, ordinaryIndices = aIndices.size() - pi;
     EXPECT_EQ(0, std::memcmp(a.vertices.data(), b.vertices.data(), ordinary * sizeof(growth::BarkVertex)));
     EXPECT_EQ(0, std::memcmp(a.vertices.data() + ordinary, b.vertices.data() + b.vertices.size() - pv, pv * sizeof(growth::BarkVertex)));
     for (size_t i = 0; i < ordinaryIndices; ++i)
-        ASSERT_EQ(a.indices[i], b.indices[i]);
+        ASSERT_EQ(aIndices[i], bIndices[i]);
     for (size_t i = 0; i < pi; ++i)
-        ASSERT_EQ(a.indices[ordinaryIndices + i] + grownVertices, b.indices[b.indices.size() - pi + i]);
-    for (size_t i = ordinaryIndices; i < b.indices.size() - pi; ++i) {
-        ASSERT_GE(b.indices[i], ordinary);
-        ASSERT_LT(b.indices[i], ordinary + grownVertices);
+        ASSERT_EQ(aIndices[ordinaryIndices + i] + grownVertices, bIndices[bIndices.size() - pi + i]);
+    for (size_t i = ordinaryIndices; i < bIndices.size() - pi; ++i) {
+        ASSERT_GE(bIndices[i], ordinary);
+        ASSERT_LT(bIndices[i], ordinary + grownVertices);
     }
     for (size_t i = ordinary; i < ordinary + grownVertices; ++i)
         ASSERT_NE(b.vertices[i].normal[3], 127);

@@ -183,7 +183,7 @@ TEST(SketchFigures, Fig3_5PickOneThePredictionsAreDrawnApart)
     ASSERT_EQ(e.trees.size(), 1u);
     growth::TreeResult r;
     growth::TreeBuilder().build(e.trees[0].spec, r);
-    ASSERT_GT(r.predictedIndices, 0u);
+    ASSERT_GT(r.predictedTubes, 0u);
     ASSERT_GT(r.predictedVertices, 0u);
     for (size_t v = 0; v < r.bark.vertices.size(); ++v)
         EXPECT_EQ(r.bark.vertices[v].normal[3], v >= r.bark.vertices.size() - r.predictedVertices ? 127 : 0);

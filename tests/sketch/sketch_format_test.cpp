@@ -127,8 +127,8 @@ bool sameBytes(const growth::TreeResult& a, const growth::TreeResult& b)
     auto same = [](const auto& x, const auto& y) {
         return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0;
     };
-    return same(a.bark.vertices, b.bark.vertices) && same(a.bark.indices, b.bark.indices) && same(a.leaves, b.leaves) &&
-           same(a.skeleton.nodes, b.skeleton.nodes) && a.predictedIndices == b.predictedIndices;
+    return same(a.bark.vertices, b.bark.vertices) && same(a.bark.tubes, b.bark.tubes) && same(a.leaves, b.leaves) &&
+           same(a.skeleton.nodes, b.skeleton.nodes) && a.predictedTubes == b.predictedTubes;
 }
 
 TEST(SketchMesh, AfterAnEditOnlyChangedBranchesAreMeshedAndTheResultIsAsFromNothing)

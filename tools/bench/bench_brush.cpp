@@ -87,9 +87,10 @@ bool run(scene::Scene& doc, const std::vector<scene::ExpandedTree>& before, cons
         const growth::BarkMesh& m = results[i].bark;
         return std::span<const engine::MeshVertex>(reinterpret_cast<const engine::MeshVertex*>(m.vertices.data()), m.vertices.size());
     };
-    tbb::parallel_for(size_t(0), results.size(), [&](size_t i) { levels[i] = engine::simplifiedBark(bark(i), results[i].bark.indices); });
+    // The bark's implied triangles written out, as the window's worker does before it simplifies.
+    tbb::parallel_for(size_t(0), results.size(), [&](size_t i) { levels[i] = engine::simplifiedBark(bark(i), growth::barkIndices(results[i].bark)); });
     auto t4 = BenchClock::now();
-    tbb::parallel_for(size_t(0), results.size(), [&](size_t i) { levels[i] = engine::quickSimplifiedBark(bark(i), results[i].bark.indices); });
+    tbb::parallel_for(size_t(0), results.size(), [&](size_t i) { levels[i] = engine::quickSimplifiedBark(bark(i), growth::barkIndices(results[i].bark)); });
     auto t5 = BenchClock::now();
     f.apply.push_back(millisecondsBetween(t0, t1));
     f.expand.push_back(millisecondsBetween(t1, t2));

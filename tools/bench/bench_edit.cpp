@@ -81,7 +81,7 @@ bool timeEdit(scene::Scene& doc, double wb, int i, EditFigures& f, growth::TreeB
     // The renderer's simplified bark levels, which the window's worker computes before the swap.
     engine::SimplifiedBark simplified = engine::quickSimplifiedBark(
         {reinterpret_cast<const engine::MeshVertex*>(result.bark.vertices.data()), result.bark.vertices.size()},
-        result.bark.indices);
+        growth::barkIndices(result.bark));
     auto t4 = BenchClock::now();
     f.apply.push_back(millisecondsBetween(t0, t1));
     f.expand.push_back(millisecondsBetween(t1, t2));

@@ -37,12 +37,13 @@ size_t capacityBytes(const std::vector<T>& v)
 size_t resultBytes(const growth::TreeResult& r)
 {
     return sizeof(growth::TreeResult) + capacityBytes(r.skeleton.branches) + capacityBytes(r.skeleton.nodes) +
-           capacityBytes(r.bark.vertices) + capacityBytes(r.bark.indices) + capacityBytes(r.leaves);
+           capacityBytes(r.bark.vertices) + capacityBytes(r.bark.tubes) + capacityBytes(r.leaves);
 }
 
 struct ForestFigures {
     int threads = 2, runs = 3;
     size_t trees = 0, triangles = 0, barkTriangles = 0, leaves = 0, bytes = 0;
+    size_t skeletonBytes = 0, vertexBytes = 0, tubeBytes = 0, leafBytes = 0; // the parts of `bytes`
     double expandSeconds = 0, coldSeconds = 0;
     long pageFaults = 0;
     std::vector<double> oneThread, twoThreads;
@@ -93,6 +94,10 @@ void measure(const std::vector<growth::TreeSpec>& specs, ForestFigures& f)
         f.barkTriangles += r.bark.triangleCount();
         f.leaves += st.leaves;
         f.bytes += resultBytes(r);
+        f.skeletonBytes += capacityBytes(r.skeleton.branches) + capacityBytes(r.skeleton.nodes);
+        f.vertexBytes += capacityBytes(r.bark.vertices);
+        f.tubeBytes += capacityBytes(r.bark.tubes);
+        f.leafBytes += capacityBytes(r.leaves);
     }
     // Warm runs on 1 and 2 threads (buffers reused, as a regrowing forest reuses them).
     for (int run = 0; run < f.runs; ++run)
@@ -119,6 +124,8 @@ void printJson(const ForestFigures& f)
         {"leaves", f.leaves},
         {"triangles_per_tree", double(f.triangles) / n},
         {"bytes_per_tree", double(f.bytes) / n},
+        {"bytes_per_tree_parts", {{"skeleton", double(f.skeletonBytes) / n}, {"bark_vertices", double(f.vertexBytes) / n},
+                                  {"bark_tubes", double(f.tubeBytes) / n}, {"leaves", double(f.leafBytes) / n}}},
         {"page_faults", f.pageFaults},
         {"page_fault_bytes", double(f.pageFaults) * 4096.0},
         {"expand_seconds", f.expandSeconds},

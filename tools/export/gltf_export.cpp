@@ -94,7 +94,10 @@ public:
         const growth::TreeResult& tree = *t.tree;
         // A sketched tree's predicted branches (the bark's tail) are suggestions, not part of the tree.
         const size_t vertexCount = tree.bark.vertices.size() - tree.predictedVertices;
-        const std::span<const uint32_t> indices(tree.bark.indices.data(), tree.bark.indices.size() - tree.predictedIndices);
+        const std::span<const growth::BarkTube> tubes(tree.bark.tubes.data(), tree.bark.tubes.size() - tree.predictedTubes);
+        barkIndices_.resize(3 * growth::triangleCount(tubes));
+        growth::writeBarkIndices(tubes, barkIndices_.data());
+        const std::span<const uint32_t> indices = barkIndices_;
         if (vertexCount != 0 && !indices.empty()) {
             positions_.clear();
             normals_.clear();
@@ -364,7 +367,7 @@ private:
     std::vector<glm::vec3> positions_, normals_;
     std::vector<glm::vec2> uvs_;
     std::vector<uint8_t> colors_;
-    std::vector<uint32_t> indices_;
+    std::vector<uint32_t> indices_, barkIndices_; // leaf cards'; the bark's implied triangles written out
 };
 
 ExportResult failed(std::string error)

@@ -22,7 +22,7 @@ uint64_t generationOf(uint64_t version) { return version >> kFrameBits; }
 
 size_t resultBytes(const growth::TreeResult& r)
 {
-    return r.bark.vertices.size() * sizeof(r.bark.vertices[0]) + r.bark.indices.size() * sizeof(uint32_t) +
+    return r.bark.vertices.size() * sizeof(r.bark.vertices[0]) + r.bark.tubes.size() * sizeof(r.bark.tubes[0]) +
            r.leaves.size() * sizeof(r.leaves[0]);
 }
 
@@ -352,7 +352,8 @@ void LiveForest::grow(Job& job)
         options.sketchGrowFrom = job.growFrom;
         options.sketchGrowFraction = job.growFraction;
         builders_.local().build(done.tree.spec, done.result, options);
-        engine::TreeMeshDesc mesh = meshDesc(done.result);
+        thread_local std::vector<uint32_t> indices;
+        engine::TreeMeshDesc mesh = meshDesc(done.result, indices);
         done.bark = engine::quickSimplifiedBark(mesh.vertices, mesh.indices);
     }
     const Clock::time_point t1 = Clock::now();
@@ -468,7 +469,9 @@ void LiveForest::swapIn(Done& d, size_t i, bool& rebuild)
     }
     grown_.results[result] = std::move(d.result);
     grown_.seconds[result] = d.seconds;
-    if (renderer_ && !renderer_->updateTreeMesh(uint32_t(result), meshDesc(grown_.results[result], treeLook(grown_.scene, grown_.trees[i])), d.bark))
+    if (renderer_ && !renderer_->updateTreeMesh(uint32_t(result),
+                                                meshDesc(grown_.results[result], indices_, treeLook(grown_.scene, grown_.trees[i])),
+                                                d.bark))
         rebuild = true;
 }
 
@@ -497,7 +500,7 @@ void LiveForest::addMesh(const growth::TreeResult& result, engine::TreeLook look
 {
     hidden_ = true; // a new instance, or one that draws another mesh
     if (renderer_ && !rebuild) {
-        std::optional<uint32_t> mesh = renderer_->addTreeMesh(meshDesc(result, look), bark);
+        std::optional<uint32_t> mesh = renderer_->addTreeMesh(meshDesc(result, indices_, look), bark);
         rebuild = !mesh || *mesh != grown_.results.size() - 1;
     }
 }

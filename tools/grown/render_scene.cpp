@@ -42,12 +42,13 @@ engine::MeshVertex terrainVertex(glm::vec3 p, glm::vec3 n, float forest, float a
 
 } // namespace
 
-engine::TreeMeshDesc meshDesc(const growth::TreeResult& r, engine::TreeLook look)
+engine::TreeMeshDesc meshDesc(const growth::TreeResult& r, std::vector<uint32_t>& indices, engine::TreeLook look)
 {
     // The renderer copies bytes; the layouts are asserted identical above.
     engine::TreeMeshDesc m;
     m.vertices = {reinterpret_cast<const engine::MeshVertex*>(r.bark.vertices.data()), r.bark.vertices.size()};
-    m.indices = r.bark.indices;
+    growth::barkIndices(r.bark, indices);
+    m.indices = indices;
     m.leaves = {reinterpret_cast<const engine::LeafCard*>(r.leaves.data()), r.leaves.size()};
     if (r.leafBlade.size() == engine::kLeafBladeStations) // a sketched tree's drawn leaf shape
         m.leafBlade = r.leafBlade;
@@ -102,8 +103,9 @@ void uploadScene(const GrownScene& grown, engine::Renderer& renderer)
     for (size_t i = 0; i < grown.trees.size(); ++i)
         looks[grown.resultOfTree[i]] = treeLook(grown.scene, grown.trees[i]);
     std::vector<engine::TreeMeshDesc> meshes(grown.results.size());
+    std::vector<std::vector<uint32_t>> indices(grown.results.size()); // until the renderer copied them
     for (size_t i = 0; i < grown.results.size(); ++i)
-        meshes[i] = meshDesc(grown.results[i], looks[i]);
+        meshes[i] = meshDesc(grown.results[i], indices[i], looks[i]);
     renderer.setSeason(sceneSeason(grown.scene));
     renderer.setTreeMeshes(meshes);
 

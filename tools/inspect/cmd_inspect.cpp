@@ -69,7 +69,7 @@ Json treeJson(const scene::ExpandedTree& t, const growth::TreeResult& r)
     std::vector<sketch::BranchInfo> infos = sk ? sketch::describeSketch(*sk) : sketch::describeSkeleton(r.skeleton);
     o["branchCount"] = infos.size();
     o["triangles"] = r.bark.triangleCount();
-    o["predictedTriangles"] = r.predictedIndices / 3;
+    o["predictedTriangles"] = growth::triangleCount(std::span(r.bark.tubes).last(r.predictedTubes));
     o["leaves"] = r.leaves.size();
     if (sk && !t.spec.volumes.empty()) // both methods: the branches the volumes grew on the sketch's
         o["grownBranches"] = r.skeleton.branches.size() - sk->branches.size();
