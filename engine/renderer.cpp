@@ -642,6 +642,18 @@ std::optional<uint32_t> Renderer::addTreeMesh(const TreeMeshDesc& d, const Simpl
     return mesh;
 }
 
+bool Renderer::setTreeMeshLook(uint32_t mesh, TreeLook look)
+{
+    if (mesh >= treeMeshCount_)
+        throw std::invalid_argument("setTreeMeshLook: no tree mesh " + std::to_string(mesh));
+    if (meshes_[mesh].look == look)
+        return false;
+    meshes_[mesh].look = look;
+    stageMeshInfo(mesh);
+    shadowsStale_ = true; // the impostor is captured again (and a bare winter look casts less shadow)
+    return true;
+}
+
 void Renderer::updateInstances(std::span<const TreeInstanceDesc> instances)
 {
     // The per-slot instance buffers are written when each frame is recorded, so only the CPU lists change.

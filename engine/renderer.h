@@ -102,6 +102,10 @@ public:
     // live): its index (the next one), or nullopt when the arenas are full. It has no impostor (far
     // away it draws at level 1) until the next setTreeMeshes().
     std::optional<uint32_t> addTreeMesh(const TreeMeshDesc& desc, const SimplifiedBark& simplified);
+    // Draws tree mesh `mesh` with another look (bark, leaf, autumn colour, evergreen: a species' look
+    // edited) from the next frame, its geometry unchanged; its impostor follows at the next
+    // refreshShadowsAndImpostors(). False when the mesh already has that look.
+    bool setTreeMeshLook(uint32_t mesh, TreeLook look);
     // Replaces the instances between frames without waiting (trees added, hidden or moved live); the
     // meshes stay. Shadows are refreshed by refreshShadowsAndImpostors().
     void updateInstances(std::span<const TreeInstanceDesc> instances);

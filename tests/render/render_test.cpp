@@ -511,6 +511,37 @@ TEST(Render, AVariantSpeciesEditGrowsEachTemplateOnce)
     EXPECT_LE(broadleafResults.size(), 2u);
 }
 
+TEST(Render, ALookOnlySpeciesEditRedrawsItsTreesWithoutRegrowingThem)
+{
+    // A species' look changes how its trees are drawn, not their shapes: no tree regrows, and once the
+    // impostors are captured again the frame is the one of the edited scene uploaded whole.
+    Fig3View view("tests/scenes/render_forest.json");
+    Fig3View direct("tests/scenes/render_forest.json");
+    ASSERT_TRUE(view.ready && direct.ready);
+    LiveForest live(view.grown, view.renderer.get());
+    std::atomic<int> grown{0};
+    live.setReadyListener([&](uint32_t, LiveForest::Clock::time_point) { ++grown; });
+    const std::vector<uint8_t> before = view.target->pixels();
+    scene::Species birch = *scene::findSpecies(live.document(), "broadleaf");
+    ASSERT_NE(birch.look, scene::SpeciesLook::Birch);
+    birch.look = scene::SpeciesLook::Birch;
+    ASSERT_EQ(live.apply(scene::SetSpecies{birch}), "");
+    settle(live, view);
+    EXPECT_EQ(grown.load(), 0) << "no tree regrew";
+    EXPECT_NE(view.target->pixels(), before) << "the broadleaf trees are drawn as birches now";
+
+    for (scene::Species& sp : direct.grown.scene.species)
+        if (sp.name == "broadleaf")
+            sp.look = scene::SpeciesLook::Birch;
+    uploadScene(direct.grown, *direct.renderer);
+    direct.target->renderFrame(*direct.renderer, direct.camera, true);
+    EXPECT_EQ(view.target->pixels(), direct.target->pixels());
+
+    ASSERT_EQ(live.undo(), "");
+    settle(live, view);
+    EXPECT_EQ(view.target->pixels(), before) << "undone: the old look again";
+}
+
 } // namespace
 
 int main(int argc, char** argv)

@@ -144,8 +144,22 @@ void LiveForest::notify(scene::ScriptStep::Kind kind, const scene::Command* comm
     listener_(step);
 }
 
+void LiveForest::updateLooks()
+{
+    if (!renderer_)
+        return;
+    for (size_t i = 0; i < grown_.trees.size(); ++i) {
+        const scene::ExpandedTree& t = grown_.trees[i];
+        // A renamed species' trees keep their look until their placement jobs give them the new name.
+        if (!t.species.empty() && scene::findSpecies(grown_.scene, t.species))
+            renderer_->setTreeMeshLook(uint32_t(grown_.resultOfTree[i]), treeLook(grown_.scene, t));
+    }
+}
+
 void LiveForest::changed(const std::vector<uint32_t>& touched, bool wholeScene)
 {
+    if (wholeScene) // a species' look is drawn, not grown: its meshes take it at once, without a job
+        updateLooks();
     coverStale_ = true;
     std::lock_guard lock(mutex_);
     ++generation_;
@@ -451,6 +465,8 @@ void LiveForest::swapIn(Done& d, size_t i, bool& rebuild)
         grown_.trees[i] = std::move(d.tree);
         hidden_ = true; // instances again: moved, turned or rescaled
         coverStale_ = true;
+        if (renderer_) // a species' look edited: the same mesh, drawn with the new look
+            renderer_->setTreeMeshLook(uint32_t(result), treeLook(grown_.scene, grown_.trees[i]));
         return;
     }
     const bool moved = grown_.trees[i].position != d.tree.position || grown_.trees[i].rotation != d.tree.rotation ||

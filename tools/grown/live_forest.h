@@ -142,6 +142,8 @@ private:
     std::string step(bool back); // undo (back) or redo
     // After a successful change: re-expand (scene-wide) or regrow `touched`.
     void changed(const std::vector<uint32_t>& touched, bool wholeScene);
+    // Gives every tree mesh its species' look now (Renderer::setTreeMeshLook; no change, no work).
+    void updateLooks();
     // Queues tree-level regrowth of `ids` from `document` (under mutex_).
     void schedule(const std::vector<uint32_t>& ids, const std::shared_ptr<const scene::Scene>& document);
     // Regrows tree `id` as schedule() does, after animation frames in which its branches from id

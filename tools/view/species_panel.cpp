@@ -3,6 +3,7 @@
 #include "cli/cli_args.h"
 
 #include "growth/scene/growth_param_table.h"
+#include "growth/scene/look.h"
 #include "growth/scene/scene_load.h"
 #include "growth/scene/species_preset.h"
 
@@ -56,6 +57,17 @@ void drawTemplates(LiveForest& live, const scene::Species& species, SpeciesUiSta
     if (ImGui::ColorEdit3("bark", bark)) {
         edited.bark.color = {bark[0], bark[1], bark[2]};
         commit("bark");
+    }
+    // The look (bark, leaf, autumn colour): the trees keep their shapes and only redraw.
+    const scene::SpeciesLook look = edited.look.value_or(scene::SpeciesLook::Broadleaf);
+    if (ImGui::BeginCombo("look", std::string(scene::speciesLookName(look)).c_str())) {
+        for (size_t k = 0; k < std::size(scene::kSpeciesLookNames); ++k)
+            if (ImGui::Selectable(std::string(scene::kSpeciesLookNames[k]).c_str(), size_t(look) == k) &&
+                size_t(look) != k) {
+                edited.look = scene::SpeciesLook(k);
+                commit("look");
+            }
+        ImGui::EndCombo();
     }
     s.level = std::clamp(s.level, 0, int(edited.volumes.size()) - 1);
     ImGui::SliderInt("stack level", &s.level, 0, int(edited.volumes.size()) - 1);
