@@ -22,7 +22,7 @@ jq '.species |= map(.preset |= sub("^.*/species/"; "species/"))' tests/scenes/re
 export PANEL_X=10 PANEL_Y=300
 at() { echo "$((PANEL_X + $1)) $((PANEL_Y + $2))"; } # a pixel of the panel, from its top-left corner
 export BROADLEAF="$(at 50 74)"        # the first row of the species list
-export WIDTH_MAX="$(at 186 269)"      # "bottom width (m)": the slider of the range's upper end, at 7 m
+export WIDTH_MAX="$(at 186 292)"      # "bottom width (m)": the slider of the range's upper end, at 7 m
 export SPECIES_HEADER="$(at 50 53)"   # the "species" section's header (folds it)
 export PLACE="$(at 18 99)" PAINT="$(at 84 99)" # the brush's radio buttons, once species is folded
 export DENSITY="$(at 30 191)"         # the grab of "density (trees/ha)" (1 to 2000), at 120
