@@ -6,26 +6,41 @@
 
 namespace engine {
 
-std::vector<uint32_t> simplifyBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices,
+std::vector<uint32_t> simplifyBark(std::span<const glm::vec3> positions, std::span<const uint32_t> indices,
                                    float targetFraction, float targetError)
 {
-    if (indices.empty() || vertices.empty())
-        return {}; // a tree without bark (and no vertices[0] to point meshoptimizer at)
+    if (indices.empty() || positions.empty())
+        return {}; // a tree without bark (and no positions[0] to point meshoptimizer at)
     std::vector<uint32_t> out(indices.size());
     size_t target = size_t(float(indices.size() / 3) * targetFraction) * 3;
-    size_t n = meshopt_simplify(out.data(), indices.data(), indices.size(), &vertices[0].position.x,
-                                vertices.size(), sizeof(MeshVertex), target, targetError, 0, nullptr);
+    size_t n = meshopt_simplify(out.data(), indices.data(), indices.size(), &positions[0].x, positions.size(),
+                                sizeof(glm::vec3), target, targetError, 0, nullptr);
     out.resize(n);
     return out;
 }
 
-SimplifiedBark simplifiedBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices)
+namespace {
+
+// The simplifiers measure errors in metres: the positions decoded from their box.
+const std::vector<glm::vec3>& decodedPositions(const TreeMeshDesc& mesh)
+{
+    thread_local std::vector<glm::vec3> positions;
+    positions.resize(mesh.vertices.size());
+    for (size_t i = 0; i < positions.size(); ++i)
+        positions[i] = decodePosition(mesh.vertices[i], mesh.vertexBox);
+    return positions;
+}
+
+} // namespace
+
+SimplifiedBark simplifiedBark(const TreeMeshDesc& mesh)
 {
     // The reduced level from the near one: the same bound (errors are measured against the original
     // positions, which both keep), a smaller input.
+    const std::vector<glm::vec3>& positions = decodedPositions(mesh);
     SimplifiedBark out;
-    out.near = simplifyBark(vertices, indices, 0.0f, kNearBarkError);
-    out.reduced = simplifyBark(vertices, out.near, 0.0f, kReducedBarkError);
+    out.near = simplifyBark(positions, mesh.indices, 0.0f, kNearBarkError);
+    out.reduced = simplifyBark(positions, out.near, 0.0f, kReducedBarkError);
     return out;
 }
 
@@ -50,14 +65,15 @@ void spreadLeaves(std::span<const LeafCard> leaves, LeafCard* out)
 // the extent within the bound; four fifths does too, with fewer triangles.
 constexpr float kQuickGridError = kReducedBarkError * 0.8f;
 
-SimplifiedBark quickSimplifiedBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices)
+SimplifiedBark quickSimplifiedBark(const TreeMeshDesc& mesh)
 {
     SimplifiedBark out;
-    if (indices.empty() || vertices.empty())
+    if (mesh.indices.empty() || mesh.vertices.empty())
         return out;
-    out.reduced.resize(indices.size());
-    size_t n = meshopt_simplifySloppy(out.reduced.data(), indices.data(), indices.size(), &vertices[0].position.x,
-                                      vertices.size(), sizeof(MeshVertex), 0, kQuickGridError, nullptr);
+    const std::vector<glm::vec3>& positions = decodedPositions(mesh);
+    out.reduced.resize(mesh.indices.size());
+    size_t n = meshopt_simplifySloppy(out.reduced.data(), mesh.indices.data(), mesh.indices.size(), &positions[0].x,
+                                      positions.size(), sizeof(glm::vec3), 0, kQuickGridError, nullptr);
     out.reduced.resize(n);
     return out;
 }

@@ -12,7 +12,7 @@ namespace engine {
 
 // Bark indices simplified toward `targetFraction` of the triangles, within `targetError` of the
 // mesh's extent (meshopt_simplify). The result indexes the same vertices. Deterministic.
-std::vector<uint32_t> simplifyBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices,
+std::vector<uint32_t> simplifyBark(std::span<const glm::vec3> positions, std::span<const uint32_t> indices,
                                    float targetFraction, float targetError);
 
 // The renderer's simplified bark, what Renderer::setTreeMeshes computes and Renderer::updateTreeMesh
@@ -24,13 +24,13 @@ constexpr float kReducedBarkError = 0.005f;
 struct SimplifiedBark {
     std::vector<uint32_t> near, reduced;
 };
-SimplifiedBark simplifiedBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices);
+SimplifiedBark simplifiedBark(const TreeMeshDesc& mesh);
 
 // The same for a tree regrown during an edit, in a fifth of the time (about 1 ms for 20,000
 // triangles, where simplifiedBark takes 5): no near level (the renderer draws the full mesh
 // instead, the better one) and the reduced level from meshoptimizer's sloppy simplifier, which
 // clusters vertices without keeping topology (a fifth more triangles for the same error).
-SimplifiedBark quickSimplifiedBark(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices);
+SimplifiedBark quickSimplifiedBark(const TreeMeshDesc& mesh);
 
 // Writes `leaves` into `out` in an order where every prefix is spread over the whole tree (a fixed
 // stride permutation), so a level of detail can draw the first n leaves.

@@ -14,14 +14,36 @@
 
 namespace engine {
 
-// 24 bytes: position, snorm8 normal, uv. Bark and terrain use it. The normal's w is 0, or 127 for a
-// suggestion (a bark vertex drawn light blue: a sketched tree's predicted branches).
+// 24 bytes: position, snorm8 normal (w unused), uv. The terrain's vertex.
 struct MeshVertex {
     glm::vec3 position;
     int8_t normal[4];
     float uv[2];
 };
 static_assert(sizeof(MeshVertex) == 24);
+
+// The box a tree mesh's positions are quantized in: origin + q / 65535 * extent.
+struct VertexBox {
+    glm::vec3 origin{0};
+    glm::vec3 extent{0};
+};
+
+// 16 bytes: a tree mesh's bark vertex (and a ground-cover stem's), compact. The position is unorm16 in
+// the mesh's VertexBox, its w 0, or kSuggestionVertex for a suggestion (drawn light blue: a sketched
+// tree's predicted branches); the unit normal is octahedral in two snorm16 (unfolded to [-1, 1]^2); uv
+// are half floats. Decoded by shaders/bark.vert.glsl and decodePosition.
+struct TreeVertex {
+    uint16_t position[4];
+    int16_t normal[2];
+    uint16_t uv[2];
+};
+static_assert(sizeof(TreeVertex) == 16);
+constexpr uint16_t kSuggestionVertex = 65535;
+
+inline glm::vec3 decodePosition(const TreeVertex& v, const VertexBox& box)
+{
+    return box.origin + glm::vec3(float(v.position[0]), float(v.position[1]), float(v.position[2])) * (box.extent / 65535.0f);
+}
 
 // 36 bytes: one leaf card. Its frame: +Y from the stalk to the tip, +Z the blade's normal; the card
 // spans x in [-size/2, size/2], y in [0, size].
@@ -40,7 +62,8 @@ constexpr size_t kLeafBladeStations = 16;
 
 // One tree shape, drawn by any number of instances. Spans are read during the call that takes them.
 struct TreeMeshDesc {
-    std::span<const MeshVertex> vertices;
+    std::span<const TreeVertex> vertices;
+    VertexBox vertexBox;               // the vertices' positions' box
     std::span<const uint32_t> indices; // triangle list into `vertices`
     std::span<const LeafCard> leaves;
     std::span<const float> leafBlade;  // empty: the procedural blade; else kLeafBladeStations half-widths

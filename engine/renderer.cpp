@@ -28,7 +28,7 @@ static_assert(sizeof(shader::FrameUniforms) == 3 * 64 + 18 * 16);
 static_assert(offsetof(shader::FrameUniforms, cameraPosition) == 192);
 static_assert(offsetof(shader::FrameUniforms, atlasParams) == 192 + 8 * 16);
 static_assert(sizeof(shader::TreeInstance) == 64);
-static_assert(sizeof(shader::MeshInfo) == 128);
+static_assert(sizeof(shader::MeshInfo) == 160);
 static_assert(shader::kLeafBladeStations == kLeafBladeStations);
 static_assert(sizeof(shader::DrawConstants) == 80 && offsetof(shader::DrawConstants, captureViewProj) == 16);
 static_assert(sizeof(LeafCard) == shader::kLeafWords * 4);
@@ -292,6 +292,7 @@ Renderer::MeshRange Renderer::placeMesh(const TreeMeshDesc& d, const SimplifiedB
     r.leafCount[1] = uint32_t((d.leaves.size() + kLod1LeafDivisor - 1) / kLod1LeafDivisor);
     r.leafSize = meanLeafSize(d.leaves);
     r.boundsMin = d.boundsMin;
+    r.vertexBox = d.vertexBox;
     r.boundsMax = d.boundsMax;
     r.impostorCell = -1;
     r.hasLeafBlade = d.leafBlade.size() == kLeafBladeStations;
@@ -311,6 +312,8 @@ shader::MeshInfo Renderer::meshInfo(const MeshRange& r)
     const LookTraits& traits = lookTraits(r.look);
     info.look = glm::vec4(float(uint32_t(r.look)), traits.evergreen ? 1.0f : 0.0f, 0, 0);
     info.autumn = glm::vec4(traits.autumn, 0);
+    info.vertexOrigin = glm::vec4(r.vertexBox.origin, 0);
+    info.vertexExtent = glm::vec4(r.vertexBox.extent, 0);
     return info;
 }
 
@@ -324,7 +327,7 @@ void Renderer::setGroundCover(std::span<const GroundCoverMeshDesc> meshes, std::
     coverMeshes_.clear();
     for (const GroundCoverMeshDesc& g : meshes) {
         const TreeMeshDesc& m = g.mesh;
-        coverMeshes_.push_back({{m.vertices.begin(), m.vertices.end()}, {m.indices.begin(), m.indices.end()},
+        coverMeshes_.push_back({{m.vertices.begin(), m.vertices.end()}, m.vertexBox, {m.indices.begin(), m.indices.end()},
                                 {m.leaves.begin(), m.leaves.end()}, {m.leafBlade.begin(), m.leafBlade.end()},
                                 m.boundsMin, m.boundsMax, g.castsShadows});
     }
@@ -452,13 +455,13 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
     // The ground cover's meshes after the trees'.
     std::vector<TreeMeshDesc> meshes(treeMeshes.begin(), treeMeshes.end());
     for (const OwnedMesh& c : coverMeshes_)
-        meshes.push_back({c.vertices, c.indices, c.leaves, c.leafBlade, c.boundsMin, c.boundsMax});
+        meshes.push_back({c.vertices, c.vertexBox, c.indices, c.leaves, c.leafBlade, c.boundsMin, c.boundsMax});
     treeMeshCount_ = uint32_t(treeMeshes.size());
 
     // The simplified bark levels of every mesh, in parallel: simplification is the expensive step here.
     std::vector<SimplifiedBark> simplified(meshes.size());
     tbb::parallel_for(size_t(0), meshes.size(), [&](size_t m) {
-        simplified[m] = simplifiedBark(meshes[m].vertices, meshes[m].indices);
+        simplified[m] = simplifiedBark(meshes[m]);
     });
 
     // Counts, offsets, then one upload per arena. Bytes are copied, not elements, so callers may pass
@@ -475,14 +478,14 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
     quadCapacity_ = uint32_t(std::max<size_t>(2 * maxLeaves, 4096));
     const size_t totalIndices = indexCount + 6 * size_t(quadCapacity_);
     std::vector<shader::MeshInfo> infos(std::max<size_t>(meshes.size(), 1));
-    replaceArenas(vertexCount * sizeof(MeshVertex), totalIndices * sizeof(uint32_t), leafCount * sizeof(LeafCard),
+    replaceArenas(vertexCount * sizeof(TreeVertex), totalIndices * sizeof(uint32_t), leafCount * sizeof(LeafCard),
                   infos.size());
     // Vertices and leaves are written once, straight into their arenas where those are mapped (lavapipe,
     // integrated GPUs), else into arrays uploaded after.
     std::vector<std::byte> stagedVertices;
     std::vector<LeafCard> stagedLeaves;
     std::byte* vertices = barkVertices_.mapped ? static_cast<std::byte*>(barkVertices_.mapped)
-                                               : (stagedVertices.resize(vertexCount * sizeof(MeshVertex)), stagedVertices.data());
+                                               : (stagedVertices.resize(vertexCount * sizeof(TreeVertex)), stagedVertices.data());
     LeafCard* leaves = leafCards_.mapped ? static_cast<LeafCard*>(leafCards_.mapped)
                                          : (stagedLeaves.resize(leafCount), stagedLeaves.data());
     std::vector<uint32_t> indices;
@@ -498,7 +501,7 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
             meshes_.back().castsShadows = coverMeshes_[m - treeMeshCount_].castsShadows;
         }
         if (!d.vertices.empty())
-            std::memcpy(vertices + v * sizeof(MeshVertex), d.vertices.data(), d.vertices.size_bytes());
+            std::memcpy(vertices + v * sizeof(TreeVertex), d.vertices.data(), d.vertices.size_bytes());
         spreadLeaves(d.leaves, leaves + l);
         v += d.vertices.size();
         l += d.leaves.size();
@@ -684,7 +687,7 @@ bool Renderer::stageMesh(uint32_t mesh, const TreeMeshDesc& d, const SimplifiedB
     if (d.leaves.size() > quadCapacity_)
         return false; // the shared quad indices are too few: a rebuild sizes them
     auto fits = [&] {
-        return (vertexUsed_ + d.vertices.size()) * sizeof(MeshVertex) <= barkVertices_.size &&
+        return (vertexUsed_ + d.vertices.size()) * sizeof(TreeVertex) <= barkVertices_.size &&
                (indexUsed_ + indexCount) * sizeof(uint32_t) <= barkIndices_.size &&
                (leafUsed_ + d.leaves.size()) * sizeof(LeafCard) <= leafCards_.size;
     };
@@ -706,7 +709,7 @@ bool Renderer::stageMesh(uint32_t mesh, const TreeMeshDesc& d, const SimplifiedB
     r = placeMesh(d, simplified, vertexUsed_, indexUsed_, leafUsed_, indices);
     r.impostorCell = cell;
 
-    stage(barkVertices_.buffer, vertexUsed_ * sizeof(MeshVertex), d.vertices.data(), d.vertices.size_bytes());
+    stage(barkVertices_.buffer, vertexUsed_ * sizeof(TreeVertex), d.vertices.data(), d.vertices.size_bytes());
     stage(barkIndices_.buffer, indexUsed_ * sizeof(uint32_t), indices.data(), indices.size() * sizeof(uint32_t));
     std::vector<LeafCard> leaves(d.leaves.size());
     spreadLeaves(d.leaves, leaves.data());

@@ -167,6 +167,7 @@ private:
         uint32_t firstLeaf, leafCount[2];      // a level draws a prefix of the mesh's (spread) leaves
         float leafSize;                        // mean leaf card size, mesh units
         glm::vec3 boundsMin, boundsMax;
+        VertexBox vertexBox;                   // TreeMeshDesc::vertexBox
         int32_t impostorCell;                  // -1: no impostor (level 1 instead)
         bool hasLeafBlade;                     // the leaves have a drawn blade (TreeMeshDesc::leafBlade)
         TreeLook look = TreeLook::Broadleaf;   // TreeMeshDesc::look; GroundCover for the ground cover's
@@ -286,7 +287,8 @@ private:
     // Ground cover: owned copies of its meshes, placed after the trees' in meshes_ by setTreeMeshes,
     // and its instances, after the trees' in instanceDescs_ (their mesh indices offset) once placed.
     struct OwnedMesh {
-        std::vector<MeshVertex> vertices;
+        std::vector<TreeVertex> vertices;
+        VertexBox vertexBox;
         std::vector<uint32_t> indices;
         std::vector<LeafCard> leaves;
         std::vector<float> leafBlade;

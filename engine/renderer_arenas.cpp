@@ -31,7 +31,7 @@ void Renderer::growArenas(size_t needVertices, size_t needIndices, size_t needLe
 {
     Compaction vertices, indices, leaves;
     for (MeshRange& r : meshes_) {
-        r.vertexOffset = int32_t(vertices.move(size_t(r.vertexOffset), r.vertexCount, sizeof(MeshVertex)));
+        r.vertexOffset = int32_t(vertices.move(size_t(r.vertexOffset), r.vertexCount, sizeof(TreeVertex)));
         // A mesh's three bark levels are contiguous (placeMesh appends them in order).
         const uint32_t first = r.firstIndex[0];
         const size_t at = indices.move(first, size_t(r.indexCount[0]) + r.indexCount[1] + r.indexCount[2], sizeof(uint32_t));
@@ -47,7 +47,7 @@ void Renderer::growArenas(size_t needVertices, size_t needIndices, size_t needLe
         size_t need, elementBytes;
         VkBufferUsageFlags usage;
     } arenas[] = {
-        {barkVertices_, vertices, needVertices, sizeof(MeshVertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT},
+        {barkVertices_, vertices, needVertices, sizeof(TreeVertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT},
         {barkIndices_, indices, needIndices, sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT},
         {leafCards_, leaves, needLeaves, sizeof(LeafCard), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT},
     };

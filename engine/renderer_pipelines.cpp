@@ -38,7 +38,7 @@ std::span<const uint32_t> spirv(const uint32_t (&code)[N])
 // What a pipeline draws into: the colour target (main), an impostor cell (capture: colour with the
 // D32 depth of its own image) or the shadow map (depth only, with depth bias).
 enum class Target { Main, Capture, Shadow };
-enum class Vertices { Pulled, Mesh, Lines }; // pulled: the vertex shader reads storage buffers
+enum class Vertices { Pulled, Tree, Mesh, Lines }; // pulled: the vertex shader reads storage buffers
 
 // One row a pipeline: its shaders and what differs from GraphicsPipelineInfo's defaults (triangles,
 // back faces culled, depth tested LESS and written, no blending).
@@ -63,6 +63,16 @@ const VertexLayout& meshLayout()
     return layout;
 }
 
+// A tree mesh's compact vertex (TreeVertex): unorm16 position and flag, octahedral snorm16 normal, half uv.
+const VertexLayout& treeLayout()
+{
+    static const VertexLayout layout{{{0, sizeof(TreeVertex), VK_VERTEX_INPUT_RATE_VERTEX}},
+                                     {{0, 0, VK_FORMAT_R16G16B16A16_UNORM, offsetof(TreeVertex, position)},
+                                      {1, 0, VK_FORMAT_R16G16_SNORM, offsetof(TreeVertex, normal)},
+                                      {2, 0, VK_FORMAT_R16G16_SFLOAT, offsetof(TreeVertex, uv)}}};
+    return layout;
+}
+
 const VertexLayout& lineLayout()
 {
     static const VertexLayout layout{{{0, sizeof(LineVertex), VK_VERTEX_INPUT_RATE_VERTEX}},
@@ -82,10 +92,10 @@ void Renderer::createPipelines()
     // Sky, lines and backdrop test depth without writing it; the sky and the lines draw on the far
     // plane and on surfaces, hence LESS_OR_EQUAL.
     const PipelineDesc table[] = {
-        {.id = kBarkPipeline, .vertex = barkVert, .fragment = barkFrag, .vertices = Vertices::Mesh, .cull = back},
+        {.id = kBarkPipeline, .vertex = barkVert, .fragment = barkFrag, .vertices = Vertices::Tree, .cull = back},
         {.id = kBarkCapturePipeline, .vertex = barkVert, .fragment = barkFrag, .target = Target::Capture,
-         .vertices = Vertices::Mesh, .cull = back},
-        {.id = kBarkShadowPipeline, .vertex = barkVert, .target = Target::Shadow, .vertices = Vertices::Mesh},
+         .vertices = Vertices::Tree, .cull = back},
+        {.id = kBarkShadowPipeline, .vertex = barkVert, .target = Target::Shadow, .vertices = Vertices::Tree},
         {.id = kLeafPipeline, .vertex = leafVert, .fragment = leafFrag},
         {.id = kLeafCapturePipeline, .vertex = leafVert, .fragment = leafFrag, .target = Target::Capture},
         {.id = kLeafShadowPipeline, .vertex = spirv(kSpirv_leaf_shadow_vert),
@@ -118,7 +128,8 @@ void Renderer::createPipelines()
         info.layout = pipelineLayout_;
         info.vertex = module(d.vertex);
         info.fragment = module(d.fragment);
-        info.vertexLayout = d.vertices == Vertices::Mesh ? &meshLayout()
+        info.vertexLayout = d.vertices == Vertices::Tree ? &treeLayout()
+                            : d.vertices == Vertices::Mesh ? &meshLayout()
                             : d.vertices == Vertices::Lines ? &lineLayout() : nullptr;
         info.topology = d.topology;
         info.cull = d.cull;

@@ -19,15 +19,17 @@ namespace {
 constexpr float kPi = 3.14159265358979f;
 constexpr int kMaxSides = 32;
 
-// cos/sin of k * 2 pi / sides for every side count, computed once.
+// cos/sin of k * 2 pi / sides for every side count, and u = k / sides as a half float, computed once.
 struct RingTable {
     std::array<std::array<glm::vec2, kMaxSides + 1>, kMaxSides + 1> dirs;
+    std::array<std::array<uint16_t, kMaxSides + 1>, kMaxSides + 1> u;
     RingTable()
     {
         for (int sides = 3; sides <= kMaxSides; ++sides)
             for (int k = 0; k <= sides; ++k) {
                 float a = 2.0f * kPi * float(k % sides) / float(sides);
                 dirs[size_t(sides)][size_t(k)] = {std::cos(a), std::sin(a)};
+                u[size_t(sides)][size_t(k)] = toHalf(float(k) / float(sides));
             }
     }
 };
@@ -38,7 +40,6 @@ const RingTable& ringTable()
     return table;
 }
 
-int8_t snorm8(float x) { return int8_t(std::lround(std::clamp(x, -1.0f, 1.0f) * 127.0f)); }
 
 // Root flare and branch collars (docs/growth_model.md, "Pipe model, flare and collars").
 constexpr float kFlareHeightRadii = 4.0f; // the flare rises 4 base radii, within [0.5, 1] m
@@ -195,6 +196,7 @@ void BarkMesher::mesh(const Skeleton& skeleton, const BarkMeshOptions& options, 
     }
 
     out.vertices.resize(vertexCount);
+    positions_.resize(vertexCount);
     out.tubes.resize(tubeCount);
     BarkTube* tube = out.tubes.data();
 
@@ -210,8 +212,10 @@ void BarkMesher::mesh(const Skeleton& skeleton, const BarkMeshOptions& options, 
         const uint8_t* sub = subdivisions_.data() + br.firstNode;
         const int sides = lay.sides;
         const glm::vec2* dirs = table.dirs[size_t(sides)].data();
+        const uint16_t* us = table.u[size_t(sides)].data();
         const float vScale = 1.0f / (2.0f * kPi * std::max(n[0].radius, 1e-4f));
         BarkVertex* v = out.vertices.data() + lay.firstVertex;
+        glm::vec3* pos = positions_.data() + lay.firstVertex;
         glm::vec3 frame = transport(n[0].normal, t[0]);
 
         const TubeShape shape = tubeShape(skeleton, br);
@@ -219,7 +223,7 @@ void BarkMesher::mesh(const Skeleton& skeleton, const BarkMeshOptions& options, 
         auto emitRing = [&](glm::vec3 centre, glm::vec3 tangent, float radius, float arc) {
             frame = transport(frame, tangent);
             glm::vec3 binormal = glm::cross(tangent, frame);
-            float vc = arc * vScale;
+            const uint16_t vc = toHalf(arc * vScale);
             for (int k = 0; k <= sides; ++k) {
                 glm::vec3 d = dirs[k].x * frame + dirs[k].y * binormal;
                 glm::vec3 normal = d;
@@ -229,12 +233,11 @@ void BarkMesher::mesh(const Skeleton& skeleton, const BarkMeshOptions& options, 
                     r *= w.factor;
                     normal = glm::normalize(d - (radius * w.slope) * tangent); // a widening foot faces up
                 }
-                v->position = centre + r * d;
-                v->normal[0] = snorm8(normal.x);
-                v->normal[1] = snorm8(normal.y);
-                v->normal[2] = snorm8(normal.z);
-                v->normal[3] = 0;
-                v->uv = {float(k) / float(sides), vc};
+                *pos++ = centre + r * d;
+                v->position[3] = 0;
+                encodeNormal(normal, v->normal);
+                v->uv[0] = us[k];
+                v->uv[1] = vc;
                 ++v;
             }
         };
@@ -268,14 +271,54 @@ void BarkMesher::mesh(const Skeleton& skeleton, const BarkMeshOptions& options, 
 
         // The tip: one vertex ahead of the last ring closes the tube without degenerate triangles.
         float tipRadius = std::max(n[last].radius, 1e-4f);
-        v->position = n[last].position + t[last] * (2.0f * tipRadius);
-        v->normal[0] = snorm8(t[last].x);
-        v->normal[1] = snorm8(t[last].y);
-        v->normal[2] = snorm8(t[last].z);
-        v->normal[3] = 0;
-        v->uv = {0.5f, (n[last].arc + 2.0f * tipRadius) * vScale};
+        *pos = n[last].position + t[last] * (2.0f * tipRadius);
+        v->position[3] = 0;
+        encodeNormal(t[last], v->normal);
+        encodeUv({0.5f, (n[last].arc + 2.0f * tipRadius) * vScale}, v->uv);
 
         *tube++ = {lay.firstVertex, lay.sides, lay.rings};
+    }
+
+    // Pass 3: the positions, quantized in their exact bounds.
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const glm::vec3& p : positions_) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    out.box = boxOf(lo, hi);
+    const Quantizer quantizer(out.box);
+    for (size_t i = 0; i < positions_.size(); ++i)
+        quantizer.encode(positions_[i], out.vertices[i].position);
+}
+
+VertexBox unionBox(const VertexBox& a, const VertexBox& b)
+{
+    if (a.extent == glm::vec3(0))
+        return b;
+    if (b.extent == glm::vec3(0))
+        return a;
+    return boxOf(glm::min(a.origin, b.origin), glm::max(a.origin + a.extent, b.origin + b.extent));
+}
+
+void reboxBark(BarkMesh& mesh, const VertexBox& box)
+{
+    if (mesh.box == box)
+        return;
+    for (BarkVertex& v : mesh.vertices)
+        encodePosition(decodePosition(v.position, mesh.box), box, v.position);
+    mesh.box = box;
+}
+
+void appendBark(BarkMesh& to, const BarkMesh& from)
+{
+    const uint32_t base = uint32_t(to.vertices.size());
+    to.vertices.insert(to.vertices.end(), from.vertices.begin(), from.vertices.end());
+    if (!(from.box == to.box))
+        for (size_t i = base; i < to.vertices.size(); ++i)
+            encodePosition(decodePosition(to.vertices[i].position, from.box), to.box, to.vertices[i].position);
+    for (BarkTube t : from.tubes) {
+        t.firstVertex += base;
+        to.tubes.push_back(t);
     }
 }
 

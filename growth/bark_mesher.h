@@ -15,6 +15,7 @@
 #pragma once
 
 #include "skeleton.h"
+#include "vertex_codec.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -25,12 +26,17 @@
 
 namespace growth {
 
+// 16 bytes (vertex_codec.h): the position as unorm16 in the mesh's box (BarkMesh::box), [3] 0 or
+// kSuggestion (a sketch's predicted branch); the unit normal octahedral in two snorm16; uv as half
+// floats, u around the branch in [0, 1], v along it in base circumferences.
 struct BarkVertex {
-    glm::vec3 position; // tree-local metres
-    int8_t normal[4];   // unit normal as snorm8 (x, y, z); w = 0 (127: a sketch's predicted branch)
-    glm::vec2 uv;       // u around the branch in [0, 1], v along it in base circumferences
+    BarkVertex() noexcept {} // left uninitialized: the mesher writes every field (resize must not zero)
+    uint16_t position[4];
+    int16_t normal[2];
+    uint16_t uv[2];
 };
-static_assert(sizeof(BarkVertex) == 24);
+static_assert(sizeof(BarkVertex) == 16);
+inline constexpr uint16_t kSuggestion = 65535;
 
 // One branch's tube: `rings` rings of sides + 1 vertices from firstVertex (the seam doubled for uv),
 // then one tip vertex. Its triangles are implied by that grid (two a side between consecutive rings,
@@ -48,9 +54,21 @@ static_assert(sizeof(BarkTube) == 8);
 struct BarkMesh {
     std::vector<BarkVertex> vertices;
     std::vector<BarkTube> tubes; // in branch order; the tubes' vertex ranges follow each other
+    VertexBox box;               // the positions' box: their exact bounds when meshed
     size_t triangleCount() const;
     size_t indexCount() const { return 3 * triangleCount(); }
+    glm::vec3 position(size_t i) const { return decodePosition(vertices[i].position, box); }
+    glm::vec3 normal(size_t i) const { return decodeNormal(vertices[i].normal); }
+    glm::vec2 uv(size_t i) const { return decodeUv(vertices[i].uv); }
 };
+
+// Appends `from`'s vertices and tubes to `to`, its positions quantized again in to.box (which must
+// hold them: a second rounding, so at most a step from the float they began as).
+void appendBark(BarkMesh& to, const BarkMesh& from);
+// Quantizes `mesh`'s positions in `box` instead (which must hold them).
+void reboxBark(BarkMesh& mesh, const VertexBox& box);
+// The smallest box holding both.
+VertexBox unionBox(const VertexBox& a, const VertexBox& b);
 
 // Writes the triangle list of `tubes` (counter-clockwise seen from outside) to out: 3 *
 // triangleCount indices, in tube order, each plus `offset`.
@@ -73,6 +91,8 @@ public:
     // Meshes every branch with at least one internode. `out` is overwritten; its capacity is kept.
     // Requires computed radii (TreeGrower::grow does that).
     void mesh(const Skeleton& skeleton, const BarkMeshOptions& options, BarkMesh& out);
+    // The last mesh's positions before quantization (tests measure the format's error with them).
+    const std::vector<glm::vec3>& floatPositions() const { return positions_; }
 
 private:
     struct BranchLayout {
@@ -82,6 +102,7 @@ private:
     };
     std::vector<BranchLayout> layout_;
     std::vector<glm::vec3> tangents_;   // per node
+    std::vector<glm::vec3> positions_;  // per vertex, before quantization
     std::vector<uint8_t> subdivisions_; // per node: rings of the internode starting there
 };
 

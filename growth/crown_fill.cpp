@@ -125,8 +125,8 @@ struct Bounds {
 Bounds boundsOf(const FillGeometry& g, const View& view)
 {
     Bounds b;
-    for (const BarkVertex& v : g.barkVertices)
-        b.add(view.project(v.position));
+    for (const glm::vec3& p : g.barkPositions)
+        b.add(view.project(p));
     for (const LeafInstance& l : g.leaves) {
         glm::vec2 p = view.project(l.position);
         b.add(p - l.size);
@@ -195,9 +195,9 @@ ViewFill measureView(const FillGeometry& g, const FillOptions& options, float az
 
     CoverageRaster silhouette(min, max, pixel);
     for (size_t i = 0; i + 2 < g.barkIndices.size(); i += 3)
-        silhouette.fillTriangle(view.project(g.barkVertices[g.barkIndices[i]].position),
-                                view.project(g.barkVertices[g.barkIndices[i + 1]].position),
-                                view.project(g.barkVertices[g.barkIndices[i + 2]].position));
+        silhouette.fillTriangle(view.project(g.barkPositions[g.barkIndices[i]]),
+                                view.project(g.barkPositions[g.barkIndices[i + 1]]),
+                                view.project(g.barkPositions[g.barkIndices[i + 2]]));
     BladeProfile blade = bladeProfile(g.leafBlade);
     for (const LeafInstance& leaf : g.leaves)
         drawLeaf(silhouette, view, leaf, blade);
@@ -263,7 +263,10 @@ CrownFill measureCrownFill(const FillGeometry& g, const FillOptions& options)
 
 FillGeometry fillGeometryOf(const TreeResult& result, const TreeSpec& grownSpec)
 {
-    return {result.bark.vertices, barkIndices(result.bark), result.leaves, result.leafBlade, grownSpec.volumes};
+    std::vector<glm::vec3> positions(result.bark.vertices.size());
+    for (size_t i = 0; i < positions.size(); ++i)
+        positions[i] = result.bark.position(i);
+    return {std::move(positions), barkIndices(result.bark), result.leaves, result.leafBlade, grownSpec.volumes};
 }
 
 } // namespace growth

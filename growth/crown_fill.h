@@ -22,7 +22,7 @@ struct TreeSpec;
 
 // What is measured, tree-local.
 struct FillGeometry {
-    std::span<const BarkVertex> barkVertices;
+    std::vector<glm::vec3> barkPositions; // tree-local, decoded
     std::vector<uint32_t> barkIndices; // triangle list (a grown tree's implied one, written out)
     std::span<const LeafInstance> leaves;
     std::span<const float> leafBlade; // empty: the procedural blade; else 16 half-widths (TreeResult::leafBlade)

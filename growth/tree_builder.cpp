@@ -95,6 +95,9 @@ void TreeBuilder::addGrown(const TreeSpec& spec, TreeResult& out, const BuildOpt
     const uint32_t added = uint32_t(grownBark_.vertices.size());
     for (size_t i = firstPredictedTube; i < bark.tubes.size(); ++i)
         bark.tubes[i].firstVertex += added;
+    // One box for both, the grown vertices quantized again in it.
+    reboxBark(bark, unionBox(bark.box, grownBark_.box));
+    reboxBark(grownBark_, bark.box);
     bark.vertices.insert(bark.vertices.begin() + std::ptrdiff_t(firstPredictedVertex), grownBark_.vertices.begin(),
                          grownBark_.vertices.end());
     bark.tubes.insert(bark.tubes.begin() + std::ptrdiff_t(firstPredictedTube), grownBark_.tubes.begin(),
@@ -110,9 +113,9 @@ void TreeBuilder::addGrown(const TreeSpec& spec, TreeResult& out, const BuildOpt
 void setBounds(TreeResult& out)
 {
     glm::vec3 lo(INFINITY), hi(-INFINITY);
-    for (const BarkVertex& v : out.bark.vertices) {
-        lo = glm::min(lo, v.position);
-        hi = glm::max(hi, v.position);
+    if (!out.bark.vertices.empty()) { // the bark's box is its positions' bounds
+        lo = out.bark.box.origin;
+        hi = out.bark.box.origin + out.bark.box.extent;
     }
     // A card's far corner is sqrt(0.5^2 + 1) = 1.118 sizes from its stalk.
     for (const LeafInstance& l : out.leaves) {

@@ -23,8 +23,8 @@ namespace growth {
 struct TreeResult {
     Skeleton skeleton;
     BarkMesh bark;
-    // A sketched tree's predicted branches are the last vertices and tubes of `bark`, their normals'
-    // w set to 127 (the renderer draws them light blue; export leaves them out). 0 for grown trees.
+    // A sketched tree's predicted branches are the last vertices and tubes of `bark`, their positions'
+    // w set to kSuggestion (the renderer draws them light blue; export leaves them out). 0 for grown trees.
     uint32_t predictedVertices = 0;
     uint32_t predictedTubes = 0;
     std::vector<LeafInstance> leaves;

@@ -38,6 +38,7 @@ uint64_t hashSkeleton(const Skeleton& skeleton)
 uint64_t hashTree(const TreeResult& r)
 {
     uint64_t h = hashSkeleton(r.skeleton);
+    h = hashBytes(&r.bark.box, sizeof(VertexBox), h);
     h = hashBytes(r.bark.vertices.data(), r.bark.vertices.size() * sizeof(BarkVertex), h);
     // The implied triangle list, as the mesher once stored it: compact storage moves no hash.
     thread_local std::vector<uint32_t> indices;

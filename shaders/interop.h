@@ -86,6 +86,8 @@ struct MeshInfo {
     vec4 look;             // x = the mesh's look (engine::TreeLook: bark layer, leaf shape), y = 1 when
                            // evergreen, zw unused
     vec4 autumn;           // rgb: the look's autumn leaf colour, linear; w unused
+    vec4 vertexOrigin;     // xyz: the bark vertices' box (engine::VertexBox): a position is origin +
+    vec4 vertexExtent;     //   its unorm16 xyz (in [0, 1]) times extent; w unused
 };
 
 // Push constants.

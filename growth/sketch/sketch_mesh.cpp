@@ -71,16 +71,6 @@ void branchLeaves(const std::vector<Node>& n, const SketchLeaves& params, uint64
     }
 }
 
-void append(BarkMesh& to, const BarkMesh& from)
-{
-    const uint32_t base = uint32_t(to.vertices.size());
-    to.vertices.insert(to.vertices.end(), from.vertices.begin(), from.vertices.end());
-    for (growth::BarkTube t : from.tubes) {
-        t.firstVertex += base;
-        to.tubes.push_back(t);
-    }
-}
-
 } // namespace
 
 std::vector<Node> branchNodes(const BranchShape& shape)
@@ -128,12 +118,8 @@ SketchMesher::Chunk& SketchMesher::chunkFor(const SketchBranch& b, const growth:
     br.nodeCount = br.maxNodes = uint16_t(c.nodes.size());
     br.growing = false;
     mesher_.mesh(one_, options, c.mesh);
-    c.lo = glm::vec3(INFINITY);
-    c.hi = glm::vec3(-INFINITY);
-    for (const growth::BarkVertex& v : c.mesh.vertices) {
-        c.lo = glm::min(c.lo, v.position);
-        c.hi = glm::max(c.hi, v.position);
-    }
+    c.lo = c.mesh.vertices.empty() ? glm::vec3(INFINITY) : c.mesh.box.origin;
+    c.hi = c.mesh.vertices.empty() ? glm::vec3(-INFINITY) : c.mesh.box.origin + c.mesh.box.extent;
     stats.remeshed++;
     return c;
 }
@@ -175,6 +161,9 @@ SketchMeshStats SketchMesher::build(const SketchTree& tree, uint64_t seed, const
     out.bark.tubes.clear();
     out.bark.vertices.reserve(vertices);
     out.bark.tubes.reserve(tubes);
+    out.bark.box = {};
+    for (size_t i = 0; i < n; ++i)
+        out.bark.box = unionBox(out.bark.box, chunks[i]->mesh.box); // every chunk's vertices, quantized again in it
     out.leaves.clear();
     out.leafBlade.clear();
     if (tree.leaves)
@@ -199,7 +188,7 @@ SketchMeshStats SketchMesher::build(const SketchTree& tree, uint64_t seed, const
         if (b.kind == BranchKind::Predicted)
             predicted.push_back(&c);
         else
-            append(out.bark, c.mesh);
+            appendBark(out.bark, c.mesh);
         if (b.kind == BranchKind::Predicted || ordinaryChildren[i] != 0 || br.parent < 0 || !tree.leaves)
             continue;
         uint64_t key = leafKey(*tree.leaves, seed, b.id);
@@ -209,12 +198,12 @@ SketchMeshStats SketchMesher::build(const SketchTree& tree, uint64_t seed, const
         }
         out.leaves.insert(out.leaves.end(), c.leaves.begin(), c.leaves.end());
     }
-    // Predictions last, flagged in the normal's w.
+    // Predictions last, flagged in the position's w (growth::kSuggestion).
     const size_t firstVertex = out.bark.vertices.size(), firstTube = out.bark.tubes.size();
     for (const Chunk* c : predicted)
-        append(out.bark, c->mesh);
+        appendBark(out.bark, c->mesh);
     for (size_t v = firstVertex; v < out.bark.vertices.size(); ++v)
-        out.bark.vertices[v].normal[3] = 127;
+        out.bark.vertices[v].position[3] = growth::kSuggestion;
     out.predictedVertices = uint32_t(out.bark.vertices.size() - firstVertex);
     out.predictedTubes = uint32_t(out.bark.tubes.size() - firstTube);
     sk.trunkBaseRadius = sk.nodes.empty() ? 0.0f : sk.nodes[0].radius;

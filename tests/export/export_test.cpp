@@ -47,15 +47,6 @@ TEST(LeafCard, RotatedCardKeepsItsShapeAndFacesItsNormal)
     EXPECT_GT(glm::dot(faceNormal, card.normal), 0.0f);
 }
 
-TEST(DecodeNormal, Snorm8BecomesUnitFloat)
-{
-    int8_t up[4] = {0, 127, 0, 0}, diagonal[4] = {90, 90, 0, 0}, extreme[4] = {-128, 0, 0, 0}, zero[4] = {0, 0, 0, 0};
-    EXPECT_EQ(sylva::decodeNormal(up), glm::vec3(0, 1, 0));
-    EXPECT_NEAR(glm::length(sylva::decodeNormal(diagonal)), 1.0f, 1e-6f);
-    EXPECT_EQ(sylva::decodeNormal(extreme), glm::vec3(-1, 0, 0));
-    EXPECT_EQ(sylva::decodeNormal(zero), glm::vec3(0, 1, 0));
-}
-
 TEST(TerrainMesh, GridCountsWindingAndNormals)
 {
     scene::Scene s;

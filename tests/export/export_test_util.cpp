@@ -212,7 +212,7 @@ uint64_t expectedGeometryHash(const Grown& grown, bool leaves)
         // Without a sketched tree's predicted branches (the bark's tail), which export leaves out.
         std::vector<glm::vec3> positions;
         for (size_t i = 0; i < tree.bark.vertices.size() - tree.predictedVertices; ++i)
-            positions.push_back(tree.bark.vertices[i].position);
+            positions.push_back(tree.bark.position(i));
         h = hashVector(positions, h);
         h = hashVector(ordinaryBarkIndices(tree), h);
         if (leaves) {
@@ -293,11 +293,9 @@ void checkExport(const Grown& grown, const sylva::ExportOptions& options, const 
             ASSERT_EQ(uvs.size(), positions.size());
             size_t mismatched = 0, badNormals = 0;
             for (size_t i = 0; i < positions.size(); ++i) {
-                const growth::BarkVertex& v = tree.bark.vertices[i];
-                if (positions[i] != v.position || uvs[i] != v.uv)
+                if (positions[i] != tree.bark.position(i) || uvs[i] != tree.bark.uv(i))
                     mismatched++;
-                glm::vec3 raw(v.normal[0] / 127.0f, v.normal[1] / 127.0f, v.normal[2] / 127.0f);
-                if (glm::dot(normals[i], glm::normalize(raw)) < 0.9999f)
+                if (glm::dot(normals[i], tree.bark.normal(i)) < 0.9999f)
                     badNormals++;
             }
             EXPECT_EQ(mismatched, 0u) << name;

@@ -5,6 +5,7 @@ add_executable(growth_tests
   grower_test.cpp
   shape_test.cpp
   bark_mesher_test.cpp
+  vertex_codec_test.cpp
   leaves_test.cpp
   pipe_model_test.cpp
   branch_form_test.cpp

@@ -14,7 +14,6 @@ using growth::testing::twoVolumeTree;
 
 namespace {
 
-glm::vec3 normalOf(const BarkVertex& v) { return glm::vec3(v.normal[0], v.normal[1], v.normal[2]) / 127.0f; }
 
 void expectValidMesh(const TreeResult& r)
 {
@@ -33,14 +32,16 @@ void expectValidMesh(const TreeResult& r)
     ASSERT_EQ(indices.size(), m.indexCount());
     for (uint32_t i : indices)
         ASSERT_LT(i, m.vertices.size());
-    for (const BarkVertex& v : m.vertices) {
-        ASSERT_TRUE(std::isfinite(v.position.x) && std::isfinite(v.position.y) && std::isfinite(v.position.z));
-        ASSERT_TRUE(std::isfinite(v.uv.x) && std::isfinite(v.uv.y));
-        ASSERT_NEAR(glm::length(normalOf(v)), 1.0f, 0.03f);
+    ASSERT_TRUE(std::isfinite(m.box.origin.x) && std::isfinite(m.box.extent.x));
+    for (size_t i = 0; i < m.vertices.size(); ++i) {
+        const glm::vec3 p = m.position(i);
+        const glm::vec2 uv = m.uv(i);
+        ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+        ASSERT_TRUE(std::isfinite(uv.x) && std::isfinite(uv.y));
+        ASSERT_NEAR(glm::length(m.normal(i)), 1.0f, 1e-5f);
     }
     for (size_t t = 0; t < indices.size(); t += 3) {
-        glm::dvec3 a = m.vertices[indices[t]].position, b = m.vertices[indices[t + 1]].position,
-                   c = m.vertices[indices[t + 2]].position;
+        glm::dvec3 a = m.position(indices[t]), b = m.position(indices[t + 1]), c = m.position(indices[t + 2]);
         ASSERT_GT(glm::length(glm::cross(b - a, c - a)), 0.0) << "degenerate triangle " << t / 3;
     }
 }
@@ -97,13 +98,15 @@ TEST(BarkMesher, RingsAreClosedAndCircular)
     ASSERT_EQ(sk.branches.size(), 1u);
     ASSERT_GE(r.bark.vertices.size(), size_t(sk.branches[0].nodeCount) * (R + 1));
     for (uint32_t ring = 0; ring < sk.branches[0].nodeCount; ++ring) {
-        const BarkVertex* v = r.bark.vertices.data() + ring * (R + 1);
-        EXPECT_NEAR(glm::length(v[0].position - v[R].position), 0.0f, 1e-5f) << "seam of ring " << ring;
-        EXPECT_FLOAT_EQ(v[0].uv.x, 0.0f);
-        EXPECT_FLOAT_EQ(v[R].uv.x, 1.0f);
+        const size_t v = ring * (R + 1);
+        // Within the positions' quantization step (a third of a millimetre on this trunk).
+        const float step = glm::length(r.bark.box.extent) / 65535.0f;
+        EXPECT_NEAR(glm::length(r.bark.position(v) - r.bark.position(v + R)), 0.0f, 1e-5f) << "seam of ring " << ring;
+        EXPECT_FLOAT_EQ(r.bark.uv(v).x, 0.0f);
+        EXPECT_FLOAT_EQ(r.bark.uv(v + R).x, 1.0f);
         glm::vec3 centre = sk.nodes[ring].position;
         for (uint32_t k = 0; k < R; ++k)
-            EXPECT_NEAR(glm::length(v[k].position - centre), sk.nodes[ring].radius, 1e-5f);
+            EXPECT_NEAR(glm::length(r.bark.position(v + k) - centre), sk.nodes[ring].radius, step);
     }
 }
 

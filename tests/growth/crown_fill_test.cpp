@@ -42,7 +42,7 @@ TEST(CoverageRaster, DegenerateAndOutsideTrianglesCoverNothing)
 
 // A closed vertical cylinder of radius r from y0 to y1 as bark triangles.
 struct Mesh {
-    std::vector<BarkVertex> vertices;
+    std::vector<glm::vec3> vertices;
     std::vector<uint32_t> indices;
 };
 
@@ -53,8 +53,8 @@ Mesh cylinder(float radius, float y0, float y1, glm::vec3 offset = {0, 0, 0})
     for (int i = 0; i <= sides; ++i) {
         float a = 6.2831853f * float(i) / float(sides);
         glm::vec3 d(std::cos(a) * radius, 0, std::sin(a) * radius);
-        m.vertices.push_back({offset + d + glm::vec3(0, y0, 0), {0, 0, 0, 0}, {0, 0}});
-        m.vertices.push_back({offset + d + glm::vec3(0, y1, 0), {0, 0, 0, 0}, {0, 0}});
+        m.vertices.push_back(offset + d + glm::vec3(0, y0, 0));
+        m.vertices.push_back(offset + d + glm::vec3(0, y1, 0));
     }
     for (uint32_t i = 0; i < uint32_t(sides); ++i) {
         uint32_t a = 2 * i, b = a + 1, c = a + 2, d = a + 3;

@@ -140,7 +140,7 @@ std::vector<size_t> shuffledOrder(size_t n, uint64_t seed)
 
 // The pinned hash of the reference tree. It changes only when growth or meshing changes on purpose:
 // then update it in the same commit and say why (docs/growth_model.md: pinned defaults).
-constexpr uint64_t kPinnedOneVolumeHash = 0x161c274207c6c2c3ull; // issue 15: pipe model, flare, leaves along two orders
+constexpr uint64_t kPinnedOneVolumeHash = 0xa6217210a6f10a61ull; // issue 16: the compact bark vertex (16 bytes)
 
 TEST(Determinism, OneVolumeTreeHasThePinnedHash)
 {
@@ -157,7 +157,7 @@ TEST(Determinism, TheSkeletonHashIgnoresTheMeshFormats)
     const uint64_t tree = hashTree(r), skeleton = hashSkeleton(r.skeleton);
     ASSERT_FALSE(r.bark.vertices.empty());
     ASSERT_FALSE(r.leaves.empty());
-    r.bark.vertices[0].position.x += 0.001f;
+    r.bark.vertices[0].position[0] ^= 1u;
     r.leaves.pop_back();
     EXPECT_NE(hashTree(r), tree);
     EXPECT_EQ(hashSkeleton(r.skeleton), skeleton);

@@ -99,27 +99,28 @@ TEST(PipeModel, RootFlareWidensOnlyTheTrunksFoot)
     const glm::vec3 foot = flared.skeleton.nodes[0].position;
     float footFlat = 0, footFlared = 0, footValley = INFINITY;
     for (int k = 0; k < 16; ++k)
-        footFlat = std::max(footFlat, glm::length(flat.bark.vertices[size_t(k)].position - foot));
+        footFlat = std::max(footFlat, glm::length(flat.bark.position(size_t(k)) - foot));
     for (int k = 0; k < 24; ++k) {
-        const float r = glm::length(flared.bark.vertices[size_t(k)].position - foot);
+        const float r = glm::length(flared.bark.position(size_t(k)) - foot);
         footFlared = std::max(footFlared, r);
         footValley = std::min(footValley, r);
     }
-    EXPECT_NEAR(footFlat, r0, 1e-4f);
+    EXPECT_NEAR(footFlat, r0, 2e-4f); // 1e-4 and the positions' quantization step
     EXPECT_GT(footFlared, 1.45f * r0) << "a buttress";
     EXPECT_LE(footFlared, 1.6f * r0 + 1e-4f);
     EXPECT_GT(footValley, 1.11f * r0) << "between buttresses";
     EXPECT_LT(footValley, 1.4f * r0);
     // Above the flare (at most 1 m high) the bark is no wider than the pipe radius.
     const Skeleton& sk = flared.skeleton;
-    for (const BarkVertex& v : flared.bark.vertices) {
-        if (v.position.y < 1.05f)
+    for (size_t i = 0; i < flared.bark.vertices.size(); ++i) {
+        const glm::vec3 position = flared.bark.position(i);
+        if (position.y < 1.05f)
             continue;
         float d = INFINITY;
         for (size_t j = 0; j + 1 < sk.nodes.size(); ++j) {
             const glm::vec3 a = sk.nodes[j].position, ab = sk.nodes[j + 1].position - a;
-            const float t = std::clamp(glm::dot(v.position - a, ab) / glm::dot(ab, ab), 0.0f, 1.0f);
-            d = std::min(d, glm::length(v.position - (a + t * ab)));
+            const float t = std::clamp(glm::dot(position - a, ab) / glm::dot(ab, ab), 0.0f, 1.0f);
+            d = std::min(d, glm::length(position - (a + t * ab)));
         }
         ASSERT_LE(d, 1.02f * r0);
     }
@@ -147,7 +148,7 @@ TEST(PipeModel, BranchesSwellIntoACollarWhereTheyLeaveTheirParent)
     const size_t first = 2 * 17 + 1;
     float atBase = 0, nearExit = 0, beyond = 0;
     for (size_t i = first; i < mesh.vertices.size(); ++i) {
-        const glm::vec3 p = mesh.vertices[i].position;
+        const glm::vec3 p = mesh.position(i);
         const float r = std::hypot(p.y, p.z), x = p.x;
         if (x < 1e-4f)
             atBase = std::max(atBase, r);

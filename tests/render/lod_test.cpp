@@ -14,8 +14,9 @@ namespace {
 
 struct GrownMesh {
     growth::TreeResult tree;
-    std::span<const engine::MeshVertex> vertices;
     std::vector<uint32_t> indices; // the bark's implied triangle list
+    engine::TreeMeshDesc desc;     // the bark as the renderer takes it
+    std::vector<glm::vec3> positions; // decoded
 };
 
 GrownMesh grow()
@@ -23,19 +24,24 @@ GrownMesh grow()
     GrownMesh m;
     growth::TreeBuilder builder;
     builder.build(growth::testing::twoVolumeTree(11), m.tree);
-    m.vertices = {reinterpret_cast<const engine::MeshVertex*>(m.tree.bark.vertices.data()), m.tree.bark.vertices.size()};
     m.indices = growth::barkIndices(m.tree.bark);
+    const growth::BarkMesh& bark = m.tree.bark;
+    m.desc.vertices = {reinterpret_cast<const engine::TreeVertex*>(bark.vertices.data()), bark.vertices.size()};
+    m.desc.vertexBox = {bark.box.origin, bark.box.extent};
+    m.desc.indices = m.indices;
+    for (size_t i = 0; i < bark.vertices.size(); ++i)
+        m.positions.push_back(bark.position(i));
     return m;
 }
 
 // Bounds of the vertices a triangle list uses.
-void usedBounds(std::span<const engine::MeshVertex> v, std::span<const uint32_t> indices, glm::vec3& lo, glm::vec3& hi)
+void usedBounds(std::span<const glm::vec3> v, std::span<const uint32_t> indices, glm::vec3& lo, glm::vec3& hi)
 {
     lo = glm::vec3(FLT_MAX);
     hi = glm::vec3(-FLT_MAX);
     for (uint32_t i : indices) {
-        lo = glm::min(lo, v[i].position);
-        hi = glm::max(hi, v[i].position);
+        lo = glm::min(lo, v[i]);
+        hi = glm::max(hi, v[i]);
     }
 }
 
@@ -44,7 +50,7 @@ TEST(SimplifiedBark, LevelsHaveFewerTrianglesAndKeepTheTreesExtent)
     GrownMesh m = grow();
     const std::vector<uint32_t>& full = m.indices;
     ASSERT_GT(full.size(), 3000u);
-    engine::SimplifiedBark s = engine::simplifiedBark(m.vertices, full);
+    engine::SimplifiedBark s = engine::simplifiedBark(m.desc);
     ASSERT_EQ(s.near.size() % 3, 0u);
     ASSERT_EQ(s.reduced.size() % 3, 0u);
     // The mesher's rings along smooth, thin branches are what the near level drops: at most 60% stay.
@@ -52,15 +58,15 @@ TEST(SimplifiedBark, LevelsHaveFewerTrianglesAndKeepTheTreesExtent)
     EXPECT_GT(s.near.size(), 0u);
     EXPECT_LE(s.reduced.size(), s.near.size());
     for (uint32_t i : s.near)
-        ASSERT_LT(i, m.vertices.size());
+        ASSERT_LT(i, m.positions.size());
     for (uint32_t i : s.reduced)
-        ASSERT_LT(i, m.vertices.size());
+        ASSERT_LT(i, m.positions.size());
 
     // No branch goes missing: the used bounds stay within the error bound of the full mesh's.
     glm::vec3 lo, hi, nearLo, nearHi, reducedLo, reducedHi;
-    usedBounds(m.vertices, full, lo, hi);
-    usedBounds(m.vertices, s.near, nearLo, nearHi);
-    usedBounds(m.vertices, s.reduced, reducedLo, reducedHi);
+    usedBounds(m.positions, full, lo, hi);
+    usedBounds(m.positions, s.near, nearLo, nearHi);
+    usedBounds(m.positions, s.reduced, reducedLo, reducedHi);
     const float extent = glm::max(hi.x - lo.x, glm::max(hi.y - lo.y, hi.z - lo.z));
     for (int a = 0; a < 3; ++a) {
         EXPECT_NEAR(nearLo[a], lo[a], engine::kNearBarkError * extent * 2);
@@ -74,14 +80,14 @@ TEST(SimplifiedBark, TheQuickLevelsForEditsKeepTheExtentWithoutANearLevel)
 {
     GrownMesh m = grow();
     const std::vector<uint32_t>& full = m.indices;
-    engine::SimplifiedBark quick = engine::quickSimplifiedBark(m.vertices, full);
+    engine::SimplifiedBark quick = engine::quickSimplifiedBark(m.desc);
     EXPECT_TRUE(quick.near.empty()); // the renderer draws the full mesh instead
     ASSERT_EQ(quick.reduced.size() % 3, 0u);
     EXPECT_GT(quick.reduced.size(), 0u);
     EXPECT_LT(quick.reduced.size(), full.size() / 2);
     glm::vec3 lo, hi, qLo, qHi;
-    usedBounds(m.vertices, full, lo, hi);
-    usedBounds(m.vertices, quick.reduced, qLo, qHi);
+    usedBounds(m.positions, full, lo, hi);
+    usedBounds(m.positions, quick.reduced, qLo, qHi);
     const float extent = glm::max(hi.x - lo.x, glm::max(hi.y - lo.y, hi.z - lo.z));
     for (int a = 0; a < 3; ++a) {
         EXPECT_NEAR(qLo[a], lo[a], engine::kReducedBarkError * extent * 2);
@@ -91,8 +97,8 @@ TEST(SimplifiedBark, TheQuickLevelsForEditsKeepTheExtentWithoutANearLevel)
 
 TEST(SimplifiedBark, ATreeWithoutBarkHasNoLevels)
 {
-    engine::SimplifiedBark full = engine::simplifiedBark({}, {});
-    engine::SimplifiedBark quick = engine::quickSimplifiedBark({}, {});
+    engine::SimplifiedBark full = engine::simplifiedBark(engine::TreeMeshDesc{});
+    engine::SimplifiedBark quick = engine::quickSimplifiedBark(engine::TreeMeshDesc{});
     EXPECT_TRUE(full.near.empty() && full.reduced.empty());
     EXPECT_TRUE(quick.near.empty() && quick.reduced.empty());
 }
@@ -100,8 +106,8 @@ TEST(SimplifiedBark, ATreeWithoutBarkHasNoLevels)
 TEST(SimplifiedBark, IsDeterministic)
 {
     GrownMesh m = grow();
-    engine::SimplifiedBark a = engine::simplifiedBark(m.vertices, m.indices);
-    engine::SimplifiedBark b = engine::simplifiedBark(m.vertices, m.indices);
+    engine::SimplifiedBark a = engine::simplifiedBark(m.desc);
+    engine::SimplifiedBark b = engine::simplifiedBark(m.desc);
     EXPECT_EQ(a.near, b.near);
     EXPECT_EQ(a.reduced, b.reduced);
 }

@@ -322,8 +322,8 @@ TEST(Render, PredictedBranchesGrowInOverAFractionOfASecond)
             const growth::TreeResult& r = view.grown.results[view.grown.resultOfTree[0]];
             glm::vec3 lo(INFINITY), hi(-INFINITY);
             for (size_t v = r.bark.vertices.size() - r.predictedVertices; v < r.bark.vertices.size(); ++v) {
-                lo = glm::min(lo, r.bark.vertices[v].position);
-                hi = glm::max(hi, r.bark.vertices[v].position);
+                lo = glm::min(lo, r.bark.position(v));
+                hi = glm::max(hi, r.bark.position(v));
             }
             extents.push_back(glm::length(hi - lo));
             times.push_back(now);
@@ -358,7 +358,7 @@ TEST(Render, AnUpdatedMeshDrawsLikeTheSameMeshUploadedWhole)
     std::vector<uint32_t> indices; // its bark's triangles, which the mesh desc points into
     builder.build(spec, regrown);
     engine::TreeMeshDesc desc = meshDesc(regrown, indices);
-    ASSERT_TRUE(swapped.renderer->updateTreeMesh(0, desc, engine::simplifiedBark(desc.vertices, desc.indices)));
+    ASSERT_TRUE(swapped.renderer->updateTreeMesh(0, desc, engine::simplifiedBark(desc)));
     EXPECT_TRUE(swapped.renderer->refreshShadowsAndImpostors());
     swapped.target->renderFrame(*swapped.renderer, swapped.camera, true);
 
@@ -391,7 +391,7 @@ TEST(Render, FullArenasGrowBetweenFramesAndDrawLikeAWholeUpload)
         spec.seed = seed + 1 + uint64_t(updates % 2);
         builder.build(spec, regrown);
         engine::TreeMeshDesc desc = meshDesc(regrown, indices);
-        ASSERT_TRUE(swapped.renderer->updateTreeMesh(0, desc, engine::quickSimplifiedBark(desc.vertices, desc.indices)))
+        ASSERT_TRUE(swapped.renderer->updateTreeMesh(0, desc, engine::quickSimplifiedBark(desc)))
             << "update " << updates;
         bytes += desc.vertices.size_bytes();
         if (updates % 3 == 0)
@@ -400,7 +400,7 @@ TEST(Render, FullArenasGrowBetweenFramesAndDrawLikeAWholeUpload)
     ASSERT_GE(bytes, size_t(48u << 20)) << "the updates must overflow the 32 MiB of headroom";
     // The last one again with the near level a whole upload computes.
     engine::TreeMeshDesc last = meshDesc(regrown, indices);
-    ASSERT_TRUE(swapped.renderer->updateTreeMesh(0, last, engine::simplifiedBark(last.vertices, last.indices)));
+    ASSERT_TRUE(swapped.renderer->updateTreeMesh(0, last, engine::simplifiedBark(last)));
     EXPECT_TRUE(swapped.renderer->refreshShadowsAndImpostors());
     swapped.target->renderFrame(*swapped.renderer, swapped.camera, true);
 

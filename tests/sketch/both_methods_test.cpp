@@ -14,6 +14,20 @@
 
 namespace {
 
+// n vertices of a from ai on are b's from bi on: the same normals, uv and flags, and the same positions
+// but for one quantization step of b's box (a merged mesh quantizes its parts' positions again).
+void expectSameVertices(const growth::BarkMesh& a, size_t ai, const growth::BarkMesh& b, size_t bi, size_t n)
+{
+    const float step = glm::length(b.box.extent) / 65535.0f;
+    for (size_t k = 0; k < n; ++k) {
+        const growth::BarkVertex &x = a.vertices[ai + k], &y = b.vertices[bi + k];
+        ASSERT_EQ(0, std::memcmp(x.normal, y.normal, sizeof(x.normal))) << "vertex " << k;
+        ASSERT_EQ(0, std::memcmp(x.uv, y.uv, sizeof(x.uv))) << "vertex " << k;
+        ASSERT_EQ(x.position[3], y.position[3]) << "vertex " << k;
+        ASSERT_LE(glm::length(a.position(ai + k) - b.position(bi + k)), step) << "vertex " << k;
+    }
+}
+
 using namespace sylva::sketch_testing;
 
 constexpr const char* kScript = "scenes/scripts/sketch/both_methods.json";
@@ -137,7 +151,7 @@ TEST(BothMethods, AddingTheVolumeLeavesTheSketchedBranchesAlone)
     const growth::BarkMesh& ma = without.result.bark;
     const growth::BarkMesh& mb = with.result.bark;
     ASSERT_GT(mb.vertices.size(), ma.vertices.size());
-    EXPECT_EQ(0, std::memcmp(ma.vertices.data(), mb.vertices.data(), ma.vertices.size() * sizeof(growth::BarkVertex)));
+    expectSameVertices(ma, 0, mb, 0, ma.vertices.size());
     EXPECT_EQ(0, std::memcmp(ma.tubes.data(), mb.tubes.data(), ma.tubes.size() * sizeof(growth::BarkTube)));
     EXPECT_EQ(with.result.predictedVertices, 0u);
 }
@@ -322,8 +336,8 @@ TEST(BothMethods, PredictionsStayTheTailAndHostNothing)
     const size_t grownVertices = b.vertices.size() - a.vertices.size();
     ASSERT_GT(grownVertices, 0u);
     const size_t ordinary = a.vertices.size() - pv, ordinaryIndices = aIndices.size() - pi;
-    EXPECT_EQ(0, std::memcmp(a.vertices.data(), b.vertices.data(), ordinary * sizeof(growth::BarkVertex)));
-    EXPECT_EQ(0, std::memcmp(a.vertices.data() + ordinary, b.vertices.data() + b.vertices.size() - pv, pv * sizeof(growth::BarkVertex)));
+    expectSameVertices(a, 0, b, 0, ordinary);
+    expectSameVertices(a, ordinary, b, b.vertices.size() - pv, pv);
     for (size_t i = 0; i < ordinaryIndices; ++i)
         ASSERT_EQ(aIndices[i], bIndices[i]);
     for (size_t i = 0; i < pi; ++i)
@@ -333,7 +347,7 @@ TEST(BothMethods, PredictionsStayTheTailAndHostNothing)
         ASSERT_LT(bIndices[i], ordinary + grownVertices);
     }
     for (size_t i = ordinary; i < ordinary + grownVertices; ++i)
-        ASSERT_NE(b.vertices[i].normal[3], 127);
+        ASSERT_NE(b.vertices[i].position[3], growth::kSuggestion);
 }
 
 TEST(BothMethods, AGrowthAnimationStopsPartWay)

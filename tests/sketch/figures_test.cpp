@@ -186,7 +186,7 @@ TEST(SketchFigures, Fig3_5PickOneThePredictionsAreDrawnApart)
     ASSERT_GT(r.predictedTubes, 0u);
     ASSERT_GT(r.predictedVertices, 0u);
     for (size_t v = 0; v < r.bark.vertices.size(); ++v)
-        EXPECT_EQ(r.bark.vertices[v].normal[3], v >= r.bark.vertices.size() - r.predictedVertices ? 127 : 0);
+        EXPECT_EQ(r.bark.vertices[v].position[3], v >= r.bark.vertices.size() - r.predictedVertices ? growth::kSuggestion : 0);
 }
 
 TEST(SketchFigures, Fig3_6DoubleClickingTheTrunkAgainCyclesTheEightShapes)

@@ -7,6 +7,7 @@
 #include "cli/command_table.h"
 
 #include "engine/lod.h"
+#include "grown/render_scene.h"
 #include "growth/forest_grower.h"
 #include "growth/scene/edit_history.h"
 #include "growth/scene/expand.h"
@@ -83,14 +84,17 @@ bool run(scene::Scene& doc, const std::vector<scene::ExpandedTree>& before, cons
     grower.grow(specs, results, options);
     auto t3 = BenchClock::now();
     std::vector<engine::SimplifiedBark> levels(results.size());
-    auto bark = [&](size_t i) {
-        const growth::BarkMesh& m = results[i].bark;
-        return std::span<const engine::MeshVertex>(reinterpret_cast<const engine::MeshVertex*>(m.vertices.data()), m.vertices.size());
-    };
     // The bark's implied triangles written out, as the window's worker does before it simplifies.
-    tbb::parallel_for(size_t(0), results.size(), [&](size_t i) { levels[i] = engine::simplifiedBark(bark(i), growth::barkIndices(results[i].bark)); });
+    auto simplify = [&](bool quick) {
+        tbb::parallel_for(size_t(0), results.size(), [&](size_t i) {
+            std::vector<uint32_t> indices;
+            const engine::TreeMeshDesc mesh = meshDesc(results[i], indices);
+            levels[i] = quick ? engine::quickSimplifiedBark(mesh) : engine::simplifiedBark(mesh);
+        });
+    };
+    simplify(false);
     auto t4 = BenchClock::now();
-    tbb::parallel_for(size_t(0), results.size(), [&](size_t i) { levels[i] = engine::quickSimplifiedBark(bark(i), growth::barkIndices(results[i].bark)); });
+    simplify(true);
     auto t5 = BenchClock::now();
     f.apply.push_back(millisecondsBetween(t0, t1));
     f.expand.push_back(millisecondsBetween(t1, t2));

@@ -5,6 +5,7 @@
 #include "cli/command_table.h"
 
 #include "engine/lod.h"
+#include "grown/render_scene.h"
 #include "growth/scene/edit_command.h"
 #include "growth/scene/expand.h"
 #include "growth/scene/scene_load.h"
@@ -79,9 +80,8 @@ bool timeEdit(scene::Scene& doc, double wb, int i, EditFigures& f, growth::TreeB
     builder.build(one.trees[0].spec, result);
     auto t3 = BenchClock::now();
     // The renderer's simplified bark levels, which the window's worker computes before the swap.
-    engine::SimplifiedBark simplified = engine::quickSimplifiedBark(
-        {reinterpret_cast<const engine::MeshVertex*>(result.bark.vertices.data()), result.bark.vertices.size()},
-        growth::barkIndices(result.bark));
+    std::vector<uint32_t> indices;
+    engine::SimplifiedBark simplified = engine::quickSimplifiedBark(meshDesc(result, indices));
     auto t4 = BenchClock::now();
     f.apply.push_back(millisecondsBetween(t0, t1));
     f.expand.push_back(millisecondsBetween(t1, t2));

@@ -102,11 +102,10 @@ public:
             positions_.clear();
             normals_.clear();
             uvs_.clear();
-            for (size_t i = 0; i < vertexCount; ++i) {
-                const growth::BarkVertex& v = tree.bark.vertices[i];
-                positions_.push_back(v.position);
-                normals_.push_back(decodeNormal(v.normal));
-                uvs_.push_back(v.uv);
+            for (size_t i = 0; i < vertexCount; ++i) { // decoded: glTF readers take floats
+                positions_.push_back(tree.bark.position(i));
+                normals_.push_back(tree.bark.normal(i));
+                uvs_.push_back(tree.bark.uv(i));
             }
             tinygltf::Primitive p;
             p.attributes["POSITION"] = writer_.addVec3(positions_, TINYGLTF_TARGET_ARRAY_BUFFER, true);
@@ -394,13 +393,6 @@ LeafCard leafCard(const growth::LeafInstance& leaf)
     return card;
 }
 
-glm::vec3 decodeNormal(const int8_t normal[4])
-{
-    glm::vec3 n(std::max(float(normal[0]) / 127.0f, -1.0f), std::max(float(normal[1]) / 127.0f, -1.0f),
-                std::max(float(normal[2]) / 127.0f, -1.0f));
-    float length = glm::length(n);
-    return length > 0 ? n / length : glm::vec3(0, 1, 0);
-}
 
 ExportResult buildGltf(const ExportInput& input, const ExportOptions& options)
 {

@@ -111,9 +111,6 @@ struct LeafCard {
 LeafCard leafCard(const growth::LeafInstance& leaf);
 inline constexpr float kLeafCardUv[4][2] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
 
-// A BarkVertex's snorm8 normal as a unit float vector ((0, 1, 0) if it decodes to zero).
-glm::vec3 decodeNormal(const int8_t normal[4]);
-
 // The export input for a grown scene: one template per grown result (named after its species
 // variant, or after its tree when it has one tree), every tree placed but those deleted in the window
 // (scale 0); names, species and bark colours from grown.scene. The pointers refer into `grown` and

@@ -368,7 +368,7 @@ void LiveForest::grow(Job& job)
         builders_.local().build(done.tree.spec, done.result, options);
         thread_local std::vector<uint32_t> indices;
         engine::TreeMeshDesc mesh = meshDesc(done.result, indices);
-        done.bark = engine::quickSimplifiedBark(mesh.vertices, mesh.indices);
+        done.bark = engine::quickSimplifiedBark(mesh);
     }
     const Clock::time_point t1 = Clock::now();
     done.seconds = std::chrono::duration<double>(t1 - t0).count();

@@ -17,9 +17,10 @@
 namespace sylva {
 
 // growth's vertex and leaf layouts are the engine's, byte for byte: meshes go to the GPU uncopied.
-static_assert(sizeof(growth::BarkVertex) == sizeof(engine::MeshVertex));
-static_assert(offsetof(growth::BarkVertex, normal) == offsetof(engine::MeshVertex, normal));
-static_assert(offsetof(growth::BarkVertex, uv) == offsetof(engine::MeshVertex, uv));
+static_assert(sizeof(growth::BarkVertex) == sizeof(engine::TreeVertex));
+static_assert(offsetof(growth::BarkVertex, normal) == offsetof(engine::TreeVertex, normal));
+static_assert(offsetof(growth::BarkVertex, uv) == offsetof(engine::TreeVertex, uv));
+static_assert(growth::kSuggestion == engine::kSuggestionVertex);
 static_assert(sizeof(growth::LeafInstance) == sizeof(engine::LeafCard));
 static_assert(offsetof(growth::LeafInstance, orientation) == offsetof(engine::LeafCard, orientation));
 static_assert(offsetof(growth::LeafInstance, color) == offsetof(engine::LeafCard, color));
@@ -46,7 +47,8 @@ engine::TreeMeshDesc meshDesc(const growth::TreeResult& r, std::vector<uint32_t>
 {
     // The renderer copies bytes; the layouts are asserted identical above.
     engine::TreeMeshDesc m;
-    m.vertices = {reinterpret_cast<const engine::MeshVertex*>(r.bark.vertices.data()), r.bark.vertices.size()};
+    m.vertices = {reinterpret_cast<const engine::TreeVertex*>(r.bark.vertices.data()), r.bark.vertices.size()};
+    m.vertexBox = {r.bark.box.origin, r.bark.box.extent};
     growth::barkIndices(r.bark, indices);
     m.indices = indices;
     m.leaves = {reinterpret_cast<const engine::LeafCard*>(r.leaves.data()), r.leaves.size()};

@@ -1,6 +1,7 @@
 #include "grown/tuft_mesh.h"
 
 #include "growth/rng.h"
+#include "growth/vertex_codec.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -83,24 +84,27 @@ TuftMesh grassTuft(const scene::UnderstoryLayer& l, growth::Pcg32& rng, float he
     return m;
 }
 
-// A stem: a six-sided tapered tube from `base` to `tip`.
-void addStem(TuftMesh& m, glm::vec3 base, glm::vec3 tip, float radius)
+struct StemVertex {
+    glm::vec3 position, normal;
+    glm::vec2 uv;
+};
+
+// A stem: a six-sided tapered tube from `base` to `tip` (its vertices to `stems`, encoded by encodeStems).
+void addStem(TuftMesh& m, std::vector<StemVertex>& stems, glm::vec3 base, glm::vec3 tip, float radius)
 {
     glm::vec3 axis = glm::normalize(tip - base);
     glm::vec3 u = glm::normalize(glm::cross(axis, std::fabs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
     glm::vec3 v = glm::cross(axis, u);
-    const uint32_t first = uint32_t(m.vertices.size());
+    const uint32_t first = uint32_t(stems.size());
     for (int ring = 0; ring < 2; ++ring)
         for (int s = 0; s < kStemSides; ++s) {
             float a = 2.0f * kPi * float(s) / float(kStemSides);
             glm::vec3 n = u * std::cos(a) + v * std::sin(a);
-            engine::MeshVertex vert{};
+            StemVertex vert;
             vert.position = (ring == 0 ? base : tip) + n * (ring == 0 ? radius : 0.4f * radius);
-            for (int k = 0; k < 3; ++k)
-                vert.normal[k] = int8_t(std::lround(n[k] * 127.0f));
-            vert.uv[0] = float(s) / float(kStemSides);
-            vert.uv[1] = float(ring) * glm::length(tip - base) * 4.0f;
-            m.vertices.push_back(vert);
+            vert.normal = n;
+            vert.uv = {float(s) / float(kStemSides), float(ring) * glm::length(tip - base) * 4.0f};
+            stems.push_back(vert);
             m.boundsMin = glm::min(m.boundsMin, vert.position);
             m.boundsMax = glm::max(m.boundsMax, vert.position);
         }
@@ -111,17 +115,39 @@ void addStem(TuftMesh& m, glm::vec3 base, glm::vec3 tip, float radius)
     }
 }
 
+// The stems as the renderer's compact vertices, quantized in their own bounds.
+void encodeStems(TuftMesh& m, const std::vector<StemVertex>& stems)
+{
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const StemVertex& v : stems) {
+        lo = glm::min(lo, v.position);
+        hi = glm::max(hi, v.position);
+    }
+    const growth::VertexBox box = growth::boxOf(lo, hi);
+    m.vertexBox = {box.origin, box.extent};
+    m.vertices.resize(stems.size());
+    for (size_t i = 0; i < stems.size(); ++i) {
+        engine::TreeVertex& v = m.vertices[i];
+        growth::encodePosition(stems[i].position, box, v.position);
+        v.position[3] = 0;
+        growth::encodeNormal(stems[i].normal, v.normal);
+        growth::encodeUv(stems[i].uv, v.uv);
+    }
+}
+
 TuftMesh shrubTuft(const scene::UnderstoryLayer& l, growth::Pcg32& rng, float height)
 {
     TuftMesh m;
+    std::vector<StemVertex> stems;
     const float radius = 0.5f * float(l.width);
     for (int s = 0; s < kShrubStems; ++s) {
         float around = 2.0f * kPi * (float(s) + rng.uniform(-0.3f, 0.3f)) / float(kShrubStems);
         float lean = rng.uniform(0.25f, 0.6f);
         glm::vec3 dir(std::sin(lean) * std::cos(around), std::cos(lean), std::sin(lean) * std::sin(around));
         glm::vec3 base = 0.15f * radius * glm::vec3(std::cos(around), 0, std::sin(around));
-        addStem(m, base, base + dir * (height * rng.uniform(0.5f, 0.7f)), 0.012f * height + 0.004f);
+        addStem(m, stems, base, base + dir * (height * rng.uniform(0.5f, 0.7f)), 0.012f * height + 0.004f);
     }
+    encodeStems(m, stems);
     // Leaves in a dome: near its surface, denser at the top, the inner ones darker (self-shadowed).
     const glm::vec3 centre(0, 0.5f * height, 0), half(radius, 0.5f * height, radius);
     for (int i = 0; i < kShrubLeaves; ++i) {
