@@ -276,16 +276,17 @@ void Renderer::writeDescriptors(uint32_t set, const Buffer& uniforms, const Buff
 }
 
 Renderer::MeshRange Renderer::placeMesh(const TreeMeshDesc& d, const SimplifiedBark& simplified, size_t firstVertex,
-                                        size_t indexBase, size_t firstLeaf, std::vector<uint32_t>& indices)
+                                        size_t indexBase, size_t firstLeaf, uint32_t* indices)
 {
     MeshRange r;
     r.vertexOffset = int32_t(firstVertex);
     r.vertexCount = uint32_t(d.vertices.size());
     std::span<const uint32_t> levels[3] = {d.indices, simplified.near, simplified.reduced};
     for (int level = 0; level < 3; ++level) {
-        r.firstIndex[level] = uint32_t(indexBase + indices.size());
+        r.firstIndex[level] = uint32_t(indexBase);
         r.indexCount[level] = uint32_t(levels[level].size());
-        indices.insert(indices.end(), levels[level].begin(), levels[level].end());
+        indices = std::copy(levels[level].begin(), levels[level].end(), indices);
+        indexBase += levels[level].size();
     }
     r.firstLeaf = uint32_t(firstLeaf);
     r.leafCount[0] = uint32_t(d.leaves.size());
@@ -480,21 +481,23 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
     std::vector<shader::MeshInfo> infos(std::max<size_t>(meshes.size(), 1));
     replaceArenas(vertexCount * sizeof(TreeVertex), totalIndices * sizeof(uint32_t), leafCount * sizeof(LeafCard),
                   infos.size());
-    // Vertices and leaves are written once, straight into their arenas where those are mapped (lavapipe,
-    // integrated GPUs), else into arrays uploaded after.
+    // Vertices, indices and leaves are written once, straight into their arenas where those are mapped
+    // (lavapipe, integrated GPUs), else into arrays uploaded after.
     std::vector<std::byte> stagedVertices;
+    std::vector<uint32_t> stagedIndices;
     std::vector<LeafCard> stagedLeaves;
     std::byte* vertices = barkVertices_.mapped ? static_cast<std::byte*>(barkVertices_.mapped)
                                                : (stagedVertices.resize(vertexCount * sizeof(TreeVertex)), stagedVertices.data());
     LeafCard* leaves = leafCards_.mapped ? static_cast<LeafCard*>(leafCards_.mapped)
                                          : (stagedLeaves.resize(leafCount), stagedLeaves.data());
-    std::vector<uint32_t> indices;
-    indices.reserve(totalIndices);
+    uint32_t* indices = barkIndices_.mapped ? static_cast<uint32_t*>(barkIndices_.mapped)
+                                            : (stagedIndices.resize(totalIndices), stagedIndices.data());
     meshes_.clear();
-    size_t v = 0, l = 0;
+    size_t v = 0, l = 0, i = 0;
     for (size_t m = 0; m < meshes.size(); ++m) {
         const TreeMeshDesc& d = meshes[m];
-        meshes_.push_back(placeMesh(d, simplified[m], v, 0, l, indices));
+        meshes_.push_back(placeMesh(d, simplified[m], v, i, l, indices + i));
+        i += barkIndexCount(d, simplified[m]);
         if (m >= treeMeshCount_) {
             meshes_.back().groundCover = true;
             meshes_.back().look = TreeLook::GroundCover;
@@ -507,7 +510,7 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
         l += d.leaves.size();
     }
 
-    indices.resize(indices.size() + 6 * size_t(quadCapacity_));
+    assert(i == quadFirstIndex_);
     for (uint32_t k = 0; k < quadCapacity_; ++k) {
         const uint32_t corner[6] = {0, 1, 2, 0, 2, 3};
         for (uint32_t c = 0; c < 6; ++c)
@@ -543,13 +546,12 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
         infos[m] = meshInfo(meshes_[m]);
     }
 
-    assert(indices.size() == totalIndices);
     vertexUsed_ = vertexCount;
-    indexUsed_ = indices.size(); // the quads included
+    indexUsed_ = totalIndices; // the quads included
     leafUsed_ = leafCount;
     shadowsStale_ = false;
     uploadBuffer(device_, barkVertices_, 0, stagedVertices.data(), stagedVertices.size()); // empty when written in place
-    uploadBuffer(device_, barkIndices_, 0, indices.data(), indices.size() * sizeof(uint32_t));
+    uploadBuffer(device_, barkIndices_, 0, stagedIndices.data(), stagedIndices.size() * sizeof(uint32_t));
     uploadBuffer(device_, leafCards_, 0, stagedLeaves.data(), stagedLeaves.size() * sizeof(LeafCard));
     uploadBuffer(device_, meshInfos_, 0, infos.data(), infos.size() * sizeof(shader::MeshInfo));
 
@@ -683,7 +685,7 @@ void Renderer::stageMeshInfo(uint32_t mesh)
 
 bool Renderer::stageMesh(uint32_t mesh, const TreeMeshDesc& d, const SimplifiedBark& simplified)
 {
-    const size_t indexCount = d.indices.size() + simplified.near.size() + simplified.reduced.size();
+    const size_t indexCount = barkIndexCount(d, simplified);
     if (d.leaves.size() > quadCapacity_)
         return false; // the shared quad indices are too few: a rebuild sizes them
     auto fits = [&] {
@@ -703,10 +705,9 @@ bool Renderer::stageMesh(uint32_t mesh, const TreeMeshDesc& d, const SimplifiedB
         pendingUploads_.push_back(p);
     };
     MeshRange& r = meshes_[mesh];
-    std::vector<uint32_t> indices;
-    indices.reserve(indexCount);
+    std::vector<uint32_t> indices(indexCount);
     const int32_t cell = r.impostorCell;
-    r = placeMesh(d, simplified, vertexUsed_, indexUsed_, leafUsed_, indices);
+    r = placeMesh(d, simplified, vertexUsed_, indexUsed_, leafUsed_, indices.data());
     r.impostorCell = cell;
 
     stage(barkVertices_.buffer, vertexUsed_ * sizeof(TreeVertex), d.vertices.data(), d.vertices.size_bytes());

@@ -183,9 +183,14 @@ private:
     VkDrawIndexedIndirectCommand leafCommand(const MeshRange& r, uint32_t leaves, uint32_t instances,
                                              uint32_t firstInstance) const;
     // A mesh's ranges for its vertices, bark levels and leaves starting at these arena elements; the
-    // bark levels' indices are appended to `indices`, whose element k is arena element indexBase + k.
+    // bark levels' indices (barkIndexCount of them) are written to `indices`, arena element indexBase
+    // on (the mapped arena itself, or staging).
     static MeshRange placeMesh(const TreeMeshDesc& desc, const SimplifiedBark& simplified, size_t firstVertex,
-                               size_t indexBase, size_t firstLeaf, std::vector<uint32_t>& indices);
+                               size_t indexBase, size_t firstLeaf, uint32_t* indices);
+    static size_t barkIndexCount(const TreeMeshDesc& desc, const SimplifiedBark& simplified)
+    {
+        return desc.indices.size() + simplified.near.size() + simplified.reduced.size();
+    }
     struct SlotBuffers {
         Buffer uniforms, instances, barkCommands, leafCommands, lines;
         uint32_t lineCount = 0;
