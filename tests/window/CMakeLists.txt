@@ -13,6 +13,7 @@ sylva_window_test(view_volume_handles handles_test.sh)
 sylva_window_test(view_sketch sketch_test.sh)
 sylva_window_test(view_sketch_volume sketch_volume_test.sh)
 sylva_window_test(view_ecosystem ecosystem_test.sh)
+sylva_window_test(view_weather_look weather_look_test.sh)
 sylva_window_test(view_recovery recovery_test.sh)
 # The soak test: two minutes of scripted edits, saves and exports with the resident memory sampled
 # (SOAK_SECONDS=1800 bash tests/window/soak_test.sh build/release/tools/sylva is the half-hour run,
