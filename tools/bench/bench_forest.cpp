@@ -24,7 +24,8 @@ Scatters N trees (default 1000) with the species mix of the first scatter of sce
 grows and meshes them with N threads (default 2). The headline figure is the first, cold build of the
 process (fresh memory: page faults count); then R warm runs (default 3) on 1 and on 2 threads, and the
 phases alone on one thread (growth, bark meshing, leaves), as medians.
-  --json   {"seconds", "tree_count", "triangles", "bytes_per_tree", "seconds_1_thread",
+  --json   {"seconds", "tree_count", "triangles", "bytes_per_tree", "bytes_per_tree_parts" (skeleton,
+            bark_vertices, bark_tubes, leaves), "seconds_1_thread",
             "seconds_2_threads", "page_faults", "growth_ms", "meshing_ms", "leaves_ms", ...}
 )";
 
