@@ -38,8 +38,10 @@ SimplifiedBark simplifiedBark(const TreeMeshDesc& mesh)
     // The reduced level from the near one: the same bound (errors are measured against the original
     // positions, which both keep), a smaller input.
     const std::vector<glm::vec3>& positions = decodedPositions(mesh);
+    thread_local std::vector<uint32_t> scratch;
+    const std::span<const uint32_t> indices = mesh.triangleList(scratch);
     SimplifiedBark out;
-    out.near = simplifyBark(positions, mesh.indices, 0.0f, kNearBarkError);
+    out.near = simplifyBark(positions, indices, 0.0f, kNearBarkError);
     out.reduced = simplifyBark(positions, out.near, 0.0f, kReducedBarkError);
     return out;
 }
@@ -68,11 +70,13 @@ constexpr float kQuickGridError = kReducedBarkError * 0.8f;
 SimplifiedBark quickSimplifiedBark(const TreeMeshDesc& mesh)
 {
     SimplifiedBark out;
-    if (mesh.indices.empty() || mesh.vertices.empty())
+    if (mesh.indexCount() == 0 || mesh.vertices.empty())
         return out;
     const std::vector<glm::vec3>& positions = decodedPositions(mesh);
-    out.reduced.resize(mesh.indices.size());
-    size_t n = meshopt_simplifySloppy(out.reduced.data(), mesh.indices.data(), mesh.indices.size(), &positions[0].x,
+    thread_local std::vector<uint32_t> scratch;
+    const std::span<const uint32_t> indices = mesh.triangleList(scratch);
+    out.reduced.resize(indices.size());
+    size_t n = meshopt_simplifySloppy(out.reduced.data(), indices.data(), indices.size(), &positions[0].x,
                                       positions.size(), sizeof(glm::vec3), 0, kQuickGridError, nullptr);
     out.reduced.resize(n);
     return out;

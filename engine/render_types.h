@@ -10,7 +10,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
+#include <vector>
 
 namespace engine {
 
@@ -69,6 +71,22 @@ struct TreeMeshDesc {
     std::span<const float> leafBlade;  // empty: the procedural blade; else kLeafBladeStations half-widths
     glm::vec3 boundsMin{0}, boundsMax{0}; // tree-local
     TreeLook look = TreeLook::Broadleaf;  // its bark and leaf, autumn colour, evergreen (tree_look.h)
+    // Or, when set, an implied triangle list (a grown tree's tube grids) instead of `indices`:
+    // writeIndices(out) writes impliedIndexCount indices to out. The renderer writes them straight into
+    // its index arena and into scratch for the simplifier, so no caller holds a list of its own.
+    std::function<void(uint32_t*)> writeIndices{};
+    size_t impliedIndexCount = 0;
+
+    size_t indexCount() const { return writeIndices ? impliedIndexCount : indices.size(); }
+    // The triangle list: `indices`, or the implied one written into `scratch`.
+    std::span<const uint32_t> triangleList(std::vector<uint32_t>& scratch) const
+    {
+        if (!writeIndices)
+            return indices;
+        scratch.resize(impliedIndexCount);
+        writeIndices(scratch.data());
+        return scratch;
+    }
 };
 
 struct TreeInstanceDesc {

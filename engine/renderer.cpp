@@ -283,10 +283,15 @@ Renderer::MeshRange Renderer::placeMesh(const TreeMeshDesc& d, const SimplifiedB
     r.vertexCount = uint32_t(d.vertices.size());
     std::span<const uint32_t> levels[3] = {d.indices, simplified.near, simplified.reduced};
     for (int level = 0; level < 3; ++level) {
+        const size_t count = level == 0 ? d.indexCount() : levels[level].size();
         r.firstIndex[level] = uint32_t(indexBase);
-        r.indexCount[level] = uint32_t(levels[level].size());
-        indices = std::copy(levels[level].begin(), levels[level].end(), indices);
-        indexBase += levels[level].size();
+        r.indexCount[level] = uint32_t(count);
+        if (level == 0 && d.writeIndices)
+            d.writeIndices(indices);
+        else
+            std::copy(levels[level].begin(), levels[level].end(), indices);
+        indices += count;
+        indexBase += count;
     }
     r.firstLeaf = uint32_t(firstLeaf);
     r.leafCount[0] = uint32_t(d.leaves.size());
@@ -470,7 +475,7 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
     size_t vertexCount = 0, indexCount = 0, leafCount = 0, maxLeaves = 0;
     for (size_t m = 0; m < meshes.size(); ++m) {
         vertexCount += meshes[m].vertices.size();
-        indexCount += meshes[m].indices.size() + simplified[m].near.size() + simplified[m].reduced.size();
+        indexCount += barkIndexCount(meshes[m], simplified[m]);
         leafCount += meshes[m].leaves.size();
         maxLeaves = std::max(maxLeaves, meshes[m].leaves.size());
     }

@@ -189,7 +189,7 @@ private:
                                size_t indexBase, size_t firstLeaf, uint32_t* indices);
     static size_t barkIndexCount(const TreeMeshDesc& desc, const SimplifiedBark& simplified)
     {
-        return desc.indices.size() + simplified.near.size() + simplified.reduced.size();
+        return desc.indexCount() + simplified.near.size() + simplified.reduced.size();
     }
     struct SlotBuffers {
         Buffer uniforms, instances, barkCommands, leafCommands, lines;

@@ -355,9 +355,8 @@ TEST(Render, AnUpdatedMeshDrawsLikeTheSameMeshUploadedWhole)
     spec.seed += 1;
     growth::TreeBuilder builder;
     growth::TreeResult regrown;
-    std::vector<uint32_t> indices; // its bark's triangles, which the mesh desc points into
     builder.build(spec, regrown);
-    engine::TreeMeshDesc desc = meshDesc(regrown, indices);
+    engine::TreeMeshDesc desc = meshDesc(regrown);
     ASSERT_TRUE(swapped.renderer->updateTreeMesh(0, desc, engine::simplifiedBark(desc)));
     EXPECT_TRUE(swapped.renderer->refreshShadowsAndImpostors());
     swapped.target->renderFrame(*swapped.renderer, swapped.camera, true);
@@ -382,7 +381,6 @@ TEST(Render, FullArenasGrowBetweenFramesAndDrawLikeAWholeUpload)
     ASSERT_TRUE(swapped.ready);
     growth::TreeBuilder builder;
     growth::TreeResult regrown;
-    std::vector<uint32_t> indices; // its bark's triangles, which the mesh desc points into
     growth::TreeSpec spec = swapped.grown.trees[0].spec;
     const uint64_t seed = spec.seed;
     size_t bytes = 0;
@@ -390,7 +388,7 @@ TEST(Render, FullArenasGrowBetweenFramesAndDrawLikeAWholeUpload)
     for (; updates < 400 && bytes < (48u << 20); ++updates) {
         spec.seed = seed + 1 + uint64_t(updates % 2);
         builder.build(spec, regrown);
-        engine::TreeMeshDesc desc = meshDesc(regrown, indices);
+        engine::TreeMeshDesc desc = meshDesc(regrown);
         ASSERT_TRUE(swapped.renderer->updateTreeMesh(0, desc, engine::quickSimplifiedBark(desc)))
             << "update " << updates;
         bytes += desc.vertices.size_bytes();
@@ -399,7 +397,7 @@ TEST(Render, FullArenasGrowBetweenFramesAndDrawLikeAWholeUpload)
     }
     ASSERT_GE(bytes, size_t(48u << 20)) << "the updates must overflow the 32 MiB of headroom";
     // The last one again with the near level a whole upload computes.
-    engine::TreeMeshDesc last = meshDesc(regrown, indices);
+    engine::TreeMeshDesc last = meshDesc(regrown);
     ASSERT_TRUE(swapped.renderer->updateTreeMesh(0, last, engine::simplifiedBark(last)));
     EXPECT_TRUE(swapped.renderer->refreshShadowsAndImpostors());
     swapped.target->renderFrame(*swapped.renderer, swapped.camera, true);

@@ -84,11 +84,10 @@ bool run(scene::Scene& doc, const std::vector<scene::ExpandedTree>& before, cons
     grower.grow(specs, results, options);
     auto t3 = BenchClock::now();
     std::vector<engine::SimplifiedBark> levels(results.size());
-    // The bark's implied triangles written out, as the window's worker does before it simplifies.
+    // The levels as the window's worker computes them (the bark's implied triangles written into scratch).
     auto simplify = [&](bool quick) {
         tbb::parallel_for(size_t(0), results.size(), [&](size_t i) {
-            std::vector<uint32_t> indices;
-            const engine::TreeMeshDesc mesh = meshDesc(results[i], indices);
+            const engine::TreeMeshDesc mesh = meshDesc(results[i]);
             levels[i] = quick ? engine::quickSimplifiedBark(mesh) : engine::simplifiedBark(mesh);
         });
     };

@@ -80,8 +80,7 @@ bool timeEdit(scene::Scene& doc, double wb, int i, EditFigures& f, growth::TreeB
     builder.build(one.trees[0].spec, result);
     auto t3 = BenchClock::now();
     // The renderer's simplified bark levels, which the window's worker computes before the swap.
-    std::vector<uint32_t> indices;
-    engine::SimplifiedBark simplified = engine::quickSimplifiedBark(meshDesc(result, indices));
+    engine::SimplifiedBark simplified = engine::quickSimplifiedBark(meshDesc(result));
     auto t4 = BenchClock::now();
     f.apply.push_back(millisecondsBetween(t0, t1));
     f.expand.push_back(millisecondsBetween(t1, t2));

@@ -366,8 +366,7 @@ void LiveForest::grow(Job& job)
         options.sketchGrowFrom = job.growFrom;
         options.sketchGrowFraction = job.growFraction;
         builders_.local().build(done.tree.spec, done.result, options);
-        thread_local std::vector<uint32_t> indices;
-        engine::TreeMeshDesc mesh = meshDesc(done.result, indices);
+        engine::TreeMeshDesc mesh = meshDesc(done.result);
         done.bark = engine::quickSimplifiedBark(mesh);
     }
     const Clock::time_point t1 = Clock::now();
@@ -486,7 +485,7 @@ void LiveForest::swapIn(Done& d, size_t i, bool& rebuild)
     grown_.results[result] = std::move(d.result);
     grown_.seconds[result] = d.seconds;
     if (renderer_ && !renderer_->updateTreeMesh(uint32_t(result),
-                                                meshDesc(grown_.results[result], indices_, treeLook(grown_.scene, grown_.trees[i])),
+                                                meshDesc(grown_.results[result], treeLook(grown_.scene, grown_.trees[i])),
                                                 d.bark))
         rebuild = true;
 }
@@ -516,7 +515,7 @@ void LiveForest::addMesh(const growth::TreeResult& result, engine::TreeLook look
 {
     hidden_ = true; // a new instance, or one that draws another mesh
     if (renderer_ && !rebuild) {
-        std::optional<uint32_t> mesh = renderer_->addTreeMesh(meshDesc(result, indices_, look), bark);
+        std::optional<uint32_t> mesh = renderer_->addTreeMesh(meshDesc(result, look), bark);
         rebuild = !mesh || *mesh != grown_.results.size() - 1;
     }
 }

@@ -204,7 +204,6 @@ private:
     std::atomic<bool> coverRunning_{false};     // a placement task is running
     bool hadCover_ = false;                     // the scene had an understory when it was last placed
     std::optional<GroundCover> coverReady_;     // placed, not handed over yet (under mutex_)
-    std::vector<uint32_t> indices_;             // a bark's triangle list while the frame thread uploads it
 
     tbb::task_arena arena_;
     size_t uploadBytesPerFrame_;

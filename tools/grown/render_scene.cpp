@@ -43,14 +43,15 @@ engine::MeshVertex terrainVertex(glm::vec3 p, glm::vec3 n, float forest, float a
 
 } // namespace
 
-engine::TreeMeshDesc meshDesc(const growth::TreeResult& r, std::vector<uint32_t>& indices, engine::TreeLook look)
+engine::TreeMeshDesc meshDesc(const growth::TreeResult& r, engine::TreeLook look)
 {
     // The renderer copies bytes; the layouts are asserted identical above.
     engine::TreeMeshDesc m;
     m.vertices = {reinterpret_cast<const engine::TreeVertex*>(r.bark.vertices.data()), r.bark.vertices.size()};
     m.vertexBox = {r.bark.box.origin, r.bark.box.extent};
-    growth::barkIndices(r.bark, indices);
-    m.indices = indices;
+    const growth::BarkMesh* bark = &r.bark;
+    m.writeIndices = [bark](uint32_t* out) { growth::writeBarkIndices(bark->tubes, out); };
+    m.impliedIndexCount = r.bark.indexCount();
     m.leaves = {reinterpret_cast<const engine::LeafCard*>(r.leaves.data()), r.leaves.size()};
     if (r.leafBlade.size() == engine::kLeafBladeStations) // a sketched tree's drawn leaf shape
         m.leafBlade = r.leafBlade;
@@ -105,9 +106,8 @@ void uploadScene(const GrownScene& grown, engine::Renderer& renderer)
     for (size_t i = 0; i < grown.trees.size(); ++i)
         looks[grown.resultOfTree[i]] = treeLook(grown.scene, grown.trees[i]);
     std::vector<engine::TreeMeshDesc> meshes(grown.results.size());
-    std::vector<std::vector<uint32_t>> indices(grown.results.size()); // until the renderer copied them
     for (size_t i = 0; i < grown.results.size(); ++i)
-        meshes[i] = meshDesc(grown.results[i], indices[i], looks[i]);
+        meshes[i] = meshDesc(grown.results[i], looks[i]);
     renderer.setSeason(sceneSeason(grown.scene));
     renderer.setTreeMeshes(meshes);
 

@@ -13,10 +13,10 @@
 
 namespace sylva {
 
-// A grown tree as the renderer's mesh: spans over `tree`'s own arrays (the layouts are identical) and
-// over `indices`, which receives the bark's implied triangle list (growth::barkIndices).
-engine::TreeMeshDesc meshDesc(const growth::TreeResult& tree, std::vector<uint32_t>& indices,
-                              engine::TreeLook look = engine::TreeLook::Broadleaf);
+// A grown tree as the renderer's mesh: spans over `tree`'s own arrays (the layouts are identical), and
+// its bark's triangles implied by its tubes (the renderer has growth::writeBarkIndices write them
+// where it needs them). `tree` must outlive the desc.
+engine::TreeMeshDesc meshDesc(const growth::TreeResult& tree, engine::TreeLook look = engine::TreeLook::Broadleaf);
 
 // The look a tree is drawn with: its species' (scene::Species::look), broadleaf without one.
 engine::TreeLook treeLook(const scene::Scene& scene, const scene::ExpandedTree& tree);
