@@ -300,12 +300,22 @@ VertexBox unionBox(const VertexBox& a, const VertexBox& b)
     return boxOf(glm::min(a.origin, b.origin), glm::max(a.origin + a.extent, b.origin + b.extent));
 }
 
+namespace {
+
+// Positions quantized in `from` quantized again in `to`.
+void requantize(std::span<BarkVertex> vertices, const VertexBox& from, const VertexBox& to)
+{
+    if (from == to)
+        return;
+    for (BarkVertex& v : vertices)
+        encodePosition(decodePosition(v.position, from), to, v.position);
+}
+
+} // namespace
+
 void reboxBark(BarkMesh& mesh, const VertexBox& box)
 {
-    if (mesh.box == box)
-        return;
-    for (BarkVertex& v : mesh.vertices)
-        encodePosition(decodePosition(v.position, mesh.box), box, v.position);
+    requantize(mesh.vertices, mesh.box, box);
     mesh.box = box;
 }
 
@@ -313,9 +323,7 @@ void appendBark(BarkMesh& to, const BarkMesh& from)
 {
     const uint32_t base = uint32_t(to.vertices.size());
     to.vertices.insert(to.vertices.end(), from.vertices.begin(), from.vertices.end());
-    if (!(from.box == to.box))
-        for (size_t i = base; i < to.vertices.size(); ++i)
-            encodePosition(decodePosition(to.vertices[i].position, from.box), to.box, to.vertices[i].position);
+    requantize(std::span(to.vertices).subspan(base), from.box, to.box);
     for (BarkTube t : from.tubes) {
         t.firstVertex += base;
         to.tubes.push_back(t);
@@ -332,11 +340,11 @@ size_t triangleCount(std::span<const BarkTube> tubes)
 
 size_t BarkMesh::triangleCount() const { return growth::triangleCount(tubes); }
 
-void writeBarkIndices(std::span<const BarkTube> tubes, uint32_t* idx, uint32_t offset)
+void writeBarkIndices(std::span<const BarkTube> tubes, uint32_t* idx)
 {
     for (const BarkTube& t : tubes) {
         const uint32_t sides = t.sides, stride = sides + 1u;
-        uint32_t base = t.firstVertex + offset;
+        uint32_t base = t.firstVertex;
         for (uint32_t r = 0; r + 1 < t.rings; ++r, base += stride)
             for (uint32_t k = 0; k < sides; ++k) {
                 uint32_t a = base + k, c = a + stride;

@@ -71,8 +71,8 @@ void reboxBark(BarkMesh& mesh, const VertexBox& box);
 VertexBox unionBox(const VertexBox& a, const VertexBox& b);
 
 // Writes the triangle list of `tubes` (counter-clockwise seen from outside) to out: 3 *
-// triangleCount indices, in tube order, each plus `offset`.
-void writeBarkIndices(std::span<const BarkTube> tubes, uint32_t* out, uint32_t offset = 0);
+// triangleCount indices, in tube order.
+void writeBarkIndices(std::span<const BarkTube> tubes, uint32_t* out);
 // The whole mesh's triangle list, into `out` (resized; its capacity is kept).
 void barkIndices(const BarkMesh& mesh, std::vector<uint32_t>& out);
 std::vector<uint32_t> barkIndices(const BarkMesh& mesh);
