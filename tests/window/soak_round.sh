@@ -13,7 +13,7 @@ TRUNK_CLICK="801 650"
 LASSO="740 560 880 560 880 740 740 740 740 575"
 # The Ecosystem panel's rows (see ecosystem_test.sh): broadleaf in the species list, the grab of the
 # upper end of its "bottom width (m)" range.
-BROADLEAF="60 374" WIDTH_MAX="196 569"
+BROADLEAF="60 374" WIDTH_MAX="196 592"
 # The centre handle of the birch's lowest volume once framed (the select tool drags it).
 HANDLE="503 481"
 
