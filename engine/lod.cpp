@@ -1,5 +1,7 @@
 #include "lod.h"
 
+#include <glm/gtc/packing.hpp>
+
 #include <meshoptimizer.h>
 
 #include <numeric>
@@ -86,7 +88,7 @@ float meanLeafSize(std::span<const LeafCard> leaves)
 {
     double sum = 0;
     for (const LeafCard& l : leaves)
-        sum += l.size;
+        sum += glm::unpackHalf1x16(l.size);
     return leaves.empty() ? 0.0f : float(sum / double(leaves.size()));
 }
 

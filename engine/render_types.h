@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <span>
 #include <vector>
@@ -47,15 +48,25 @@ inline glm::vec3 decodePosition(const TreeVertex& v, const VertexBox& box)
     return box.origin + glm::vec3(float(v.position[0]), float(v.position[1]), float(v.position[2])) * (box.extent / 65535.0f);
 }
 
-// 36 bytes: one leaf card. Its frame: +Y from the stalk to the tip, +Z the blade's normal; the card
-// spans x in [-size/2, size/2], y in [0, size].
+// 16 bytes: one leaf card, compact. Its frame: +Y from the stalk to the tip, +Z the blade's normal;
+// the card spans x in [-size/2, size/2], y in [0, size]. Decoded by shaders/leaf_card.glsl.
 struct LeafCard {
-    glm::vec3 position;
-    float size;
-    glm::vec4 orientation; // unit quaternion (x, y, z, w)
-    uint32_t color;        // RGBA8, R in the low byte
+    uint16_t position[3]; // the stalk's point, unorm16 in the mesh's leaf box (TreeMeshDesc::leafBox)
+    uint16_t size;        // half float, metres
+    uint32_t orientation; // unit quaternion (x, y, z, w), "smallest three": the largest component's
+                          // index in bits 30-31 (it is positive), the others in 10 bits each from bit
+                          // 20 down, in index order, mapped from [-1/sqrt(2), 1/sqrt(2)]
+    uint32_t color;       // RGBA8, R in the low byte
 };
-static_assert(sizeof(LeafCard) == 36);
+static_assert(sizeof(LeafCard) == 16);
+
+// The words leafHash() takes.
+inline LeafWords leafWords(const LeafCard& c)
+{
+    LeafWords w;
+    std::memcpy(w.data(), &c, sizeof(w));
+    return w;
+}
 
 // A drawn leaf blade: its half-width at this many stations from the stalk to the tip (station i at
 // (i + 0.5) / kLeafBladeStations of the blade, which spans the card from 0.12 to 0.97 of its height),
@@ -68,6 +79,7 @@ struct TreeMeshDesc {
     VertexBox vertexBox;               // the vertices' positions' box
     std::span<const uint32_t> indices; // triangle list into `vertices`
     std::span<const LeafCard> leaves;
+    VertexBox leafBox;                 // the leaves' positions' box
     std::span<const float> leafBlade;  // empty: the procedural blade; else kLeafBladeStations half-widths
     glm::vec3 boundsMin{0}, boundsMax{0}; // tree-local
     TreeLook look = TreeLook::Broadleaf;  // its bark and leaf, autumn colour, evergreen (tree_look.h)

@@ -28,7 +28,7 @@ static_assert(sizeof(shader::FrameUniforms) == 3 * 64 + 18 * 16);
 static_assert(offsetof(shader::FrameUniforms, cameraPosition) == 192);
 static_assert(offsetof(shader::FrameUniforms, atlasParams) == 192 + 8 * 16);
 static_assert(sizeof(shader::TreeInstance) == 64);
-static_assert(sizeof(shader::MeshInfo) == 160);
+static_assert(sizeof(shader::MeshInfo) == 192);
 static_assert(shader::kLeafBladeStations == kLeafBladeStations);
 static_assert(sizeof(shader::DrawConstants) == 80 && offsetof(shader::DrawConstants, captureViewProj) == 16);
 static_assert(sizeof(LeafCard) == shader::kLeafWords * 4);
@@ -299,6 +299,7 @@ Renderer::MeshRange Renderer::placeMesh(const TreeMeshDesc& d, const SimplifiedB
     r.leafSize = meanLeafSize(d.leaves);
     r.boundsMin = d.boundsMin;
     r.vertexBox = d.vertexBox;
+    r.leafBox = d.leafBox;
     r.boundsMax = d.boundsMax;
     r.impostorCell = -1;
     r.hasLeafBlade = d.leafBlade.size() == kLeafBladeStations;
@@ -320,6 +321,8 @@ shader::MeshInfo Renderer::meshInfo(const MeshRange& r)
     info.autumn = glm::vec4(traits.autumn, 0);
     info.vertexOrigin = glm::vec4(r.vertexBox.origin, 0);
     info.vertexExtent = glm::vec4(r.vertexBox.extent, 0);
+    info.leafOrigin = glm::vec4(r.leafBox.origin, 0);
+    info.leafExtent = glm::vec4(r.leafBox.extent, 0);
     return info;
 }
 
@@ -334,7 +337,7 @@ void Renderer::setGroundCover(std::span<const GroundCoverMeshDesc> meshes, std::
     for (const GroundCoverMeshDesc& g : meshes) {
         const TreeMeshDesc& m = g.mesh;
         coverMeshes_.push_back({{m.vertices.begin(), m.vertices.end()}, m.vertexBox, {m.indices.begin(), m.indices.end()},
-                                {m.leaves.begin(), m.leaves.end()}, {m.leafBlade.begin(), m.leafBlade.end()},
+                                {m.leaves.begin(), m.leaves.end()}, m.leafBox, {m.leafBlade.begin(), m.leafBlade.end()},
                                 m.boundsMin, m.boundsMax, g.castsShadows});
     }
     setCoverInstances(instances);
@@ -461,7 +464,7 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
     // The ground cover's meshes after the trees'.
     std::vector<TreeMeshDesc> meshes(treeMeshes.begin(), treeMeshes.end());
     for (const OwnedMesh& c : coverMeshes_)
-        meshes.push_back({c.vertices, c.vertexBox, c.indices, c.leaves, c.leafBlade, c.boundsMin, c.boundsMax});
+        meshes.push_back({c.vertices, c.vertexBox, c.indices, c.leaves, c.leafBox, c.leafBlade, c.boundsMin, c.boundsMax});
     treeMeshCount_ = uint32_t(treeMeshes.size());
 
     // The simplified bark levels of every mesh, in parallel: simplification is the expensive step here.

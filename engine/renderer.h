@@ -168,6 +168,7 @@ private:
         float leafSize;                        // mean leaf card size, mesh units
         glm::vec3 boundsMin, boundsMax;
         VertexBox vertexBox;                   // TreeMeshDesc::vertexBox
+        VertexBox leafBox;                     // TreeMeshDesc::leafBox
         int32_t impostorCell;                  // -1: no impostor (level 1 instead)
         bool hasLeafBlade;                     // the leaves have a drawn blade (TreeMeshDesc::leafBlade)
         TreeLook look = TreeLook::Broadleaf;   // TreeMeshDesc::look; GroundCover for the ground cover's
@@ -296,6 +297,7 @@ private:
         VertexBox vertexBox;
         std::vector<uint32_t> indices;
         std::vector<LeafCard> leaves;
+        VertexBox leafBox;
         std::vector<float> leafBlade;
         glm::vec3 boundsMin, boundsMax;
         bool castsShadows;

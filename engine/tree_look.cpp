@@ -57,11 +57,9 @@ float fract(float x) { return x - std::floor(x); }
 
 } // namespace
 
-float leafHash(glm::vec3 local)
+float leafHash(const LeafWords& w)
 {
-    const uint32_t x = std::bit_cast<uint32_t>(local.x), y = std::bit_cast<uint32_t>(local.y),
-                   z = std::bit_cast<uint32_t>(local.z);
-    return hash01(x ^ hashUint(y ^ hashUint(z + 0x5ea5u)));
+    return hash01(w[0] ^ hashUint(w[1] ^ hashUint(w[2] + 0x5ea5u)));
 }
 
 bool leafShed(TreeLook look, float hash, const SeasonState& season)

@@ -4,6 +4,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <array>
 #include <cstdint>
 
 namespace engine {
@@ -40,8 +41,10 @@ SeasonState seasonState(float season);
 bool leafless(TreeLook look, const SeasonState& season);
 
 // One leaf in a season, as shaders/season.glsl draws it (the same formulas, for export): its hash from
-// its tree-local position, whether it is shed, and its colour (linear) from its grown colour.
-float leafHash(glm::vec3 local);
+// its card's first three words (LeafCard: position, size and orientation, as stored), whether it is
+// shed, and its colour (linear) from its grown colour.
+using LeafWords = std::array<uint32_t, 3>;
+float leafHash(const LeafWords& words);
 bool leafShed(TreeLook look, float hash, const SeasonState& season);
 glm::vec3 leafSeasonColor(glm::vec3 grown, TreeLook look, float hash, const SeasonState& season);
 

@@ -69,7 +69,7 @@ BladeProfile bladeProfile(std::span<const float> drawn)
 }
 
 // A leaf as the renderer's default (axis) mode draws it: the card turns about its stalk toward the eye.
-void drawLeaf(CoverageRaster& r, const View& view, const LeafInstance& leaf, const BladeProfile& blade)
+void drawLeaf(CoverageRaster& r, const View& view, const Leaf& leaf, const BladeProfile& blade)
 {
     glm::vec3 stalk = rotate(leaf.orientation, {0, 1, 0});
     glm::vec3 side = glm::cross(stalk, view.toEye);
@@ -127,7 +127,7 @@ Bounds boundsOf(const FillGeometry& g, const View& view)
     Bounds b;
     for (const glm::vec3& p : g.barkPositions)
         b.add(view.project(p));
-    for (const LeafInstance& l : g.leaves) {
+    for (const Leaf& l : g.leaves) {
         glm::vec2 p = view.project(l.position);
         b.add(p - l.size);
         b.add(p + l.size);
@@ -199,7 +199,7 @@ ViewFill measureView(const FillGeometry& g, const FillOptions& options, float az
                                 view.project(g.barkPositions[g.barkIndices[i + 1]]),
                                 view.project(g.barkPositions[g.barkIndices[i + 2]]));
     BladeProfile blade = bladeProfile(g.leafBlade);
-    for (const LeafInstance& leaf : g.leaves)
+    for (const Leaf& leaf : g.leaves)
         drawLeaf(silhouette, view, leaf, blade);
 
     ViewFill vf;
@@ -266,7 +266,10 @@ FillGeometry fillGeometryOf(const TreeResult& result, const TreeSpec& grownSpec)
     std::vector<glm::vec3> positions(result.bark.vertices.size());
     for (size_t i = 0; i < positions.size(); ++i)
         positions[i] = result.bark.position(i);
-    return {std::move(positions), barkIndices(result.bark), result.leaves, result.leafBlade, grownSpec.volumes};
+    std::vector<Leaf> leaves(result.leaves.size());
+    for (size_t i = 0; i < leaves.size(); ++i)
+        leaves[i] = unpackLeaf(result.leaves[i], result.leafBox);
+    return {std::move(positions), barkIndices(result.bark), std::move(leaves), result.leafBlade, grownSpec.volumes};
 }
 
 } // namespace growth

@@ -24,7 +24,7 @@ struct TreeSpec;
 struct FillGeometry {
     std::vector<glm::vec3> barkPositions; // tree-local, decoded
     std::vector<uint32_t> barkIndices; // triangle list (a grown tree's implied one, written out)
-    std::span<const LeafInstance> leaves;
+    std::vector<Leaf> leaves;              // decoded
     std::span<const float> leafBlade; // empty: the procedural blade; else 16 half-widths (TreeResult::leafBlade)
     std::span<const Volume> volumes;  // as grown (independent volumes snapped: TreeGrower::spec())
 };

@@ -87,7 +87,7 @@ uint32_t leafColor(const Volume& volume, AxialCoords c, float shade, float varia
 
 } // namespace
 
-void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<LeafInstance>& out, size_t firstBranch)
+void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<Leaf>& out, size_t firstBranch)
 {
     out.clear();
     const size_t count = skeleton.branches.size();
@@ -175,7 +175,7 @@ void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<Lea
                 float shade = 1.0f + lp.colorJitter * rng.uniform(-1.0f, 1.0f);
                 float variation = rng.uniform();
                 glm::vec3 side = std::cos(az) * e1 + std::sin(az) * e2;
-                LeafInstance leaf;
+                Leaf leaf;
                 leaf.position = bp.position;
                 leaf.size = lp.size * scale;
                 leaf.orientation = leafOrientation(tangent, side, light);
@@ -184,6 +184,44 @@ void placeLeaves(const Skeleton& skeleton, const TreeSpec& spec, std::vector<Lea
             }
         }
     }
+}
+
+LeafInstance packLeaf(const Leaf& leaf, const VertexBox& box)
+{
+    LeafInstance p;
+    encodePosition(leaf.position, box, p.position);
+    p.size = toHalf(leaf.size);
+    p.orientation = encodeQuaternion(leaf.orientation);
+    p.color = leaf.color;
+    return p;
+}
+
+Leaf unpackLeaf(const LeafInstance& leaf, const VertexBox& box)
+{
+    return {decodePosition(leaf.position, box), glm::unpackHalf1x16(leaf.size), decodeQuaternion(leaf.orientation),
+            leaf.color};
+}
+
+VertexBox packLeaves(std::span<const Leaf> leaves, std::vector<LeafInstance>& out)
+{
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const Leaf& l : leaves) {
+        lo = glm::min(lo, l.position);
+        hi = glm::max(hi, l.position);
+    }
+    const VertexBox box = boxOf(lo, hi);
+    out.resize(leaves.size());
+    for (size_t i = 0; i < leaves.size(); ++i)
+        out[i] = packLeaf(leaves[i], box);
+    return box;
+}
+
+void reboxLeaves(std::span<LeafInstance> leaves, const VertexBox& from, const VertexBox& to)
+{
+    if (from == to)
+        return;
+    for (LeafInstance& l : leaves)
+        encodePosition(decodePosition(l.position, from), to, l.position);
 }
 
 } // namespace growth

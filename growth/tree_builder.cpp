@@ -48,7 +48,8 @@ void TreeBuilder::build(const TreeSpec& spec, TreeResult& out, const BuildOption
     mesher_.mesh(out.skeleton, options.mesh, out.bark);
     out.predictedVertices = out.predictedTubes = 0;
     out.leafBlade.clear();
-    placeLeaves(out.skeleton, grower_.spec(), out.leaves);
+    placeLeaves(out.skeleton, grower_.spec(), placed_);
+    out.leafBox = packLeaves(placed_, out.leaves);
     setBounds(out);
 }
 
@@ -69,7 +70,8 @@ void TreeBuilder::addGrown(const TreeSpec& spec, TreeResult& out, const BuildOpt
         br.parent = -1;
     grown_.nodes = g.nodes;
     mesher_.mesh(grown_, options.mesh, grownBark_);
-    placeLeaves(g, grower_.spec(), grownLeaves_, seeds);
+    placeLeaves(g, grower_.spec(), placed_, seeds);
+    grownLeafBox_ = packLeaves(placed_, grownLeaves_);
 
     // Skeleton: the sketch's branches, then the grown ones. Parent indices are the same in both
     // numberings; the grown nodes move to the end of the sketch's.
@@ -105,7 +107,14 @@ void TreeBuilder::addGrown(const TreeSpec& spec, TreeResult& out, const BuildOpt
     for (size_t i = 0; i < grownBark_.tubes.size(); ++i)
         bark.tubes[firstPredictedTube + i].firstVertex += uint32_t(firstPredictedVertex);
 
-    // Leaves: the sketch's, then the grown ones; bounds over everything (as the sketch mesher's own).
+    // Leaves: the sketch's, then the grown ones, in one box; bounds over everything (as the sketch
+    // mesher's own).
+    const VertexBox leafBox = out.leaves.empty()     ? grownLeafBox_
+                              : grownLeaves_.empty() ? out.leafBox
+                                                     : unionBox(out.leafBox, grownLeafBox_);
+    reboxLeaves(out.leaves, out.leafBox, leafBox);
+    reboxLeaves(grownLeaves_, grownLeafBox_, leafBox);
+    out.leafBox = leafBox;
     out.leaves.insert(out.leaves.end(), grownLeaves_.begin(), grownLeaves_.end());
     setBounds(out);
 }
@@ -118,7 +127,8 @@ void setBounds(TreeResult& out)
         hi = out.bark.box.origin + out.bark.box.extent;
     }
     // A card's far corner is sqrt(0.5^2 + 1) = 1.118 sizes from its stalk.
-    for (const LeafInstance& l : out.leaves) {
+    for (const LeafInstance& packed : out.leaves) {
+        const Leaf l = unpackLeaf(packed, out.leafBox);
         lo = glm::min(lo, l.position - glm::vec3(1.1181f * l.size));
         hi = glm::max(hi, l.position + glm::vec3(1.1181f * l.size));
     }

@@ -28,6 +28,7 @@ struct TreeResult {
     uint32_t predictedVertices = 0;
     uint32_t predictedTubes = 0;
     std::vector<LeafInstance> leaves;
+    VertexBox leafBox; // the leaves' positions' box (LeafInstance::position)
     // The leaves' drawn blade (a sketched tree's SketchLeaves::blade, as floats: 16 half-widths from
     // stalk to tip in card units); empty for the procedural blade.
     std::vector<float> leafBlade;
@@ -83,6 +84,8 @@ private:
     Skeleton grown_;                                     // a sketched tree's grown branches alone
     BarkMesh grownBark_;
     std::vector<LeafInstance> grownLeaves_;
+    VertexBox grownLeafBox_;
+    std::vector<Leaf> placed_; // leaves as placed, before packing
 };
 
 } // namespace growth

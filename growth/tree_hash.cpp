@@ -44,6 +44,7 @@ uint64_t hashTree(const TreeResult& r)
     thread_local std::vector<uint32_t> indices;
     barkIndices(r.bark, indices);
     h = hashBytes(indices.data(), indices.size() * sizeof(uint32_t), h);
+    h = hashBytes(&r.leafBox, sizeof(VertexBox), h);
     h = hashBytes(r.leaves.data(), r.leaves.size() * sizeof(LeafInstance), h);
     if (!r.leafBlade.empty()) // only a drawn blade: trees without one hash as before it existed
         h = hashBytes(r.leafBlade.data(), r.leafBlade.size() * sizeof(float), h);

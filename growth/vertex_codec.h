@@ -4,7 +4,8 @@
 //
 // Precision: a position is at most half a step, extent / 131070 per axis, from the float it encodes
 // (0.15 mm on a 20 m tree); an octahedral snorm16 normal is within 0.035 degrees; a half float has 11
-// significant bits (u around a branch to 1/2048, v along it to 1/1024 of its value).
+// significant bits (u around a branch to 1/2048, v along it to 1/1024 of its value). The leaf's
+// orientation (leaves.h, LeafInstance) is a quaternion in 32 bits, within 0.25 degrees.
 #pragma once
 
 #include <glm/common.hpp>
@@ -12,7 +13,9 @@
 #include <glm/gtc/packing.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -126,5 +129,47 @@ inline void encodeUv(glm::vec2 uv, uint16_t* out)
 }
 
 inline glm::vec2 decodeUv(const uint16_t* in) { return {glm::unpackHalf1x16(in[0]), glm::unpackHalf1x16(in[1])}; }
+
+// A unit quaternion (x, y, z, w) in 32 bits, "smallest three": the largest component's index in the top
+// two bits, made positive (q and -q are the same rotation), and the other three, each within
+// +-1/sqrt(2), in 10 bits each from high to low in index order. Within 0.25 degrees of rotation.
+inline constexpr float kQuaternionRange = 0.70710678f; // 1 / sqrt(2)
+
+inline uint32_t encodeQuaternion(glm::vec4 q)
+{
+    int largest = 0;
+    for (int i = 1; i < 4; ++i)
+        if (std::fabs(q[i]) > std::fabs(q[largest]))
+            largest = i;
+    const float sign = q[largest] < 0 ? -1.0f : 1.0f;
+    uint32_t bits = uint32_t(largest) << 30;
+    int shift = 20;
+    for (int i = 0; i < 4; ++i) {
+        if (i == largest)
+            continue;
+        const float t = clampTo(sign * q[i] * (0.5f / kQuaternionRange) + 0.5f, 0.0f, 1.0f);
+        bits |= uint32_t(t * 1023.0f + 0.5f) << shift;
+        shift -= 10;
+    }
+    return bits;
+}
+
+inline glm::vec4 decodeQuaternion(uint32_t bits)
+{
+    const int largest = int(bits >> 30);
+    glm::vec4 q(0);
+    float sum = 0;
+    int shift = 20;
+    for (int i = 0; i < 4; ++i) {
+        if (i == largest)
+            continue;
+        const float c = (float((bits >> shift) & 1023u) * (2.0f / 1023.0f) - 1.0f) * kQuaternionRange;
+        q[i] = c;
+        sum += c * c;
+        shift -= 10;
+    }
+    q[largest] = std::sqrt(std::max(1.0f - sum, 0.0f));
+    return q;
+}
 
 } // namespace growth

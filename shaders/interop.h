@@ -26,7 +26,7 @@ SYLVA_CONST kBindingMeshes = 6;        // storage MeshInfo[]: per tree mesh, for
 SYLVA_CONST kBindingImpostors = 7;     // combined image sampler: the impostor atlas, one cell per mesh
 SYLVA_CONST kBindingBackdrop = 8;      // combined image sampler: the reference photo (Kim 2013, Fig. 8)
 
-SYLVA_CONST kLeafWords = 9;            // position xyz, size, orientation quaternion xyzw, RGBA8 colour
+SYLVA_CONST kLeafWords = 4;            // engine::LeafCard: unorm16 position xy; z and half size; quaternion; RGBA8 colour
 
 SYLVA_CONST kPassMain = 0;             // push constant `pass`: shade into the colour target
 SYLVA_CONST kPassShadow = 1;           // ... or write depth as seen from the sun
@@ -88,6 +88,8 @@ struct MeshInfo {
     vec4 autumn;           // rgb: the look's autumn leaf colour, linear; w unused
     vec4 vertexOrigin;     // xyz: the bark vertices' box (engine::VertexBox): a position is origin +
     vec4 vertexExtent;     //   its unorm16 xyz (in [0, 1]) times extent; w unused
+    vec4 leafOrigin;       // xyz: the leaves' box (TreeMeshDesc::leafBox), as vertexOrigin and
+    vec4 leafExtent;       //   vertexExtent are the bark's; w unused
 };
 
 // Push constants.

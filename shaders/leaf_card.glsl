@@ -30,6 +30,16 @@ struct LeafCorner {
     uint mesh;   // leafMesh()
 };
 
+// engine::LeafCard's orientation: "smallest three" (growth/vertex_codec.h, decodeQuaternion).
+vec4 decodeQuaternion(uint bits)
+{
+    const float kRange = 0.70710678;
+    uint largest = bits >> 30;
+    vec3 c = (vec3(uvec3(bits >> 20, bits >> 10, bits) & 1023u) * (2.0 / 1023.0) - 1.0) * kRange;
+    float w = sqrt(max(1.0 - dot(c, c), 0.0));
+    return largest == 0u ? vec4(w, c) : largest == 1u ? vec4(c.x, w, c.yz) : largest == 2u ? vec4(c.xy, w, c.z) : vec4(c, w);
+}
+
 // The card trimmed to the blade (leaf_blade.glsl: |x| <= 0.37, y <= 0.97 in card units): a quarter
 // less area than the unit square the leaf's size names, which lavapipe pays for in rasterized blocks.
 const vec2 kCorners[4] = vec2[](vec2(-0.38, 0.0), vec2(0.38, 0.0), vec2(0.38, 0.98), vec2(-0.38, 0.98));
@@ -41,11 +51,12 @@ LeafCorner leafCorner(vec3 toward, bool screenAligned)
     uint leaf = uint(gl_VertexIndex) / 4u;
     vec2 corner = kCorners[uint(gl_VertexIndex) % 4u];
     uint base = leaf * kLeafWords;
-    vec3 position = vec3(uintBitsToFloat(leafWords[base]), uintBitsToFloat(leafWords[base + 1u]),
-                         uintBitsToFloat(leafWords[base + 2u]));
-    float size = uintBitsToFloat(leafWords[base + 3u]);
-    vec4 q = vec4(uintBitsToFloat(leafWords[base + 4u]), uintBitsToFloat(leafWords[base + 5u]),
-                  uintBitsToFloat(leafWords[base + 6u]), uintBitsToFloat(leafWords[base + 7u]));
+    uvec4 words = uvec4(leafWords[base], leafWords[base + 1u], leafWords[base + 2u], leafWords[base + 3u]);
+    uint mesh = leafMesh();
+    vec3 position = meshInfos[mesh].leafOrigin.xyz +
+                    vec3(unpackUnorm2x16(words.x), unpackUnorm2x16(words.y).x) * meshInfos[mesh].leafExtent.xyz;
+    float size = unpackHalf2x16(words.y).y;
+    vec4 q = decodeQuaternion(words.z);
 
     TreeInstance inst = instances[gl_InstanceIndex];
     float scale = inst.positionScale.w;
@@ -79,8 +90,8 @@ LeafCorner leafCorner(vec3 toward, bool screenAligned)
         normal = normalize(mix(blade, toEye, 0.5));
     }
     LeafCorner c;
-    c.mesh = leafMesh();
-    c.hash = leafHash(position);
+    c.mesh = mesh;
+    c.hash = leafHash(words.xyz);
     // A shed leaf (the season, season.glsl) collapses to its stalk's point: no fragments.
     float s = leafShed(c.mesh, c.hash) ? 0.0 : size * scale * inst.params.x * leafSeasonSize(c.mesh);
     c.world = world + (xAxis * corner.x + yAxis * corner.y) * s;
@@ -90,6 +101,6 @@ LeafCorner leafCorner(vec3 toward, bool screenAligned)
         c.world += normal * (flutter * corner.y * s);
     c.normal = normal;
     c.uv = vec2(corner.x + 0.5, 1.0 - corner.y);
-    c.color = unpackUnorm4x8(leafWords[base + 8u]);
+    c.color = unpackUnorm4x8(words.w);
     return c;
 }

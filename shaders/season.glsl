@@ -6,11 +6,10 @@
 
 bool meshEvergreen(uint mesh) { return meshInfos[mesh].look.y > 0.5; }
 
-// A leaf's hash from its tree-local position (not its index: the arena packing and the level's prefix
-// must not change which leaves fall).
-float leafHash(vec3 local)
+// A leaf's hash from its card's first three words, its position, size and orientation as stored (not
+// its index: the arena packing and the level's prefix must not change which leaves fall).
+float leafHash(uvec3 b)
 {
-    uvec3 b = floatBitsToUint(local);
     return hash01(b.x ^ hashUint(b.y ^ hashUint(b.z + 0x5ea5u)));
 }
 

@@ -17,7 +17,7 @@ namespace sketch {
 namespace {
 
 using growth::BarkMesh;
-using growth::LeafInstance;
+using growth::Leaf;
 using growth::Node;
 
 constexpr uint64_t kLeafStream = 0x1eaf5e7c;
@@ -38,7 +38,7 @@ uint64_t leafKey(const SketchLeaves& l, uint64_t seed, uint32_t id)
 
 // Leaf cards along a terminal branch: stratified over its outer 70%, stalks 0.8 rad off the branch
 // toward a random side, blades facing up (as grown trees' leaves), a little size and colour jitter.
-void branchLeaves(const std::vector<Node>& n, const SketchLeaves& params, uint64_t seed, std::vector<LeafInstance>& out)
+void branchLeaves(const std::vector<Node>& n, const SketchLeaves& params, uint64_t seed, std::vector<Leaf>& out)
 {
     out.clear();
     if (n.size() < 2 || params.perBranch <= 0)
@@ -62,7 +62,7 @@ void branchLeaves(const std::vector<Node>& n, const SketchLeaves& params, uint64
         glm::vec3 zGuess = glm::vec3(0, 1, 0) - y.y * y;
         float zl = glm::length(zGuess);
         glm::vec3 z = zl > 1e-4f ? zGuess / zl : growth::detail::perpendicular(y);
-        LeafInstance leaf;
+        Leaf leaf;
         leaf.position = n[j].position + t * (n[j + 1].position - n[j].position);
         leaf.size = float(params.size) * scale;
         leaf.orientation = growth::detail::quatFromBasis(glm::cross(y, z), y, z);
@@ -164,7 +164,7 @@ SketchMeshStats SketchMesher::build(const SketchTree& tree, uint64_t seed, const
     out.bark.box = {};
     for (size_t i = 0; i < n; ++i)
         out.bark.box = unionBox(out.bark.box, chunks[i]->mesh.box); // every chunk's vertices, quantized again in it
-    out.leaves.clear();
+    placed_.clear();
     out.leafBlade.clear();
     if (tree.leaves)
         out.leafBlade.assign(tree.leaves->blade.begin(), tree.leaves->blade.end());
@@ -196,7 +196,7 @@ SketchMeshStats SketchMesher::build(const SketchTree& tree, uint64_t seed, const
             branchLeaves(c.nodes, *tree.leaves, growth::hash64(br.seed, kLeafStream), c.leaves);
             c.leafKey = key;
         }
-        out.leaves.insert(out.leaves.end(), c.leaves.begin(), c.leaves.end());
+        placed_.insert(placed_.end(), c.leaves.begin(), c.leaves.end());
     }
     // Predictions last, flagged in the position's w (growth::kSuggestion).
     const size_t firstVertex = out.bark.vertices.size(), firstTube = out.bark.tubes.size();
@@ -208,10 +208,11 @@ SketchMeshStats SketchMesher::build(const SketchTree& tree, uint64_t seed, const
     out.predictedTubes = uint32_t(out.bark.tubes.size() - firstTube);
     sk.trunkBaseRadius = sk.nodes.empty() ? 0.0f : sk.nodes[0].radius;
     // Bounds from the chunks' and the leaf cards' (a card's far corner is 1.118 sizes from its stalk).
-    for (const LeafInstance& l : out.leaves) {
+    for (const Leaf& l : placed_) {
         lo = glm::min(lo, l.position - glm::vec3(1.1181f * l.size));
         hi = glm::max(hi, l.position + glm::vec3(1.1181f * l.size));
     }
+    out.leafBox = growth::packLeaves(placed_, out.leaves);
     if (lo.x > hi.x)
         lo = hi = glm::vec3(0);
     out.boundsMin = lo;

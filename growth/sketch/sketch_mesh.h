@@ -35,7 +35,7 @@ private:
         std::vector<growth::Node> nodes;
         growth::BarkMesh mesh;
         glm::vec3 lo{0}, hi{0};                   // the mesh's bounds
-        std::vector<growth::LeafInstance> leaves; // valid for leafKey
+        std::vector<growth::Leaf> leaves;         // valid for leafKey
         uint64_t leafKey = 0;                     // 0: none computed
         uint32_t generation = 0;
     };
@@ -46,6 +46,7 @@ private:
     std::vector<std::unique_ptr<Chunk>> byId_;
     growth::BarkMesher mesher_;
     growth::Skeleton one_;
+    std::vector<growth::Leaf> placed_; // the tree's leaves before packing
     uint32_t generation_ = 0;
 };
 

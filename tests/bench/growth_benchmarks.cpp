@@ -44,9 +44,11 @@ void BM_PlaceLeaves(benchmark::State& state)
 {
     TreeSpec spec = benchTree(1);
     Skeleton sk = growSkeleton(spec);
+    std::vector<Leaf> placed;
     std::vector<LeafInstance> leaves;
-    for (auto _ : state) {
-        placeLeaves(sk, spec, leaves);
+    for (auto _ : state) { // placed and packed, as a build does
+        placeLeaves(sk, spec, placed);
+        packLeaves(placed, leaves);
         benchmark::DoNotOptimize(leaves.data());
     }
 }

@@ -23,7 +23,7 @@ std::vector<std::filesystem::path> paperScenes()
 
 TEST(LeafCard, IdentityOrientationSpansTheCardFrame)
 {
-    growth::LeafInstance leaf{{1, 2, 3}, 0.5f, {0, 0, 0, 1}, 0xff00ff00u};
+    growth::Leaf leaf{{1, 2, 3}, 0.5f, {0, 0, 0, 1}, 0xff00ff00u};
     sylva::LeafCard card = sylva::leafCard(leaf);
     EXPECT_EQ(card.corners[0], glm::vec3(0.75f, 2, 3));
     EXPECT_EQ(card.corners[1], glm::vec3(1.25f, 2, 3));
@@ -36,7 +36,7 @@ TEST(LeafCard, RotatedCardKeepsItsShapeAndFacesItsNormal)
 {
     // 90 degrees about +X: the card's +Y (stalk to tip) becomes +Z, its normal -Y.
     const float h = std::sqrt(0.5f);
-    growth::LeafInstance leaf{{0, 0, 0}, 2.0f, {h, 0, 0, h}, 0xffffffffu};
+    growth::Leaf leaf{{0, 0, 0}, 2.0f, {h, 0, 0, h}, 0xffffffffu};
     sylva::LeafCard card = sylva::leafCard(leaf);
     EXPECT_NEAR(glm::distance(card.corners[0], card.corners[1]), 2.0f, 1e-6f);
     EXPECT_NEAR(glm::distance(card.corners[1], card.corners[2]), 2.0f, 1e-6f);

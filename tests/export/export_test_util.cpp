@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <map>
 #include <set>
@@ -68,7 +69,9 @@ uint32_t summerColor(const growth::LeafInstance& leaf)
 {
     const glm::vec3 grown(float(leaf.color & 0xff) / 255.0f, float((leaf.color >> 8) & 0xff) / 255.0f,
                           float((leaf.color >> 16) & 0xff) / 255.0f);
-    const glm::vec3 c = engine::leafSeasonColor(grown, engine::TreeLook::Broadleaf, engine::leafHash(leaf.position),
+    engine::LeafWords words;
+    std::memcpy(words.data(), &leaf, sizeof(words)); // the stored words, as the shader hashes them
+    const glm::vec3 c = engine::leafSeasonColor(grown, engine::TreeLook::Broadleaf, engine::leafHash(words),
                                                 engine::seasonState(1.0f));
     uint32_t packed = 0xff000000u; // opaque: the grown colour's high byte is a variation value
     for (int channel = 0; channel < 3; ++channel)
@@ -89,7 +92,7 @@ std::vector<glm::vec3> leafCorners(const growth::TreeResult& tree)
 {
     std::vector<glm::vec3> corners;
     for (const growth::LeafInstance& leaf : tree.leaves) {
-        sylva::LeafCard card = sylva::leafCard(leaf);
+        sylva::LeafCard card = sylva::leafCard(growth::unpackLeaf(leaf, tree.leafBox));
         corners.insert(corners.end(), card.corners, card.corners + 4);
     }
     return corners;

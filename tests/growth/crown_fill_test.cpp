@@ -70,9 +70,9 @@ Volume upright(float height, float width, float crownStart)
     return v;
 }
 
-CrownFill measure(const Mesh& m, const std::vector<Volume>& volumes, std::span<const LeafInstance> leaves = {}, float pixel = 0.1f)
+CrownFill measure(const Mesh& m, const std::vector<Volume>& volumes, std::vector<Leaf> leaves = {}, float pixel = 0.1f)
 {
-    FillGeometry g{m.vertices, m.indices, leaves, {}, volumes};
+    FillGeometry g{m.vertices, m.indices, std::move(leaves), {}, volumes};
     FillOptions o;
     o.pixel = pixel;
     return measureCrownFill(g, o);
@@ -136,8 +136,8 @@ TEST(CrownFill, ALeafIsMeasuredAsItsBladeTurnedTowardTheEye)
     // 2.18 s (1 - s)(1 - 0.73 s) = 0.3922 m2, and the stalk strip 0.03 * 0.12 = 0.0036 m2. The renderer
     // turns the card about its stalk toward the eye, so every azimuth sees the same area.
     std::vector<Volume> volumes = {upright(4, 2, 0)};
-    LeafInstance leaf{{0, 1, 0}, 1.0f, {0, 0, 0, 1}, 0xffffffffu};
-    CrownFill f = measure(Mesh{}, volumes, std::span<const LeafInstance>(&leaf, 1), 0.01f);
+    Leaf leaf{{0, 1, 0}, 1.0f, {0, 0, 0, 1}, 0xffffffffu};
+    CrownFill f = measure(Mesh{}, volumes, {leaf}, 0.01f);
     for (const ViewFill& v : f.views)
         EXPECT_NEAR(double(v.silhouettePixels) * 1e-4, 0.3958, 0.008) << "azimuth " << v.azimuth;
 }

@@ -140,7 +140,7 @@ std::vector<size_t> shuffledOrder(size_t n, uint64_t seed)
 
 // The pinned hash of the reference tree. It changes only when growth or meshing changes on purpose:
 // then update it in the same commit and say why (docs/growth_model.md: pinned defaults).
-constexpr uint64_t kPinnedOneVolumeHash = 0xa6217210a6f10a61ull; // issue 16: the compact bark vertex (16 bytes)
+constexpr uint64_t kPinnedOneVolumeHash = 0x667a50b51db64222ull; // issue 16: the 16-byte leaf instance
 
 TEST(Determinism, OneVolumeTreeHasThePinnedHash)
 {

@@ -71,10 +71,10 @@ TEST(Leaves, TheLastTwoOrdersCarryLeavesNotOnlyTheTips)
 {
     TreeSpec spec = oneVolumeTree(2);
     Skeleton sk = growSkeleton(spec);
-    std::vector<LeafInstance> leaves;
+    std::vector<Leaf> leaves;
     placeLeaves(sk, spec, leaves);
     size_t onInner = 0;
-    for (const LeafInstance& l : leaves) {
+    for (const Leaf& l : leaves) {
         bool onTerminal = false, onParent = false;
         for (const Branch& b : sk.branches) {
             if (b.nodeCount < 2 || b.level == 0 || distanceTo(sk, b, l.position) > 1e-4f)
@@ -86,7 +86,7 @@ TEST(Leaves, TheLastTwoOrdersCarryLeavesNotOnlyTheTips)
         onInner += !onTerminal && onParent ? 1 : 0;
     }
     EXPECT_GT(onInner, leaves.size() / 10) << "branches with children carry leaves too";
-    for (const LeafInstance& l : leaves)
+    for (const Leaf& l : leaves)
         ASSERT_GT(distanceTo(sk, sk.branches[0], l.position), 1e-3f) << "none on the trunk";
 }
 
@@ -96,14 +96,14 @@ TEST(Leaves, TheCountScalesWithPerBranch)
         TreeSpec spec = oneVolumeTree(2);
         spec.volumes[0].params.leaves.perBranch = perBranch;
         Skeleton sk = growSkeleton(spec);
-        std::vector<LeafInstance> leaves;
+        std::vector<Leaf> leaves;
         placeLeaves(sk, spec, leaves);
         const double perTerminal = double(leaves.size()) / double(terminalBranches(sk));
         EXPECT_NEAR(perTerminal / perBranch, kLeafGain, 0.15) << perBranch;
     }
     TreeSpec none = oneVolumeTree(2);
     none.volumes[0].params.leaves.perBranch = 0;
-    std::vector<LeafInstance> leaves;
+    std::vector<Leaf> leaves;
     placeLeaves(growSkeleton(none), none, leaves);
     EXPECT_TRUE(leaves.empty());
 }
@@ -114,12 +114,12 @@ TEST(Leaves, SizesShrinkTowardTheTip)
     lp.perBranch = 40;
     lp.size = 0.1f;
     const TreeSpec spec = oneBranchSpec(lp);
-    std::vector<LeafInstance> leaves;
+    std::vector<Leaf> leaves;
     placeLeaves(oneBranchSkeleton(), spec, leaves);
     ASSERT_NEAR(double(leaves.size()), kLeafGain * 40, 2.0);
     double inner = 0, outer = 0;
     int innerCount = 0, outerCount = 0;
-    for (const LeafInstance& l : leaves) {
+    for (const Leaf& l : leaves) {
         ASSERT_NEAR(l.position.y, 3.0f, 1e-5f);
         ASSERT_GE(l.position.x, 0.1f * 2.0f - 1e-4f) << "the leafy part is the outer 90%";
         ASSERT_GE(l.size, 0.1f * 0.8f * 0.9f - 1e-6f);
@@ -139,11 +139,11 @@ TEST(Leaves, OppositeLeavesComeInPairsTurnedByTheDivergence)
     lp.perNode = 2;
     lp.divergence = 3.14159265f / 2; // decussate
     const TreeSpec spec = oneBranchSpec(lp);
-    std::vector<LeafInstance> leaves;
+    std::vector<Leaf> leaves;
     placeLeaves(oneBranchSkeleton(), spec, leaves);
     ASSERT_EQ(leaves.size() % 2, 0u);
     ASSERT_GE(leaves.size(), 20u);
-    auto stalk = [](const LeafInstance& l) {
+    auto stalk = [](const Leaf& l) {
         glm::quat q(l.orientation.w, l.orientation.x, l.orientation.y, l.orientation.z);
         glm::vec3 y = q * glm::vec3(0, 1, 0);
         return glm::normalize(glm::vec2(y.y, y.z)); // around the branch (+x)
@@ -159,7 +159,7 @@ TEST(Leaves, EachLeafCarriesItsOwnVariationValue)
 {
     TreeSpec spec = oneVolumeTree(4);
     Skeleton sk = growSkeleton(spec);
-    std::vector<LeafInstance> a, b;
+    std::vector<Leaf> a, b;
     placeLeaves(sk, spec, a);
     placeLeaves(sk, spec, b);
     ASSERT_EQ(a.size(), b.size());
@@ -177,11 +177,11 @@ TEST(Leaves, OrientationsAreUnitAndTiltTheStalkFromTheBranch)
 {
     TreeSpec spec = oneVolumeTree(4);
     Skeleton sk = growSkeleton(spec);
-    std::vector<LeafInstance> leaves;
+    std::vector<Leaf> leaves;
     placeLeaves(sk, spec, leaves);
     ASSERT_FALSE(leaves.empty());
     size_t upward = 0;
-    for (const LeafInstance& l : leaves) {
+    for (const Leaf& l : leaves) {
         glm::quat q(l.orientation.w, l.orientation.x, l.orientation.y, l.orientation.z);
         ASSERT_NEAR(glm::length(l.orientation), 1.0f, 1e-4f);
         glm::vec3 y = q * glm::vec3(0, 1, 0);
@@ -201,11 +201,11 @@ TEST(Leaves, ColourAndSizeComeFromTheVolume)
     spec.volumes[0].params.leaves.colorJitter = 0;
     spec.volumes[0].params.leaves.size = 0.5f;
     Skeleton sk = growSkeleton(spec);
-    std::vector<LeafInstance> leaves;
+    std::vector<Leaf> leaves;
     placeLeaves(sk, spec, leaves);
     ASSERT_FALSE(leaves.empty());
     bool innerDarker = false;
-    for (const LeafInstance& l : leaves) {
+    for (const Leaf& l : leaves) {
         // Red at full brightness on the wall, down to 0.55 of it on the axis (baked occlusion).
         uint32_t red = l.color & 0xff;
         ASSERT_EQ(l.color & 0x00ffff00u, 0u) << "green and blue stay 0; the high byte is the variation";

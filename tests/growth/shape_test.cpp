@@ -159,14 +159,15 @@ TEST(Shape, ADefaultTreeHasAFewHundredBranchesAndThousandsOfLeaves)
     // toward the tips, +-10%).
     size_t outside = 0;
     float lowest = v.height, highest = 0;
-    for (const LeafInstance& leaf : tree.leaves) {
+    for (const LeafInstance& packed : tree.leaves) {
+        const Leaf leaf = unpackLeaf(packed, tree.leafBox);
         ASSERT_TRUE(contains(v, leaf.position, 1.0f)) << "a leaf far outside its volume";
         outside += contains(v, leaf.position, 0.1f) ? 0 : 1;
         AxialCoords c = axialCoords(v, leaf.position);
         lowest = std::min(lowest, c.s * v.height);
         highest = std::max(highest, c.s * v.height);
-        ASSERT_GE(leaf.size, 0.72f * lp.size - 1e-6f);
-        ASSERT_LE(leaf.size, 1.32f * lp.size + 1e-6f);
+        ASSERT_GE(leaf.size, 0.72f * lp.size * (1 - 1e-3f)); // half floats: 11 significant bits
+        ASSERT_LE(leaf.size, 1.32f * lp.size * (1 + 1e-3f));
         for (int k = 0; k < 3; ++k) {
             ASSERT_GE(leaf.position[k], tree.boundsMin[k]);
             ASSERT_LE(leaf.position[k], tree.boundsMax[k]);

@@ -115,3 +115,86 @@ TEST(VertexCodec, AGrownTreesBarkIsWithinAFifthOfAMillimetre)
     EXPECT_LT(worst * 1000.0f, 0.2f);
     std::printf("bark positions in a %.1f x %.1f x %.1f m box: at most %.3f mm off\n", e.x, e.y, e.z, worst * 1000.0f);
 }
+
+namespace {
+
+// The rotation angle between two unit quaternions (q and -q are the same rotation).
+float rotationDegrees(glm::vec4 a, glm::vec4 b)
+{
+    const float d = std::fabs(glm::dot(glm::normalize(a), glm::normalize(b)));
+    return 2.0f * std::acos(std::fmin(d, 1.0f)) * kDegrees;
+}
+
+} // namespace
+
+TEST(VertexCodec, QuaternionsInThirtyTwoBitsAreWithinAQuarterOfADegree)
+{
+    Pcg32 rng(21);
+    float worst = 0, worstNorm = 0;
+    auto check = [&](glm::vec4 q) {
+        const glm::vec4 d = decodeQuaternion(encodeQuaternion(q));
+        worstNorm = std::fmax(worstNorm, std::fabs(glm::length(d) - 1.0f));
+        worst = std::fmax(worst, rotationDegrees(q, d));
+    };
+    // The axes, both signs (the largest component's sign is dropped), and ties between components.
+    for (int i = 0; i < 4; ++i)
+        for (float s : {1.0f, -1.0f}) {
+            glm::vec4 q(0);
+            q[i] = s;
+            check(q);
+        }
+    check(glm::vec4(0.5f));
+    check(glm::normalize(glm::vec4(1, -1, 0, 0)));
+    for (int i = 0; i < 100000; ++i) {
+        glm::vec4 q(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+        if (glm::length(q) > 1e-3f)
+            check(glm::normalize(q));
+    }
+    EXPECT_LT(worst, 0.25f);
+    EXPECT_LT(worstNorm, 2e-3f);
+    std::printf("smallest-three quaternions in 32 bits: at most %.4f degrees off, |q| within %.5f of 1\n", worst,
+                worstNorm);
+}
+
+TEST(VertexCodec, AGrownTreesLeavesAreWithinAFifthOfAMillimetreAndAQuarterDegree)
+{
+    // The placed leaves against the stored ones, on the 9 m two-volume tree.
+    const TreeSpec spec = growth::testing::twoVolumeTree(11);
+    TreeResult r;
+    TreeBuilder().build(spec, r);
+    std::vector<Leaf> placed;
+    placeLeaves(r.skeleton, spec, placed);
+    ASSERT_EQ(placed.size(), r.leaves.size());
+    ASSERT_GT(placed.size(), 1000u);
+    float worstPosition = 0, worstSize = 0, worstTurn = 0;
+    for (size_t i = 0; i < placed.size(); ++i) {
+        const Leaf l = unpackLeaf(r.leaves[i], r.leafBox);
+        worstPosition = std::fmax(worstPosition, glm::length(l.position - placed[i].position));
+        worstSize = std::fmax(worstSize, std::fabs(l.size - placed[i].size) / placed[i].size);
+        worstTurn = std::fmax(worstTurn, rotationDegrees(l.orientation, placed[i].orientation));
+        ASSERT_EQ(l.color, placed[i].color);
+    }
+    const glm::vec3 e = r.leafBox.extent;
+    EXPECT_LE(worstPosition, 0.5f * glm::length(e) / 65535.0f + 1e-5f);
+    EXPECT_LT(worstPosition * 1000.0f, 0.2f);
+    EXPECT_LE(worstSize, 1.0f / 2048.0f);
+    EXPECT_LT(worstTurn, 0.25f);
+    std::printf("%zu leaves in a %.1f x %.1f x %.1f m box: positions at most %.3f mm off, sizes %.5f of "
+                "theirs, orientations %.4f degrees\n",
+                placed.size(), e.x, e.y, e.z, worstPosition * 1000.0f, worstSize, worstTurn);
+}
+
+TEST(VertexCodec, LeavesQuantizedAgainInAWiderBoxMoveAtMostAStep)
+{
+    std::vector<Leaf> leaves;
+    Pcg32 rng(4);
+    for (int i = 0; i < 1000; ++i)
+        leaves.push_back({{rng.uniform(-1, 2), rng.uniform(3, 9), rng.uniform(0, 1)}, 0.1f, {0, 0, 0, 1}, 0xff00ff00u});
+    std::vector<LeafInstance> packed;
+    const VertexBox box = packLeaves(leaves, packed);
+    const VertexBox wider = boxOf({-4, 0, -2}, {5, 12, 3});
+    reboxLeaves(packed, box, wider);
+    const float step = glm::length(wider.extent) / 65535.0f;
+    for (size_t i = 0; i < leaves.size(); ++i)
+        ASSERT_LE(glm::length(unpackLeaf(packed[i], wider).position - leaves[i].position), step);
+}

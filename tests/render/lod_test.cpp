@@ -4,6 +4,7 @@
 #include "growth/tree_builder.h"
 #include "tests/growth/test_trees.h"
 
+#include <glm/gtc/packing.hpp>
 #include <gtest/gtest.h>
 #include <glm/common.hpp>
 
@@ -117,22 +118,22 @@ TEST(LeafHelpers, SpreadVisitsEveryLeafOnceAndMeanSizeAverages)
     std::vector<engine::LeafCard> leaves(1000);
     for (size_t i = 0; i < leaves.size(); ++i) {
         leaves[i] = {};
-        leaves[i].position = glm::vec3(float(i), 0, 0);
-        leaves[i].size = i % 2 ? 0.1f : 0.3f;
+        leaves[i].position[0] = uint16_t(i);
+        leaves[i].size = glm::packHalf1x16(i % 2 ? 0.1f : 0.3f);
     }
     std::vector<engine::LeafCard> spread(leaves.size());
     engine::spreadLeaves(leaves, spread.data());
     std::vector<int> seen(leaves.size(), 0);
     for (const engine::LeafCard& l : spread)
-        seen[size_t(l.position.x)]++;
+        seen[l.position[0]]++;
     for (int n : seen)
         EXPECT_EQ(n, 1);
     // A prefix (what a thinned level draws) spans the whole tree, not its first branches.
-    float maxInPrefix = 0;
+    uint16_t maxInPrefix = 0;
     for (size_t i = 0; i < 100; ++i)
-        maxInPrefix = std::max(maxInPrefix, spread[i].position.x);
-    EXPECT_GT(maxInPrefix, 900.0f);
-    EXPECT_FLOAT_EQ(engine::meanLeafSize(leaves), 0.2f);
+        maxInPrefix = std::max(maxInPrefix, spread[i].position[0]);
+    EXPECT_GT(maxInPrefix, 900);
+    EXPECT_NEAR(engine::meanLeafSize(leaves), 0.2f, 5e-4f); // half floats
     EXPECT_EQ(engine::meanLeafSize({}), 0.0f);
 }
 

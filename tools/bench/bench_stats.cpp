@@ -33,6 +33,7 @@ PhaseSeconds timePhases(std::span<const growth::TreeSpec> specs, std::span<const
 {
     growth::TreeBuilder builder;
     growth::BarkMesh mesh;
+    std::vector<growth::Leaf> placed;
     std::vector<growth::LeafInstance> leaves;
     std::vector<double> growRuns, meshRuns, leafRuns;
     for (int run = 0; run < runs; ++run) {
@@ -47,8 +48,10 @@ PhaseSeconds timePhases(std::span<const growth::TreeSpec> specs, std::span<const
             builder.mesher().mesh(r.skeleton, {}, mesh);
         meshRuns.push_back(secondsSince(start));
         start = BenchClock::now();
-        for (size_t i = 0; i < results.size(); ++i)
-            growth::placeLeaves(results[i].skeleton, specs[i], leaves);
+        for (size_t i = 0; i < results.size(); ++i) { // placed and packed, as a build does
+            growth::placeLeaves(results[i].skeleton, specs[i], placed);
+            growth::packLeaves(placed, leaves);
+        }
         leafRuns.push_back(secondsSince(start));
     }
     return {median(growRuns), median(meshRuns), median(leafRuns)};

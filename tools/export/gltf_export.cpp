@@ -125,9 +125,12 @@ public:
             uvs_.clear();
             colors_.clear();
             indices_.clear();
-            for (const growth::LeafInstance& leaf : tree.leaves) {
+            for (const growth::LeafInstance& packed : tree.leaves) {
                 // The season as the renderer draws it (shaders/season.glsl): shed leaves are left out.
-                const float hash = engine::leafHash(leaf.position);
+                engine::LeafWords words;
+                std::memcpy(words.data(), &packed, sizeof(words));
+                const float hash = engine::leafHash(words);
+                const growth::Leaf leaf = growth::unpackLeaf(packed, tree.leafBox);
                 if (engine::leafShed(t.look, hash, season_))
                     continue;
                 const uint8_t color[4] = {seasonChannel(leaf.color, 0, t.look, hash), seasonChannel(leaf.color, 1, t.look, hash),
@@ -378,7 +381,7 @@ ExportResult failed(std::string error)
 
 } // namespace
 
-LeafCard leafCard(const growth::LeafInstance& leaf)
+LeafCard leafCard(const growth::Leaf& leaf)
 {
     const glm::vec3 axisX = rotate(leaf.orientation, {1, 0, 0});
     const glm::vec3 axisY = rotate(leaf.orientation, {0, 1, 0});

@@ -108,7 +108,7 @@ struct LeafCard {
     glm::vec3 corners[4];
     glm::vec3 normal;
 };
-LeafCard leafCard(const growth::LeafInstance& leaf);
+LeafCard leafCard(const growth::Leaf& leaf);
 inline constexpr float kLeafCardUv[4][2] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
 
 // The export input for a grown scene: one template per grown result (named after its species

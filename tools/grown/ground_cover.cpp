@@ -2,6 +2,8 @@
 
 #include "growth/rng.h"
 
+#include <glm/gtc/packing.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -20,8 +22,10 @@ std::vector<scene::CanopyDisc> canopyDiscs(const GrownScene& grown)
     std::vector<scene::CanopyDisc> discs;
     std::vector<double> leafArea(grown.results.size(), 0.0);
     for (size_t r = 0; r < grown.results.size(); ++r)
-        for (const growth::LeafInstance& l : grown.results[r].leaves)
-            leafArea[r] += kBladeShare * double(l.size) * double(l.size);
+        for (const growth::LeafInstance& l : grown.results[r].leaves) {
+            const double size = glm::unpackHalf1x16(l.size);
+            leafArea[r] += kBladeShare * size * size;
+        }
     for (size_t i = 0; i < grown.trees.size(); ++i) {
         const scene::ExpandedTree& t = grown.trees[i];
         const growth::TreeResult& r = grown.results[grown.resultOfTree[i]];

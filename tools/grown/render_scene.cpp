@@ -22,6 +22,7 @@ static_assert(offsetof(growth::BarkVertex, normal) == offsetof(engine::TreeVerte
 static_assert(offsetof(growth::BarkVertex, uv) == offsetof(engine::TreeVertex, uv));
 static_assert(growth::kSuggestion == engine::kSuggestionVertex);
 static_assert(sizeof(growth::LeafInstance) == sizeof(engine::LeafCard));
+static_assert(offsetof(growth::LeafInstance, size) == offsetof(engine::LeafCard, size));
 static_assert(offsetof(growth::LeafInstance, orientation) == offsetof(engine::LeafCard, orientation));
 static_assert(offsetof(growth::LeafInstance, color) == offsetof(engine::LeafCard, color));
 
@@ -53,6 +54,7 @@ engine::TreeMeshDesc meshDesc(const growth::TreeResult& r, engine::TreeLook look
     m.writeIndices = [bark](uint32_t* out) { growth::writeBarkIndices(bark->tubes, out); };
     m.impliedIndexCount = r.bark.indexCount();
     m.leaves = {reinterpret_cast<const engine::LeafCard*>(r.leaves.data()), r.leaves.size()};
+    m.leafBox = {r.leafBox.origin, r.leafBox.extent};
     if (r.leafBlade.size() == engine::kLeafBladeStations) // a sketched tree's drawn leaf shape
         m.leafBlade = r.leafBlade;
     m.boundsMin = r.boundsMin;

@@ -1,5 +1,6 @@
 #include "grown/tuft_mesh.h"
 
+#include "growth/leaves.h"
 #include "growth/rng.h"
 #include "growth/vertex_codec.h"
 
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace sylva {
 namespace {
@@ -47,7 +49,7 @@ glm::vec3 tint(const scene::UnderstoryLayer& l, growth::Pcg32& rng, float depth)
 // Bounds of the cards as the renderer may turn them about their stalks (any horizontal direction),
 // `halfWidth` the blade's widest half-width in card units: tight bounds make a tight impostor card,
 // and an impostor's empty pixels cost lavapipe as much as its full ones.
-void addCardBounds(TuftMesh& m, const engine::LeafCard& c, glm::vec3 stalk, float halfWidth)
+void addCardBounds(TuftMesh& m, const growth::Leaf& c, glm::vec3 stalk, float halfWidth)
 {
     glm::vec3 tip = c.position + stalk * (0.98f * c.size);
     glm::vec3 side(halfWidth * c.size, 0, halfWidth * c.size);
@@ -55,9 +57,21 @@ void addCardBounds(TuftMesh& m, const engine::LeafCard& c, glm::vec3 stalk, floa
     m.boundsMax = glm::max(m.boundsMax, glm::max(c.position, tip) + side);
 }
 
+// The cards as the renderer's compact ones (growth's LeafInstance has LeafCard's layout), in their own box.
+void packCards(TuftMesh& m, const std::vector<growth::Leaf>& cards)
+{
+    std::vector<growth::LeafInstance> packed;
+    const growth::VertexBox box = growth::packLeaves(cards, packed);
+    static_assert(sizeof(growth::LeafInstance) == sizeof(engine::LeafCard));
+    m.leafBox = {box.origin, box.extent};
+    m.leaves.resize(packed.size());
+    std::memcpy(m.leaves.data(), packed.data(), packed.size() * sizeof(engine::LeafCard));
+}
+
 TuftMesh grassTuft(const scene::UnderstoryLayer& l, growth::Pcg32& rng, float height)
 {
     TuftMesh m;
+    std::vector<growth::Leaf> cards;
     // A grass blade: about a sixteenth of its length wide at the base, tapering to a point.
     for (size_t i = 0; i < engine::kLeafBladeStations; ++i) {
         float t = (float(i) + 0.5f) / float(engine::kLeafBladeStations);
@@ -73,14 +87,15 @@ TuftMesh grassTuft(const scene::UnderstoryLayer& l, growth::Pcg32& rng, float he
         float turn = around + rng.uniform(-0.6f, 0.6f);
         glm::vec3 stalk(std::sin(lean) * std::cos(turn), std::cos(lean), std::sin(lean) * std::sin(turn));
         float length = height * rng.uniform(0.55f, 1.0f) / std::cos(lean);
-        engine::LeafCard c{};
+        growth::Leaf c{};
         c.size = length / kBladeSpan;
         c.position = base - stalk * (kBladeStart * c.size);
         c.orientation = cardOrientation(stalk, glm::vec3(std::cos(around), 0, std::sin(around)));
         c.color = packColor(tint(l, rng, 0.8f + 0.2f * out / std::max(radius, 1e-3f)));
-        m.leaves.push_back(c);
+        cards.push_back(c);
         addCardBounds(m, c, stalk, m.leafBlade[0]);
     }
+    packCards(m, cards);
     return m;
 }
 
@@ -148,6 +163,7 @@ TuftMesh shrubTuft(const scene::UnderstoryLayer& l, growth::Pcg32& rng, float he
         addStem(m, stems, base, base + dir * (height * rng.uniform(0.5f, 0.7f)), 0.012f * height + 0.004f);
     }
     encodeStems(m, stems);
+    std::vector<growth::Leaf> cards;
     // Leaves in a dome: near its surface, denser at the top, the inner ones darker (self-shadowed).
     const glm::vec3 centre(0, 0.5f * height, 0), half(radius, 0.5f * height, radius);
     for (int i = 0; i < kShrubLeaves; ++i) {
@@ -157,14 +173,15 @@ TuftMesh shrubTuft(const scene::UnderstoryLayer& l, growth::Pcg32& rng, float he
         d = glm::normalize(d);
         float depth = rng.uniform(0.65f, 1.0f);
         glm::vec3 stalk = glm::normalize(d + glm::vec3(rng.uniform(-0.5f, 0.5f), 0.6f, rng.uniform(-0.5f, 0.5f)));
-        engine::LeafCard c{};
+        growth::Leaf c{};
         c.size = 0.11f * height + 0.02f;
         c.position = centre + d * half * depth - stalk * (0.3f * c.size);
         c.orientation = cardOrientation(stalk, d);
         c.color = packColor(tint(l, rng, 0.55f + 0.45f * depth));
-        m.leaves.push_back(c);
+        cards.push_back(c);
         addCardBounds(m, c, stalk, 0.38f);
     }
+    packCards(m, cards);
     return m;
 }
 

@@ -18,11 +18,12 @@ struct TuftMesh {
     engine::VertexBox vertexBox;
     std::vector<uint32_t> indices;
     std::vector<engine::LeafCard> leaves;
+    engine::VertexBox leafBox;
     std::vector<float> leafBlade;             // kLeafBladeStations half-widths, or empty: the leaf blade
     glm::vec3 boundsMin{0}, boundsMax{0};
     float height = 1;                         // metres: the height an instance of scale 1 has
 
-    engine::TreeMeshDesc desc() const { return {vertices, vertexBox, indices, leaves, leafBlade, boundsMin, boundsMax}; }
+    engine::TreeMeshDesc desc() const { return {vertices, vertexBox, indices, leaves, leafBox, leafBlade, boundsMin, boundsMax}; }
 };
 
 TuftMesh makeTuftMesh(const scene::UnderstoryLayer& layer, uint64_t seed);
