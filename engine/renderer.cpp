@@ -482,10 +482,11 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
         leafCount += meshes[m].leaves.size();
         maxLeaves = std::max(maxLeaves, meshes[m].leaves.size());
     }
-    // The leaf quads' indices, after the bark's: room for regrown trees twice the largest one's leaves.
+    // The leaf quads' and triangles' indices, after the bark's: room for regrown trees twice the largest
+    // one's leaves.
     quadFirstIndex_ = uint32_t(indexCount);
     quadCapacity_ = uint32_t(std::max<size_t>(2 * maxLeaves, 4096));
-    const size_t totalIndices = indexCount + 6 * size_t(quadCapacity_);
+    const size_t totalIndices = indexCount + kLeafListIndices * size_t(quadCapacity_);
     std::vector<shader::MeshInfo> infos(std::max<size_t>(meshes.size(), 1));
     replaceArenas(vertexCount * sizeof(TreeVertex), totalIndices * sizeof(uint32_t), leafCount * sizeof(LeafCard),
                   infos.size());
@@ -519,10 +520,14 @@ void Renderer::setTreeMeshes(std::span<const TreeMeshDesc> treeMeshes)
     }
 
     assert(i == quadFirstIndex_);
+    uint32_t* quads = indices + quadFirstIndex_;
+    uint32_t* triangles = quads + 6 * size_t(quadCapacity_);
     for (uint32_t k = 0; k < quadCapacity_; ++k) {
         const uint32_t corner[6] = {0, 1, 2, 0, 2, 3};
         for (uint32_t c = 0; c < 6; ++c)
-            indices[quadFirstIndex_ + 6 * k + c] = 4 * k + corner[c];
+            quads[6 * k + c] = 4 * k + corner[c];
+        for (uint32_t c = 0; c < 3; ++c)
+            triangles[3 * k + c] = 4 * k + c;
     }
 
     // Impostor atlas: one cell per mesh, as many as fit in an 8192-pixel square.

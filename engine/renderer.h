@@ -277,8 +277,11 @@ private:
 
     Buffer barkVertices_, barkIndices_, leafCards_, meshInfos_;
     size_t vertexUsed_ = 0, indexUsed_ = 0, leafUsed_ = 0; // elements; capacities are the buffers' sizes
-    // Leaf quads are indexed (four vertex-shader runs a leaf, not six): quadCapacity_ leaves' worth of
-    // indices 4k, 4k+1, 4k+2, 4k, 4k+2, 4k+3 at quadFirstIndex_ of the bark index arena.
+    // Leaf cards are indexed, four vertices a leaf: quadCapacity_ leaves' worth of quads (indices 4k,
+    // 4k+1, 4k+2, 4k, 4k+2, 4k+3) at quadFirstIndex_ of the bark index arena, for drawn blades, and then
+    // as many triangles (4k, 4k+1, 4k+2: the fourth vertex is never run) for the looks' blades
+    // (shaders/leaf_card.glsl says why).
+    static constexpr size_t kLeafListIndices = 6 + 3; // per leaf of quadCapacity_
     uint32_t quadFirstIndex_ = 0, quadCapacity_ = 0;
     std::vector<PendingUpload> pendingUploads_;
     std::vector<RetiredArena> retiredArenas_;

@@ -39,7 +39,7 @@ void Renderer::growArenas(size_t needVertices, size_t needIndices, size_t needLe
             r.firstIndex[level] = uint32_t(at + (r.firstIndex[level] - first));
         r.firstLeaf = uint32_t(leaves.move(r.firstLeaf, r.leafCount[0], sizeof(LeafCard)));
     }
-    quadFirstIndex_ = uint32_t(indices.move(quadFirstIndex_, 6 * size_t(quadCapacity_), sizeof(uint32_t)));
+    quadFirstIndex_ = uint32_t(indices.move(quadFirstIndex_, kLeafListIndices * size_t(quadCapacity_), sizeof(uint32_t)));
 
     struct Arena {
         Buffer& buffer;

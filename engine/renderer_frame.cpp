@@ -70,8 +70,11 @@ VkDrawIndexedIndirectCommand Renderer::leafCommand(const MeshRange& r, uint32_t 
                                                    uint32_t firstInstance) const
 {
     // The first `leaves` of the mesh's (spread) leaves. Four vertices a leaf (gl_VertexIndex / 4 is the
-    // leaf), six indices from the shared quad list.
-    return {6 * leaves, instances, quadFirstIndex_, int32_t(4 * r.firstLeaf), firstInstance};
+    // leaf): a drawn blade's quad, six indices from the shared quad list; a look's blade one triangle,
+    // three from the triangle list after it.
+    if (r.hasLeafBlade)
+        return {6 * leaves, instances, quadFirstIndex_, int32_t(4 * r.firstLeaf), firstInstance};
+    return {3 * leaves, instances, quadFirstIndex_ + 6 * quadCapacity_, int32_t(4 * r.firstLeaf), firstInstance};
 }
 
 void Renderer::buildShadowDraws(uint32_t slot)

@@ -42,17 +42,24 @@ vec4 decodeQuaternion(uint bits)
 
 // The card trimmed to the blade (leaf_blade.glsl: |x| <= 0.37, y <= 0.97 in card units): a quarter
 // less area than the unit square the leaf's size names, which lavapipe pays for in rasterized blocks.
+// A drawn blade (a sketch's, a grass blade) may be that wide anywhere along it and keeps this quad.
 const vec2 kCorners[4] = vec2[](vec2(-0.38, 0.0), vec2(0.38, 0.0), vec2(0.38, 0.98), vec2(-0.38, 0.98));
+// The looks' blades (broadleaf, birch, poplar, a conifer's spray, and the stalk) all fit one triangle
+// of the quad's area, the smallest with its base at the stalk's end: half the triangles and three
+// quarters of the vertices for lavapipe to set up, which cost it more than the blade's pixels
+// (docs/renderer.md, "Leaves"). The fourth vertex is never run (the triangle list skips it).
+const vec2 kTriangleCorners[3] = vec2[](vec2(-0.665, 0.0), vec2(0.665, 0.0), vec2(0.0, 1.15));
 
 // The corner of this vertex, the card turned toward `toward` (the eye, or the sun for shadows)
 // as the leaf mode says; `screenAligned` allows the camera-facing mode.
 LeafCorner leafCorner(vec3 toward, bool screenAligned)
 {
     uint leaf = uint(gl_VertexIndex) / 4u;
-    vec2 corner = kCorners[uint(gl_VertexIndex) % 4u];
+    uint mesh = leafMesh();
+    uint k = uint(gl_VertexIndex) % 4u;
+    vec2 corner = meshInfos[mesh].boundsMax.w > 0.5 ? kCorners[k] : kTriangleCorners[min(k, 2u)];
     uint base = leaf * kLeafWords;
     uvec4 words = uvec4(leafWords[base], leafWords[base + 1u], leafWords[base + 2u], leafWords[base + 3u]);
-    uint mesh = leafMesh();
     vec3 position = meshInfos[mesh].leafOrigin.xyz +
                     vec3(unpackUnorm2x16(words.x), unpackUnorm2x16(words.y).x) * meshInfos[mesh].leafExtent.xyz;
     float size = unpackHalf2x16(words.y).y;
