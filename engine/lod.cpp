@@ -37,12 +37,17 @@ const std::vector<glm::vec3>& decodedPositions(const TreeMeshDesc& mesh)
 
 SimplifiedBark simplifiedBark(const TreeMeshDesc& mesh)
 {
+    SimplifiedBark out;
+    if (mesh.writeLevel) { // implied by the caller: nothing to simplify
+        mesh.writeLevel(kNearBarkError, out.near);
+        mesh.writeLevel(kReducedBarkError, out.reduced);
+        return out;
+    }
     // The reduced level from the near one: the same bound (errors are measured against the original
     // positions, which both keep), a smaller input.
     const std::vector<glm::vec3>& positions = decodedPositions(mesh);
     thread_local std::vector<uint32_t> scratch;
     const std::span<const uint32_t> indices = mesh.triangleList(scratch);
-    SimplifiedBark out;
     out.near = simplifyBark(positions, indices, 0.0f, kNearBarkError);
     out.reduced = simplifyBark(positions, out.near, 0.0f, kReducedBarkError);
     return out;
@@ -71,6 +76,8 @@ constexpr float kQuickGridError = kReducedBarkError * 0.8f;
 
 SimplifiedBark quickSimplifiedBark(const TreeMeshDesc& mesh)
 {
+    if (mesh.writeLevel) // implied levels are as quick as it gets, and keep their near level
+        return simplifiedBark(mesh);
     SimplifiedBark out;
     if (mesh.indexCount() == 0 || mesh.vertices.empty())
         return out;

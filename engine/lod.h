@@ -19,6 +19,8 @@ std::vector<uint32_t> simplifyBark(std::span<const glm::vec3> positions, std::sp
 // expects: `near` within kNearBarkError of the tree's size (a third to a half of the triangles; the
 // mesher's rings along smooth branches and around thin ones are what goes), drawn at level 0 instead
 // of the full mesh while that error is under two pixels; `reduced` within kReducedBarkError, level 1's.
+// A mesh that implies its levels (TreeMeshDesc::writeLevel: a grown tree's tube grids) gets those;
+// any other is simplified by meshoptimizer, the reduced level from the near one.
 constexpr float kNearBarkError = 0.001f;
 constexpr float kReducedBarkError = 0.005f;
 struct SimplifiedBark {
@@ -26,10 +28,11 @@ struct SimplifiedBark {
 };
 SimplifiedBark simplifiedBark(const TreeMeshDesc& mesh);
 
-// The same for a tree regrown during an edit, in a fifth of the time (about 1 ms for 20,000
-// triangles, where simplifiedBark takes 5): no near level (the renderer draws the full mesh
-// instead, the better one) and the reduced level from meshoptimizer's sloppy simplifier, which
-// clusters vertices without keeping topology (a fifth more triangles for the same error).
+// The same for a tree regrown during an edit. Implied levels are quick already: simplifiedBark's.
+// Otherwise in a fifth of the time (about 1 ms for 20,000 triangles, where meshoptimizer's simplifier
+// takes 5): no near level (the renderer draws the full mesh instead, the better one) and the reduced
+// level from meshoptimizer's sloppy simplifier, which clusters vertices without keeping topology (a
+// fifth more triangles for the same error).
 SimplifiedBark quickSimplifiedBark(const TreeMeshDesc& mesh);
 
 // Writes `leaves` into `out` in an order where every prefix is spread over the whole tree (a fixed

@@ -88,6 +88,10 @@ struct TreeMeshDesc {
     // its index arena and into scratch for the simplifier, so no caller holds a list of its own.
     std::function<void(uint32_t*)> writeIndices{};
     size_t impliedIndexCount = 0;
+    // And, when set, its coarser levels implied too (a grown tree's tube grids): writeLevel(error, out)
+    // writes the triangle list within `error` (a fraction of the mesh's largest extent) into out, which
+    // the renderer takes instead of simplifying (lod.h).
+    std::function<void(float, std::vector<uint32_t>&)> writeLevel{};
 
     size_t indexCount() const { return writeIndices ? impliedIndexCount : indices.size(); }
     // The triangle list: `indices`, or the implied one written into `scratch`.

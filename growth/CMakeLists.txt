@@ -9,6 +9,7 @@ add_library(sylva_growth STATIC
   pipe_model.cpp
   branch_form.cpp
   leaves.cpp
+  bark_levels.cpp
   bark_mesher.cpp
   tree_builder.cpp
   tree_hash.cpp

@@ -4,6 +4,7 @@ add_executable(growth_tests
   two_line_test.cpp
   grower_test.cpp
   shape_test.cpp
+  bark_levels_test.cpp
   bark_mesher_test.cpp
   vertex_codec_test.cpp
   leaves_test.cpp

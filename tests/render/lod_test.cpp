@@ -1,6 +1,7 @@
 // Level-of-detail geometry (engine/lod.h) on a grown tree: simplified bark levels and leaf helpers.
 // No device needed, so these also run under the sanitizers.
 #include "engine/lod.h"
+#include "growth/bark_levels.h"
 #include "growth/tree_builder.h"
 #include "tests/growth/test_trees.h"
 
@@ -93,6 +94,24 @@ TEST(SimplifiedBark, TheQuickLevelsForEditsKeepTheExtentWithoutANearLevel)
     for (int a = 0; a < 3; ++a) {
         EXPECT_NEAR(qLo[a], lo[a], engine::kReducedBarkError * extent * 2);
         EXPECT_NEAR(qHi[a], hi[a], engine::kReducedBarkError * extent * 2);
+    }
+}
+
+TEST(SimplifiedBark, ImpliedLevelsAreTakenInsteadOfSimplifying)
+{
+    // A mesh that implies its own levels (a grown tree's tube grids) gets exactly those, from both
+    // entry points, the quick one with its near level.
+    GrownMesh m = grow();
+    m.desc.writeLevel = [&](float error, std::vector<uint32_t>& out) {
+        growth::barkLevelIndices(m.tree.bark, error, out);
+    };
+    std::vector<uint32_t> near, reduced;
+    growth::barkLevelIndices(m.tree.bark, engine::kNearBarkError, near);
+    growth::barkLevelIndices(m.tree.bark, engine::kReducedBarkError, reduced);
+    ASSERT_FALSE(near.empty());
+    for (const engine::SimplifiedBark& s : {engine::simplifiedBark(m.desc), engine::quickSimplifiedBark(m.desc)}) {
+        EXPECT_EQ(s.near, near);
+        EXPECT_EQ(s.reduced, reduced);
     }
 }
 

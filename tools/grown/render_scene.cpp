@@ -6,6 +6,7 @@
 
 #include "engine/sky_model.h"
 
+#include "growth/bark_levels.h"
 #include "growth/scene/scene.h"
 
 #include <glm/geometric.hpp>
@@ -53,6 +54,7 @@ engine::TreeMeshDesc meshDesc(const growth::TreeResult& r, engine::TreeLook look
     const growth::BarkMesh* bark = &r.bark;
     m.writeIndices = [bark](uint32_t* out) { growth::writeBarkIndices(bark->tubes, out); };
     m.impliedIndexCount = r.bark.indexCount();
+    m.writeLevel = [bark](float error, std::vector<uint32_t>& out) { growth::barkLevelIndices(*bark, error, out); };
     m.leaves = {reinterpret_cast<const engine::LeafCard*>(r.leaves.data()), r.leaves.size()};
     m.leafBox = {r.leafBox.origin, r.leafBox.extent};
     if (r.leafBlade.size() == engine::kLeafBladeStations) // a sketched tree's drawn leaf shape
