@@ -112,12 +112,14 @@ void uploadScene(const GrownScene& grown, engine::Renderer& renderer)
     std::vector<engine::TreeMeshDesc> meshes(grown.results.size());
     for (size_t i = 0; i < grown.results.size(); ++i)
         meshes[i] = meshDesc(grown.results[i], looks[i]);
+    // The season and the light before the meshes: both are in the impostors, which setTreeMeshes then
+    // captures once (set after, the light captured them a second time: 0.8 s for the default forest).
     renderer.setSeason(sceneSeason(grown.scene));
+    renderer.setLighting(sceneLighting(grown));
     renderer.setTreeMeshes(meshes);
 
     renderer.setInstances(sceneInstances(grown));
     uploadTerrain(grown, renderer);
-    renderer.setLighting(sceneLighting(grown));
 }
 
 void uploadTerrain(const GrownScene& grown, engine::Renderer& renderer)
