@@ -2,6 +2,8 @@
 
 #include "vk_check.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cstring>
 
@@ -31,6 +33,18 @@ VkDeviceMemory allocateMemory(const Device& device, const VkMemoryRequirements& 
     VkDeviceMemory memory;
     VK_CHECK(vkAllocateMemory(device.device, &alloc, nullptr, &memory));
     return memory;
+}
+
+// A large mapping (lavapipe's device memory is the process's own) asks for transparent huge pages
+// where the kernel offers them on request: a first touch then faults once per 2 MiB instead of once
+// per 4 KiB, and filling an arena was mostly faults. Advice only: ignored where refused.
+void adviseHugePages(void* data, VkDeviceSize size)
+{
+    constexpr uintptr_t kHuge = uintptr_t(2) << 20;
+    const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+    const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + uintptr_t(size)) & ~(kHuge - 1);
+    if (end > begin)
+        madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 }
 
 } // namespace
@@ -66,6 +80,8 @@ Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags 
     constexpr VkMemoryPropertyFlags kHostWritable = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
     if (use != MemoryUse::Device || (flags & kHostWritable) == kHostWritable)
         VK_CHECK(vkMapMemory(device.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+    if (b.mapped)
+        adviseHugePages(b.mapped, b.size);
     return b;
 }
 
