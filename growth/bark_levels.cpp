@@ -9,8 +9,6 @@ namespace growth {
 
 namespace {
 
-constexpr float kPi = 3.14159265f;
-
 // A tube's level: which rings and columns it keeps (columns 0 to sides, the seam's duplicate last).
 struct TubePlan {
     std::vector<uint32_t> rings, columns;
