@@ -18,7 +18,11 @@ int findBranch(const SketchTree& tree, uint32_t id)
 
 std::vector<int> indexById(const SketchTree& tree)
 {
-    uint32_t top = tree.branches.empty() ? 0 : tree.branches.back().id + 1;
+    // Up to the largest id, not the last one's: checkSketch indexes a tree read from a file before it
+    // has checked that the ids increase (a fuzzed scene with ids 0-7, 28, 9, 10 wrote past the end).
+    size_t top = 0;
+    for (const SketchBranch& b : tree.branches)
+        top = std::max(top, size_t(b.id) + 1);
     std::vector<int> index(top, -1);
     for (size_t i = 0; i < tree.branches.size(); ++i)
         index[tree.branches[i].id] = int(i);

@@ -67,6 +67,12 @@ TEST(SketchFormat, BadSketchesNameTheirPointer)
          "/trees/0/sketch/branches/0/kind", "expected \"sketched\", \"predicted\" or \"picked\", got \"grown\""},
         {2, R"({"id": 1, "position": [0, 0], "sketch": {"nextId": 0, "branches": [{"id": 0, )" + line + "}]}}",
          "/trees/0/sketch/branches/0/id", "a branch id must be below nextId"},
+        // An id out of order and larger than the last one's (a fuzzer's find: the check's index was
+        // sized by the last id).
+        {2, R"({"id": 1, "position": [0, 0], "sketch": {"nextId": 40, "branches": [{"id": 0, )" + line +
+                R"(}, {"id": 28, "parent": 0, "position": 0.5, )" + line + R"(}, {"id": 2, "parent": 0, "position": 0.5, )" +
+                line + "}]}}",
+         "/trees/0/sketch/branches/2/id", "branch ids must increase through the list"},
     };
     for (const Case& c : cases) {
         scene::LoadResult r = withTree(c.version, c.tree);
