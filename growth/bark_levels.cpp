@@ -3,15 +3,15 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
-#include <cmath>
 
 namespace growth {
 
 namespace {
 
-// A tube's level: which rings and columns it keeps (columns 0 to sides, the seam's duplicate last).
+// A tube's level: which rings and columns it keeps (columns 0 to sides, the seam's duplicate last);
+// `wider` is keptColumns' scratch, kept across tubes.
 struct TubePlan {
-    std::vector<uint32_t> rings, columns;
+    std::vector<uint32_t> rings, columns, wider;
 };
 
 // The tube's vertex positions, ring by ring (sides + 1 a ring), then the tip.
@@ -69,9 +69,9 @@ bool columnsKeep(const std::vector<glm::vec3>& p, const BarkTube& t, const std::
 }
 
 // Every k-th column, the largest k that keeps three sides at least and every ring within `error`.
-void keptColumns(const std::vector<glm::vec3>& p, const BarkTube& t, float error, std::vector<uint32_t>& out)
+void keptColumns(const std::vector<glm::vec3>& p, const BarkTube& t, float error, std::vector<uint32_t>& out,
+                 std::vector<uint32_t>& wider)
 {
-    std::vector<uint32_t> wider;
     columnsEvery(1, t.sides, out);
     for (uint32_t k = 2; (t.sides + k - 1) / k >= 3; ++k) {
         columnsEvery(k, t.sides, wider);
@@ -136,7 +136,7 @@ bool planTube(const BarkMesh& mesh, const BarkTube& t, float error, std::vector<
         return false;
     // Half the error to the sides, half to the rings: a vertex of a dropped ring in a dropped column
     // is then within the whole error.
-    keptColumns(p, t, 0.5f * error, plan.columns);
+    keptColumns(p, t, 0.5f * error, plan.columns, plan.wider);
     keptRings(p, centres, t, plan.columns, 0.5f * error, plan.rings);
     return true;
 }

@@ -198,8 +198,7 @@ LeafInstance packLeaf(const Leaf& leaf, const VertexBox& box)
 
 Leaf unpackLeaf(const LeafInstance& leaf, const VertexBox& box)
 {
-    return {decodePosition(leaf.position, box), glm::unpackHalf1x16(leaf.size), decodeQuaternion(leaf.orientation),
-            leaf.color};
+    return {leafPosition(leaf, box), leafSize(leaf), decodeQuaternion(leaf.orientation), leaf.color};
 }
 
 VertexBox packLeaves(std::span<const Leaf> leaves, std::vector<LeafInstance>& out)

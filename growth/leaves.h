@@ -38,6 +38,9 @@ static_assert(sizeof(LeafInstance) == 16);
 VertexBox packLeaves(std::span<const Leaf> leaves, std::vector<LeafInstance>& out);
 LeafInstance packLeaf(const Leaf& leaf, const VertexBox& box);
 Leaf unpackLeaf(const LeafInstance& leaf, const VertexBox& box);
+// Its position and size alone (bounds need no orientation).
+inline glm::vec3 leafPosition(const LeafInstance& leaf, const VertexBox& box) { return decodePosition(leaf.position, box); }
+inline float leafSize(const LeafInstance& leaf) { return glm::unpackHalf1x16(leaf.size); }
 // Quantizes leaves packed in `from` again in `to` (which holds their positions): a merge's one box.
 void reboxLeaves(std::span<LeafInstance> leaves, const VertexBox& from, const VertexBox& to);
 

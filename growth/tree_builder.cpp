@@ -127,10 +127,10 @@ void setBounds(TreeResult& out)
         hi = out.bark.box.origin + out.bark.box.extent;
     }
     // A card's far corner is sqrt(0.5^2 + 1) = 1.118 sizes from its stalk.
-    for (const LeafInstance& packed : out.leaves) {
-        const Leaf l = unpackLeaf(packed, out.leafBox);
-        lo = glm::min(lo, l.position - glm::vec3(1.1181f * l.size));
-        hi = glm::max(hi, l.position + glm::vec3(1.1181f * l.size));
+    for (const LeafInstance& l : out.leaves) {
+        const glm::vec3 p = leafPosition(l, out.leafBox), reach(1.1181f * leafSize(l));
+        lo = glm::min(lo, p - reach);
+        hi = glm::max(hi, p + reach);
     }
     if (lo.x > hi.x)
         lo = hi = out.skeleton.nodes.empty() ? glm::vec3(0) : out.skeleton.nodes[0].position;

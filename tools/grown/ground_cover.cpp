@@ -2,8 +2,6 @@
 
 #include "growth/rng.h"
 
-#include <glm/gtc/packing.hpp>
-
 #include <algorithm>
 #include <cmath>
 
@@ -23,7 +21,7 @@ std::vector<scene::CanopyDisc> canopyDiscs(const GrownScene& grown)
     std::vector<double> leafArea(grown.results.size(), 0.0);
     for (size_t r = 0; r < grown.results.size(); ++r)
         for (const growth::LeafInstance& l : grown.results[r].leaves) {
-            const double size = glm::unpackHalf1x16(l.size);
+            const double size = growth::leafSize(l);
             leafArea[r] += kBladeShare * size * size;
         }
     for (size_t i = 0; i < grown.trees.size(); ++i) {
